@@ -1,0 +1,57 @@
+#pragma once
+// The independent reference simulator: moves particles one by one, one unit step at a time,
+// with nothing but cell lookups — written to be obviously right, never fast. It shares no
+// code with the fast engine (tilt/core/engine) beyond the World's cell kinds.
+// Maximal moves are unit steps repeated until nothing moves; large particles move only
+// when the cell ahead is free and not held by a particle that stays.
+#include <cstdint>
+#include <vector>
+
+#include "tilt/core/direction.hpp"
+#include "tilt/core/model.hpp"
+#include "tilt/core/world.hpp"
+
+namespace tilt::checkers {
+
+/// A particle state: its cell and whether a sticky target has absorbed it.
+struct RefParticle {
+  Cell cell;
+  bool delivered = false;
+};
+
+/// Particle-by-particle simulator. Small particles that meet are kept as separate entries
+/// (merging is only visible through occupied_cells()).
+class ReferenceSimulator {
+ public:
+  /// Particles start on the world's initial cells, in grid order; sticky applies to large
+  /// particles in worlds with targets and delivers those starting on a target at once.
+  ReferenceSimulator(const World& world, Model model);
+
+  /// Applies one command.
+  void apply(Direction d);
+  /// Applies every command of a plan.
+  void apply(const Plan& plan) {
+    for (auto d : plan) apply(d);
+  }
+
+  /// All particles, in their initial order (identity is kept).
+  const std::vector<RefParticle>& particles() const { return particles_; }
+  /// Sorted distinct cells of the particles not yet delivered.
+  std::vector<Cell> occupied_cells() const;
+  /// Number of delivered particles.
+  std::size_t delivered() const;
+  /// SPEC.md's collection goal, checked independently.
+  bool collected() const;
+
+ private:
+  bool free_at(Cell c) const;
+  bool target_at(Cell c) const;
+  bool unit_step(Direction d);  // returns whether anything moved
+
+  const World* world_;
+  Model model_;
+  bool sticky_;
+  std::vector<RefParticle> particles_;
+};
+
+}  // namespace tilt::checkers

@@ -1,0 +1,213 @@
+#include "tilt/core/engine.hpp"
+
+#include <algorithm>
+
+namespace tilt {
+namespace {
+
+// out = shift(src & mask, s) | (src & ~mask), in place; s > 0 moves bits to higher
+// indices. Bits that move never leave the grid because mask only holds cells whose
+// neighbour is free.
+void masked_shift(std::uint64_t* w, const std::uint64_t* m, std::size_t n, std::int64_t s) {
+  if (s > 0) {
+    const std::size_t q = static_cast<std::size_t>(s) >> 6;
+    const unsigned r = static_cast<unsigned>(s & 63);
+    for (std::size_t j = n; j-- > 0;) {
+      std::uint64_t moved = 0;
+      if (j >= q) {
+        moved = (w[j - q] & m[j - q]) << r;
+        if (r && j >= q + 1) moved |= (w[j - q - 1] & m[j - q - 1]) >> (64 - r);
+      }
+      w[j] = (w[j] & ~m[j]) | moved;
+    }
+  } else {
+    const std::size_t q = static_cast<std::size_t>(-s) >> 6;
+    const unsigned r = static_cast<unsigned>((-s) & 63);
+    for (std::size_t j = 0; j < n; ++j) {
+      std::uint64_t moved = 0;
+      if (j + q < n) {
+        moved = (w[j + q] & m[j + q]) >> r;
+        if (r && j + q + 1 < n) moved |= (w[j + q + 1] & m[j + q + 1]) << (64 - r);
+      }
+      w[j] = (w[j] & ~m[j]) | moved;
+    }
+  }
+}
+
+}  // namespace
+
+Engine::Engine(const World& world, Model model) : world_(&world), model_(model) {
+  if (!model_.large() || world.targets().empty()) model_.sticky = false;
+  const auto n = static_cast<std::size_t>(world.grid_size());
+  const std::int64_t w = world.width(), plane = std::int64_t{world.width()} * world.height();
+  shift_ = {-w, w, -1, 1, -plane, plane};
+  for (auto d : all_directions) {
+    const auto k = static_cast<std::size_t>(d);
+    movable_[k] = Bitset(n);
+    stop_[k].assign(n, no_cell);
+    seg_of_[k].assign(n, no_cell);
+    for (auto i : world.free_cells())
+      if (world.neighbour(i, d) != no_cell) movable_[k].set(static_cast<std::size_t>(i));
+    // Segments: start at each front cell (no free neighbour ahead), walk backwards.
+    for (auto i : world.free_cells()) {
+      if (world.neighbour(i, d) != no_cell) continue;
+      const auto id = static_cast<std::int32_t>(seg_begin_[k].size());
+      seg_begin_[k].push_back(static_cast<std::int32_t>(seg_cells_[k].size()));
+      for (std::int32_t c = i; c != no_cell; c = world.neighbour(c, opposite(d))) {
+        seg_cells_[k].push_back(c);
+        seg_of_[k][static_cast<std::size_t>(c)] = id;
+        stop_[k][static_cast<std::size_t>(c)] = i;
+      }
+    }
+    seg_begin_[k].push_back(static_cast<std::int32_t>(seg_cells_[k].size()));
+  }
+}
+
+Bitset Engine::start(std::size_t* delivered) const {
+  Bitset b = world_->initial();
+  std::size_t absorbed = 0;
+  if (model_.sticky) {
+    const auto before = b.count();
+    b.and_not(world_->target_mask());
+    absorbed = before - b.count();
+  }
+  if (delivered) *delivered = absorbed;
+  return b;
+}
+
+std::size_t Engine::apply(Bitset& config, Direction d) const {
+  if (model_.large()) return apply_large(config, d);
+  if (model_.maximal())
+    apply_small_maximal(config, d);
+  else
+    apply_small_discrete(config, d);
+  return 0;
+}
+
+std::size_t Engine::apply(Bitset& config, const Plan& plan) const {
+  std::size_t absorbed = 0;
+  for (auto d : plan) absorbed += apply(config, d);
+  return absorbed;
+}
+
+void Engine::apply_small_discrete(Bitset& config, Direction d) const {
+  const auto k = static_cast<std::size_t>(d);
+  masked_shift(config.words(), movable_[k].words(), config.word_count(), shift_[k]);
+}
+
+void Engine::apply_small_maximal(Bitset& config, Direction d) const {
+  const auto& stop = stop_[static_cast<std::size_t>(d)];
+  // Destinations are written into a fresh bitset: a stop cell may precede its source.
+  Bitset out(config.size());
+  config.for_each([&](std::size_t i) { out.set(static_cast<std::size_t>(stop[i])); });
+  config = std::move(out);
+}
+
+std::size_t Engine::apply_large(Bitset& config, Direction d) const {
+  const auto k = static_cast<std::size_t>(d);
+  const auto& cells = seg_cells_[k];
+  const auto& begin = seg_begin_[k];
+  const bool sticky = model_.sticky;
+  const Bitset& target = world_->target_mask();
+  std::size_t absorbed = 0;
+  const std::size_t segments = begin.size() - 1;
+  for (std::size_t s = 0; s < segments; ++s) {
+    const auto* c = cells.data() + begin[s];
+    const auto len = static_cast<std::size_t>(begin[s + 1] - begin[s]);
+    if (len < 2) continue;  // a lone cell cannot move anything
+    if (model_.maximal()) {
+      // Pack at the far end; behind the frontmost target every particle is absorbed.
+      std::size_t dest = 0;
+      bool absorbing = false;
+      for (std::size_t p = 0; p < len; ++p) {
+        const auto cell = static_cast<std::size_t>(c[p]);
+        if (sticky && target.test(cell)) {
+          absorbing = true;
+          continue;
+        }
+        if (!config.test(cell)) continue;
+        config.reset(cell);
+        if (absorbing) {
+          ++absorbed;
+        } else {
+          config.set(static_cast<std::size_t>(c[dest++]));
+        }
+      }
+    } else {
+      // Walk from the front: a run moves iff the cell beyond its front is empty.
+      bool moving = false;
+      for (std::size_t p = 0; p < len; ++p) {
+        const auto cell = static_cast<std::size_t>(c[p]);
+        if (!config.test(cell)) {
+          moving = true;
+          continue;
+        }
+        if (!moving) continue;
+        config.reset(cell);
+        const auto ahead = static_cast<std::size_t>(c[p - 1]);
+        if (sticky && target.test(ahead))
+          ++absorbed;
+        else
+          config.set(ahead);
+      }
+    }
+  }
+  return absorbed;
+}
+
+std::int32_t Engine::track(const Bitset& before, std::int32_t i, Direction d) const {
+  if (!model_.large()) {
+    if (model_.maximal()) return slide(i, d);
+    const auto j = world_->neighbour(i, d);
+    return j == no_cell ? i : j;
+  }
+  const auto k = static_cast<std::size_t>(d);
+  const auto s = static_cast<std::size_t>(seg_of_[k][static_cast<std::size_t>(i)]);
+  const auto* c = seg_cells_[k].data() + seg_begin_[k][s];
+  const auto len = static_cast<std::size_t>(seg_begin_[k][s + 1] - seg_begin_[k][s]);
+  const Bitset& target = world_->target_mask();
+  if (model_.maximal()) {
+    std::size_t dest = 0;
+    for (std::size_t p = 0; p < len; ++p) {
+      if (model_.sticky && target.test(static_cast<std::size_t>(c[p]))) return no_cell;  // i is behind it
+      if (c[p] == i) return c[dest];
+      if (before.test(static_cast<std::size_t>(c[p]))) ++dest;
+    }
+    return i;
+  }
+  bool moving = false;
+  for (std::size_t p = 0; p < len; ++p) {
+    if (c[p] == i) {
+      if (!moving) return i;
+      return (model_.sticky && target.test(static_cast<std::size_t>(c[p - 1]))) ? no_cell : c[p - 1];
+    }
+    if (!before.test(static_cast<std::size_t>(c[p]))) moving = true;
+  }
+  return i;
+}
+
+bool Engine::collected(const Bitset& config) const {
+  if (model_.sticky) return !config.any();
+  const std::size_t count = config.count();
+  if (count <= 1) return true;
+  if (!model_.large()) return false;
+  // Large particles: one connected component of occupied cells.
+  std::vector<std::int32_t> stack{static_cast<std::int32_t>(config.first())};
+  Bitset seen(config.size());
+  seen.set(static_cast<std::size_t>(stack.back()));
+  std::size_t reached = 1;
+  while (!stack.empty()) {
+    const auto c = stack.back();
+    stack.pop_back();
+    for (auto dir : world_->directions()) {
+      const auto j = world_->neighbour(c, dir);
+      if (j == no_cell || !config.test(static_cast<std::size_t>(j)) || seen.test(static_cast<std::size_t>(j))) continue;
+      seen.set(static_cast<std::size_t>(j));
+      ++reached;
+      stack.push_back(j);
+    }
+  }
+  return reached == count;
+}
+
+}  // namespace tilt

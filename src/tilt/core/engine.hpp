@@ -1,0 +1,65 @@
+#pragma once
+// The fast engine: applies global commands to a configuration (a bitset over grid cells).
+// Small particles with discrete moves: one masked shift of the whole bitset (a few word
+// operations per 64 cells). Small + maximal: every occupied cell jumps to its precomputed
+// stop cell. Large particles: one pass over the obstacle-free segments along the command
+// (runs move iff the cell beyond their front is empty; maximal packs each segment at its
+// far end), with sticky targets absorbing particles as they enter.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "tilt/core/bitset.hpp"
+#include "tilt/core/direction.hpp"
+#include "tilt/core/model.hpp"
+#include "tilt/core/world.hpp"
+
+namespace tilt {
+
+/// Applies commands under one motion model in one world. Cheap to copy-free share; immutable.
+class Engine {
+ public:
+  /// Precomputes masks, stop tables and segments. `model.sticky` is honoured only for
+  /// large particles in a world with target cells.
+  Engine(const World& world, Model model);
+
+  const World& world() const { return *world_; }
+  /// The model in force (sticky already resolved).
+  const Model& model() const { return model_; }
+  /// Whether target cells absorb particles.
+  bool sticky() const { return model_.sticky; }
+
+  /// The starting configuration: the world's particles, minus those a sticky target
+  /// delivers before the first move; `delivered` (optional) receives their number.
+  Bitset start(std::size_t* delivered = nullptr) const;
+  /// Applies one command in place; returns the number of particles absorbed by it.
+  std::size_t apply(Bitset& config, Direction d) const;
+  /// Applies a plan in place; returns the number of particles absorbed.
+  std::size_t apply(Bitset& config, const Plan& plan) const;
+  /// Where the particle at cell `i` of `before` is after command d (large particles keep
+  /// their identity; small ones trivially). Returns no_cell when it is absorbed.
+  std::int32_t track(const Bitset& before, std::int32_t i, Direction d) const;
+  /// SPEC.md's goal: small — at most one occupied cell; large — occupied cells connected;
+  /// sticky — no particle left (all delivered).
+  bool collected(const Bitset& config) const;
+
+  /// Cell where a lone particle at i stops when sliding in direction d (itself if blocked).
+  std::int32_t slide(std::int32_t i, Direction d) const { return stop_[static_cast<int>(d)][static_cast<std::size_t>(i)]; }
+
+ private:
+  void apply_small_discrete(Bitset& config, Direction d) const;
+  void apply_small_maximal(Bitset& config, Direction d) const;
+  std::size_t apply_large(Bitset& config, Direction d) const;
+
+  const World* world_;
+  Model model_;
+  std::array<std::int64_t, 6> shift_{};             // grid index change per direction
+  std::array<Bitset, 6> movable_;                   // cells whose neighbour in d is free
+  std::array<std::vector<std::int32_t>, 6> stop_;   // slide destination per cell
+  // Segments per direction: cells listed from the front (far end) backwards.
+  std::array<std::vector<std::int32_t>, 6> seg_cells_;
+  std::array<std::vector<std::int32_t>, 6> seg_begin_;  // offsets into seg_cells_, plus end
+  std::array<std::vector<std::int32_t>, 6> seg_of_;     // segment id of each grid cell
+};
+
+}  // namespace tilt

@@ -1,0 +1,1 @@
+tilt_add_test(test_core SOURCES engine_differential_test.cpp world_test.cpp LIBS tilt_checkers)
