@@ -1,1 +1,9 @@
-# (part not built yet)
+# Google Benchmark programs; results and the commands that produce them: docs/benchmarks.md.
+function(tilt_add_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark ${B_LIBS})
+  target_compile_definitions(${name} PRIVATE TILT_SHARED_DIR="${TILT_SHARED_DIR}")
+endfunction()
+
+# One line per benchmark program:

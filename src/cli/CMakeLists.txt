@@ -1,1 +1,12 @@
-# (part not built yet)
+# The `tiltlab` program: main.cpp plus one file per command (see commands.hpp).
+add_executable(tiltlab
+  main.cpp
+  common.cpp
+  cmd_info.cpp
+  cmd_simulate.cpp
+  cmd_convert.cpp
+)
+target_include_directories(tiltlab PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tiltlab PRIVATE
+  tilt_core tilt_io tilt_checkers
+  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,1 +1,6 @@
-# (part not built yet)
+# Collection planners. Each planner family adds its sources to the list below.
+add_library(tilt_plan
+  plan_result.cpp
+)
+target_include_directories(tilt_plan PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tilt_plan PUBLIC tilt_core)

@@ -1,0 +1,17 @@
+#pragma once
+// The `tiltlab` commands. Each command lives in its own cmd_<name>.cpp and registers a
+// subcommand; its callback stores the work to run in `run` (main runs it and maps errors
+// to exit codes, see docs/cli.md).
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace tilt::cli {
+
+/// The selected command's work; returns the process exit status.
+using Runner = std::function<int()>;
+
+void add_info(CLI::App& app, Runner& run);
+void add_simulate(CLI::App& app, Runner& run);
+void add_convert(CLI::App& app, Runner& run);
+
+}  // namespace tilt::cli

@@ -1,0 +1,47 @@
+// tiltlab: a thin program over the library. Exit status (docs/cli.md): 0 done; 1 bad input
+// or arguments; 2 internal error; decision commands 10 yes / 20 no / 30 unknown.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "tilt/core/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tiltlab: steer swarms of particles that share one global command through grid worlds", "tiltlab"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "tiltlab 0.1.0");
+  tilt::cli::Runner run;
+  tilt::cli::add_info(app, run);
+  tilt::cli::add_simulate(app, run);
+  tilt::cli::add_convert(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "tiltlab: " << e.what() << " (see tiltlab --help)\n";
+    return tilt::cli::exit_bad_input;
+  } catch (const tilt::InputError& e) {  // option values checked in callbacks
+    std::cerr << e.located() << "\n";
+    return tilt::cli::exit_bad_input;
+  }
+  try {
+    return run ? run() : tilt::cli::exit_bad_input;
+  } catch (const tilt::InputError& e) {
+    std::cerr << e.located() << "\n";
+    return tilt::cli::exit_bad_input;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "tiltlab: out of memory (lower the limits, e.g. --max-memory-mb)\n";
+    return tilt::cli::exit_internal;
+  } catch (const std::exception& e) {
+    std::cerr << "tiltlab: internal error: " << e.what() << "\n";
+    return tilt::cli::exit_internal;
+  }
+}
