@@ -1,3 +1,7 @@
+# TEMPORARY (lead removes once the io engineer lands common.cpp): skip the program until then.
+if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/common.cpp)
+  return()
+endif()
 # The `tiltlab` program: main.cpp plus one file per command (see commands.hpp).
 add_executable(tiltlab
   main.cpp
