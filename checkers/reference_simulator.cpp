@@ -25,8 +25,8 @@ bool ReferenceSimulator::target_at(Cell c) const {
 }
 
 bool ReferenceSimulator::unit_step(Direction d) {
-  const auto [dx, dy, dz] = delta(d);
-  auto ahead = [&](Cell c) { return Cell{c.x + dx, c.y + dy, c.z + dz}; };
+  const auto step = delta(d);
+  auto ahead = [&](Cell c) { return Cell{c.x + step[0], c.y + step[1], c.z + step[2]}; };
   std::vector<bool> moves(particles_.size(), false);
   for (std::size_t k = 0; k < particles_.size(); ++k)
     moves[k] = !particles_[k].delivered && free_at(ahead(particles_[k].cell));
