@@ -1,1 +1,7 @@
-# (part not built yet)
+# tilt_analysis: feasibility and impossibility analysis (Boost.Graph kept out of headers).
+add_library(tilt_analysis
+  components.cpp
+  pair_graph.cpp
+)
+target_include_directories(tilt_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tilt_analysis PUBLIC tilt_core PRIVATE Boost::boost)
