@@ -1,0 +1,1 @@
+tilt_add_test(test_render SOURCES plot_test.cpp LIBS tilt_render PkgConfig::CAIRO)
