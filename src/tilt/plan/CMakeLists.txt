@@ -2,6 +2,7 @@
 add_library(tilt_plan
   plan_result.cpp
   free_space.cpp collect_ab.cpp sticky_target.cpp
+  bfs.cpp exact_search.cpp
 )
 target_include_directories(tilt_plan PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_plan PUBLIC tilt_core)

@@ -1,0 +1,571 @@
+// The exact solver (see exact_search.hpp and docs/algorithms.md "Exact solver").
+//
+// Small particles: the world is the deterministic automaton whose states are the free
+// cells (dense indices) and whose letters are the commands. A configuration is a bitset
+// over the free cells (not the grid), stored compactly in a ConfigStore. The search is
+// A* over configurations with
+//   h(C) = max over pairs {a, b} of C of the pair merge distance D(a, b)
+// (and, when a cell is asked for, max over a in C of the single-cell distance to it).
+// h is admissible and consistent (one command lowers any pair's distance by at most one),
+// so the first time the smallest f on the open list reaches the best plan length known,
+// that plan is optimal. The open list is a bucket queue on f, LIFO inside a bucket (the
+// deepest nodes first, which finds plans of length f quickly). A greedy pair-merging
+// plan (or the caller's incumbent) gives the upper bound from the start: nodes with
+// f >= upper bound are never stored in the open list, so the search only ever looks for
+// strictly shorter plans. A pair that can never merge proves infeasibility at once.
+//
+// Large particles: breadth-first search over reachable configurations (grid bitsets,
+// Engine::apply, Engine::collected), Infeasible when the reachable set is exhausted.
+//
+// Memory: everything the search owns (store, open list, tables) is accounted and the
+// search stops with LimitReached before the accounted bytes exceed Limits::max_memory_mb.
+#include "tilt/plan/exact_search.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "tilt/plan/exact_store.hpp"
+
+namespace tilt::plan {
+namespace {
+
+constexpr std::uint16_t inf16 = 0xFFFF;
+constexpr std::uint64_t no_bound = std::numeric_limits<std::uint64_t>::max();
+
+std::uint64_t mib(std::uint64_t bytes) { return (bytes + (1u << 20) - 1) >> 20; }
+
+// The small-particle automaton over dense free-cell indices, with pair distances.
+struct Automaton {
+  int n = 0;                          // free cells
+  int letters = 0;                    // commands
+  std::vector<Direction> dirs;        // letter -> command
+  std::vector<std::int32_t> next;     // next[a * n + c]
+  std::vector<std::int32_t> pre_begin, pre;  // CSR preimages: letter a, cell t
+  std::vector<std::uint16_t> pair;    // n x n merge distances (symmetric), inf16 = never
+  bool has_pairs = false;
+  std::vector<std::uint16_t> to_cell;  // distance of a lone particle to the asked cell
+  std::int32_t cell = -1;              // dense index of the asked cell, or -1
+
+  std::int32_t step(int a, std::int32_t c) const { return next[static_cast<std::size_t>(a) * n + c]; }
+  std::uint16_t d(std::int32_t i, std::int32_t j) const {
+    return pair[static_cast<std::size_t>(i) * n + static_cast<std::size_t>(j)];
+  }
+  std::uint64_t memory_bytes() const {
+    return next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 +
+           pair.capacity() * 2 + to_cell.capacity() * 2;
+  }
+};
+
+Automaton build_automaton(const Engine& engine, std::uint64_t memory_limit) {
+  const World& w = engine.world();
+  Automaton A;
+  A.n = w.free_count();
+  auto dirs = w.directions();
+  A.dirs.assign(dirs.begin(), dirs.end());
+  A.letters = static_cast<int>(A.dirs.size());
+  const auto n = static_cast<std::size_t>(A.n);
+  A.next.resize(n * A.letters);
+  for (int a = 0; a < A.letters; ++a)
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::int32_t g = w.free_cells()[c];
+      std::int32_t to;
+      if (engine.model().maximal()) {
+        to = engine.slide(g, A.dirs[a]);
+      } else {
+        to = w.neighbour(g, A.dirs[a]);
+        if (to == no_cell) to = g;
+      }
+      A.next[a * n + c] = w.dense(to);
+    }
+  // Preimages in CSR form, indexed by a * n + t.
+  A.pre_begin.assign(n * A.letters + 1, 0);
+  for (std::size_t k = 0; k < n * A.letters; ++k) {
+    const std::size_t a = k / n;
+    ++A.pre_begin[a * n + static_cast<std::size_t>(A.next[k]) + 1];
+  }
+  for (std::size_t k = 1; k < A.pre_begin.size(); ++k) A.pre_begin[k] += A.pre_begin[k - 1];
+  A.pre.resize(n * A.letters);
+  {
+    std::vector<std::int32_t> fill(A.pre_begin.begin(), A.pre_begin.end() - 1);
+    for (std::size_t k = 0; k < n * A.letters; ++k) {
+      const std::size_t a = k / n, c = k % n;
+      A.pre[fill[a * n + static_cast<std::size_t>(A.next[k])]++] = static_cast<std::int32_t>(c);
+    }
+  }
+  // Pair distances by one backward BFS from the merged pairs, when the table fits.
+  const std::uint64_t table = static_cast<std::uint64_t>(n) * n * 2 + static_cast<std::uint64_t>(n) * n * 4;
+  if (n >= 2 && (memory_limit == 0 || A.memory_bytes() + table <= memory_limit) && n <= 20000) {
+    A.pair.assign(n * n, inf16);
+    for (std::size_t i = 0; i < n; ++i) A.pair[i * n + i] = 0;
+    std::vector<std::uint32_t> queue;  // pairs i * n + j, i < j
+    auto pre_range = [&](int a, std::int32_t t) {
+      const std::size_t k = static_cast<std::size_t>(a) * n + static_cast<std::size_t>(t);
+      return std::pair<const std::int32_t*, const std::int32_t*>(A.pre.data() + A.pre_begin[k],
+                                                                 A.pre.data() + A.pre_begin[k + 1]);
+    };
+    auto visit = [&](std::int32_t p, std::int32_t q, std::uint16_t dist) {
+      if (p == q) return;
+      if (p > q) std::swap(p, q);
+      auto& e = A.pair[static_cast<std::size_t>(p) * n + q];
+      if (e != inf16) return;
+      e = dist;
+      A.pair[static_cast<std::size_t>(q) * n + p] = dist;
+      queue.push_back(static_cast<std::uint32_t>(p) * static_cast<std::uint32_t>(n) + static_cast<std::uint32_t>(q));
+    };
+    for (int a = 0; a < A.letters; ++a)
+      for (std::size_t t = 0; t < n; ++t) {
+        auto [b, e] = pre_range(a, static_cast<std::int32_t>(t));
+        for (auto x = b; x != e; ++x)
+          for (auto y = x + 1; y != e; ++y) visit(*x, *y, 1);
+      }
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const auto x = static_cast<std::int32_t>(queue[head] / n), y = static_cast<std::int32_t>(queue[head] % n);
+      const std::uint16_t dist = A.pair[static_cast<std::size_t>(x) * n + y];
+      if (dist + 1 >= inf16) continue;
+      for (int a = 0; a < A.letters; ++a) {
+        auto [bx, ex] = pre_range(a, x);
+        auto [by, ey] = pre_range(a, y);
+        for (auto p = bx; p != ex; ++p)
+          for (auto q = by; q != ey; ++q) visit(*p, *q, static_cast<std::uint16_t>(dist + 1));
+      }
+    }
+    A.has_pairs = true;
+  }
+  return A;
+}
+
+void set_target(Automaton& A, std::int32_t dense_cell) {
+  const auto n = static_cast<std::size_t>(A.n);
+  A.cell = dense_cell;
+  A.to_cell.assign(n, inf16);
+  std::vector<std::int32_t> queue = {dense_cell};
+  A.to_cell[static_cast<std::size_t>(dense_cell)] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::int32_t t = queue[head];
+    for (int a = 0; a < A.letters; ++a) {
+      const std::size_t k = static_cast<std::size_t>(a) * n + static_cast<std::size_t>(t);
+      for (auto i = A.pre_begin[k]; i < A.pre_begin[k + 1]; ++i) {
+        const std::int32_t c = A.pre[static_cast<std::size_t>(i)];
+        if (A.to_cell[static_cast<std::size_t>(c)] != inf16) continue;
+        A.to_cell[static_cast<std::size_t>(c)] = static_cast<std::uint16_t>(A.to_cell[static_cast<std::size_t>(t)] + 1);
+        queue.push_back(c);
+      }
+    }
+  }
+}
+
+template <class F>
+void for_each_bit(const std::uint64_t* w, std::size_t words, F&& f) {
+  for (std::size_t k = 0; k < words; ++k) {
+    std::uint64_t cur = w[k];
+    while (cur) {
+      f(static_cast<std::int32_t>((k << 6) + static_cast<std::size_t>(std::countr_zero(cur))));
+      cur &= cur - 1;
+    }
+  }
+}
+
+std::size_t popcount(const std::uint64_t* w, std::size_t words) {
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < words; ++k) c += static_cast<std::size_t>(std::popcount(w[k]));
+  return c;
+}
+
+void image(const Automaton& A, int a, const std::uint64_t* in, std::uint64_t* out, std::size_t words) {
+  std::fill(out, out + words, 0);
+  const std::int32_t* nx = A.next.data() + static_cast<std::size_t>(a) * A.n;
+  for_each_bit(in, words, [&](std::int32_t c) {
+    const std::int32_t t = nx[c];
+    out[t >> 6] |= std::uint64_t{1} << (t & 63);
+  });
+}
+
+bool is_goal(const Automaton& A, const std::uint64_t* w, std::size_t words) {
+  const std::size_t c = popcount(w, words);
+  if (c == 0) return true;
+  if (c > 1) return false;
+  if (A.cell < 0) return true;
+  return (w[A.cell >> 6] >> (A.cell & 63)) & 1u;
+}
+
+// Lower bound for the configuration whose cells are `cells`; returns as soon as it
+// reaches `cutoff` (the caller prunes then). inf16 when some pair never merges.
+std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t cutoff) {
+  std::uint32_t h = 0;
+  if (A.cell >= 0)
+    for (auto c : cells) {
+      const std::uint32_t v = A.to_cell[static_cast<std::size_t>(c)];
+      if (v > h) {
+        h = v;
+        if (h >= cutoff) return h;
+      }
+    }
+  if (!A.has_pairs) return h;
+  const std::size_t m = cells.size();
+  for (std::size_t i = 0; i + 1 < m; ++i) {
+    const std::uint16_t* row = A.pair.data() + static_cast<std::size_t>(cells[i]) * A.n;
+    for (std::size_t j = i + 1; j < m; ++j) {
+      const std::uint32_t v = row[cells[j]];
+      if (v > h) {
+        h = v;
+        if (h >= cutoff) return h;
+      }
+    }
+  }
+  return h;
+}
+
+// Greedy pair merging (Eppstein's rule: merge the pair with the shortest merge word, walk
+// it, repeat), then walk to the asked cell. Empty optional when impossible or too long.
+std::optional<std::vector<int>> greedy_letters(const Automaton& A, const std::uint64_t* start, std::size_t words,
+                                               const Deadline& clock, double seconds_budget) {
+  if (!A.has_pairs) return std::nullopt;
+  std::vector<std::uint64_t> cur(start, start + words), tmp(words);
+  std::vector<int> out;
+  std::vector<std::int32_t> cells;
+  const std::size_t cap = 50'000'000;
+  while (true) {
+    cells.clear();
+    for_each_bit(cur.data(), words, [&](std::int32_t c) { cells.push_back(c); });
+    if (cells.size() <= 1) break;
+    std::uint32_t best = inf16;
+    std::int32_t bx = -1, by = -1;
+    for (std::size_t i = 0; i + 1 < cells.size() && best > 1; ++i)
+      for (std::size_t j = i + 1; j < cells.size(); ++j) {
+        const std::uint32_t v = A.d(cells[i], cells[j]);
+        if (v < best) {
+          best = v;
+          bx = cells[i];
+          by = cells[j];
+          if (best == 1) break;
+        }
+      }
+    if (best == inf16) return std::nullopt;
+    while (bx != by) {
+      const std::uint32_t dxy = A.d(bx, by);
+      int chosen = -1;
+      for (int a = 0; a < A.letters && chosen < 0; ++a)
+        if (std::uint32_t{A.d(A.step(a, bx), A.step(a, by))} + 1 == dxy) chosen = a;
+      if (chosen < 0) return std::nullopt;  // cannot happen with a correct table
+      out.push_back(chosen);
+      bx = A.step(chosen, bx);
+      by = A.step(chosen, by);
+      image(A, chosen, cur.data(), tmp.data(), words);
+      cur.swap(tmp);
+    }
+    if (out.size() > cap || (seconds_budget > 0 && clock.elapsed() > seconds_budget)) return std::nullopt;
+  }
+  if (A.cell >= 0 && !cells.empty()) {
+    std::int32_t c = cells[0];
+    if (A.to_cell[static_cast<std::size_t>(c)] == inf16) return std::nullopt;
+    while (c != A.cell) {
+      int chosen = -1;
+      for (int a = 0; a < A.letters && chosen < 0; ++a)
+        if (A.to_cell[static_cast<std::size_t>(A.step(a, c))] + 1 == A.to_cell[static_cast<std::size_t>(c)]) chosen = a;
+      out.push_back(chosen);
+      c = A.step(chosen, c);
+    }
+  }
+  return out;
+}
+
+PlanResult search_small(const Engine& engine, const Bitset& start, const Limits& limits,
+                        const ExactOptions& options, Deadline& clock) {
+  PlanResult r;
+  r.algorithm = "exact";
+  r.strategy = "astar-pairs";
+  const World& world = engine.world();
+  const std::uint64_t memory_limit = limits.max_memory_mb * 1024 * 1024;
+  Automaton A = build_automaton(engine, memory_limit);
+  const std::size_t words = (static_cast<std::size_t>(A.n) + 63) / 64 ? (static_cast<std::size_t>(A.n) + 63) / 64 : 1;
+  if (options.cell) {
+    const std::int32_t dc = world.dense(*options.cell);
+    if (dc == no_cell) {
+      r.status = Status::Infeasible;
+      r.note = "the asked cell is not free";
+      return r;
+    }
+    set_target(A, dc);
+  }
+  if (!A.has_pairs) r.strategy = "astar-no-pair-table";
+  std::uint64_t peak = A.memory_bytes();
+
+  // Start configuration over dense indices.
+  std::vector<std::uint64_t> s(words, 0);
+  std::vector<std::int32_t> cells;
+  start.for_each([&](std::size_t g) {
+    const std::int32_t c = world.dense(static_cast<std::int32_t>(g));
+    if (c != no_cell) s[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
+  });
+  for_each_bit(s.data(), words, [&](std::int32_t c) { cells.push_back(c); });
+  auto letters_to_plan = [&](const std::vector<int>& ls) {
+    Plan p;
+    p.reserve(ls.size());
+    for (int a : ls) p.push_back(A.dirs[static_cast<std::size_t>(a)]);
+    return p;
+  };
+  auto finish = [&](Status st, std::string note) {
+    r.status = st;
+    r.note = std::move(note);
+    r.seconds = clock.elapsed();
+    r.peak_memory_mb = mib(peak);
+    return r;
+  };
+  if (is_goal(A, s.data(), words)) {
+    r.has_plan = true;
+    r.optimal = true;
+    return finish(Status::Found, "start is already collected");
+  }
+  const std::uint32_t h0 = lower_bound(A, cells, inf16);
+  if (h0 == inf16) return finish(Status::Infeasible, "two particles can never be merged (pair graph)");
+  r.lower_bound = h0;
+
+  // Upper bound: the caller's incumbent (checked) or a greedy plan.
+  std::uint64_t best_len = no_bound;
+  std::string note;
+  if (options.incumbent) {
+    Bitset check = start;
+    engine.apply(check, *options.incumbent);
+    bool ok = engine.collected(check);
+    if (ok && options.cell) ok = check.count() == 0 || (check.count() == 1 && check.test(static_cast<std::size_t>(*options.cell)));
+    if (ok) {
+      r.plan = *options.incumbent;
+      r.has_plan = true;
+      best_len = r.plan.size();
+    } else {
+      note = "incumbent ignored: it does not collect; ";
+    }
+  }
+  if (options.greedy_incumbent && A.has_pairs) {
+    auto g = greedy_letters(A, s.data(), words, clock, limits.max_seconds > 0 ? limits.max_seconds / 4 : 0);
+    if (g && g->size() < best_len) {
+      r.plan = letters_to_plan(*g);
+      r.has_plan = true;
+      best_len = g->size();
+    }
+  }
+  // The search looks for plans shorter than `ub` (also capped by the horizon).
+  std::uint64_t ub = best_len;
+  if (limits.max_horizon && ub > limits.max_horizon + std::uint64_t{1}) ub = limits.max_horizon + std::uint64_t{1};
+  if (ub > inf16 - 1) ub = inf16 - 1;  // depths are stored in 16 bits
+  if (ub != no_bound && h0 >= ub) {
+    if (best_len != no_bound && h0 >= best_len) {
+      r.optimal = true;
+      r.lower_bound = best_len;
+      return finish(Status::Found, note + "upper bound meets the pair lower bound");
+    }
+    return finish(Status::LimitReached, note + "no plan within the horizon");
+  }
+
+  detail::ConfigStore store(words);
+  std::vector<std::uint16_t> gval;
+  std::vector<std::vector<std::uint32_t>> open;  // buckets by f; LIFO inside
+  std::uint64_t open_entries = 0;
+  auto push = [&](std::uint32_t id, std::uint64_t f) {
+    if (open.size() <= f) open.resize(f + 1);
+    open[f].push_back(id);
+    ++open_entries;
+  };
+  store.insert(s.data(), detail::ConfigStore::no_node, Direction::Up);
+  gval.push_back(0);
+  push(0, h0);
+  std::vector<std::uint64_t> child(words);
+  std::vector<std::int32_t> child_cells;
+  std::uint64_t fmin = h0;
+  std::uint32_t goal_parent = detail::ConfigStore::no_node;
+  int goal_letter = -1;
+  auto memory_now = [&]() {
+    std::uint64_t b = A.memory_bytes() + store.memory_bytes() + gval.capacity() * 2 + open_entries * 4 +
+                      open.capacity() * sizeof(std::vector<std::uint32_t>);
+    return b;
+  };
+  auto best_plan_into_result = [&]() {
+    if (goal_parent != detail::ConfigStore::no_node) {
+      r.plan = store.path(goal_parent);
+      r.plan.push_back(A.dirs[static_cast<std::size_t>(goal_letter)]);
+      r.has_plan = true;
+      goal_parent = detail::ConfigStore::no_node;
+    }
+  };
+  while (true) {
+    while (fmin < open.size() && open[fmin].empty()) ++fmin;
+    if (fmin >= ub || fmin >= open.size()) {
+      // Every open node has f >= ub (or the open list is empty).
+      best_plan_into_result();
+      if (best_len != no_bound && best_len <= ub) {
+        r.optimal = true;
+        r.lower_bound = best_len;
+        return finish(Status::Found, note + "optimal (A* lower bound met the best plan)");
+      }
+      if (ub == no_bound) return finish(Status::Infeasible, note + "reachable configurations exhausted, none collected");
+      r.lower_bound = std::max<std::uint64_t>(r.lower_bound, ub);
+      return finish(Status::LimitReached, note + "no plan within the horizon");
+    }
+    r.lower_bound = std::max<std::uint64_t>(r.lower_bound, fmin);
+    const std::uint32_t id = open[fmin].back();
+    open[fmin].pop_back();
+    --open_entries;
+    const std::uint32_t g = gval[id];
+    // A node re-pushed after a shorter path was found may be expanded twice; harmless.
+    {
+      cells.clear();
+      for_each_bit(store.config(id), words, [&](std::int32_t c) { cells.push_back(c); });
+    }
+    ++r.nodes_expanded;
+    if (limits.max_nodes && r.nodes_expanded > limits.max_nodes) {
+      best_plan_into_result();
+      return finish(Status::LimitReached, note + "node limit reached");
+    }
+    if ((r.nodes_expanded & 255) == 0) {
+      if (clock.expired()) {
+        best_plan_into_result();
+        return finish(Status::LimitReached, note + "time limit reached");
+      }
+    }
+    for (int a = 0; a < A.letters; ++a) {
+      // Image of the configuration: one table lookup per particle.
+      std::fill(child.begin(), child.end(), 0);
+      const std::int32_t* nx = A.next.data() + static_cast<std::size_t>(a) * A.n;
+      for (auto c : cells) {
+        const std::int32_t t = nx[c];
+        child[static_cast<std::size_t>(t) >> 6] |= std::uint64_t{1} << (t & 63);
+      }
+      const std::uint64_t gc = std::uint64_t{g} + 1;
+      if (is_goal(A, child.data(), words)) {
+        if (gc < best_len) {
+          best_len = gc;
+          goal_parent = id;
+          goal_letter = a;
+          if (gc < ub) ub = gc;
+        }
+        continue;
+      }
+      if (gc + 1 >= ub) continue;  // a non-goal child needs at least one more command
+      if (memory_limit) {
+        const std::uint64_t need = memory_now() + store.next_growth_bytes() + 64;
+        if (need > memory_limit) {
+          best_plan_into_result();
+          return finish(Status::LimitReached, note + "memory limit reached");
+        }
+      }
+      auto [cid, inserted] = store.insert(child.data(), id, A.dirs[static_cast<std::size_t>(a)]);
+      if (!inserted) {
+        if (gval[cid] <= gc) continue;
+        store.set_parent(cid, id, A.dirs[static_cast<std::size_t>(a)]);
+        gval[cid] = static_cast<std::uint16_t>(gc);
+      } else {
+        gval.push_back(static_cast<std::uint16_t>(gc));
+      }
+      child_cells.clear();
+      for_each_bit(child.data(), words, [&](std::int32_t c) { child_cells.push_back(c); });
+      const std::uint64_t cutoff = ub - gc;  // h >= cutoff means f >= ub
+      const std::uint32_t h = lower_bound(A, child_cells, static_cast<std::uint32_t>(std::min<std::uint64_t>(cutoff, inf16)));
+      if (h == inf16 || gc + h >= ub) continue;
+      push(cid, std::max<std::uint64_t>(gc + h, fmin));
+    }
+    peak = std::max(peak, memory_now());
+    if (store.size() >= detail::ConfigStore::max_nodes() - 8) {
+      best_plan_into_result();
+      return finish(Status::LimitReached, note + "node store full");
+    }
+  }
+}
+
+PlanResult search_large(const Engine& engine, const Bitset& start, const Limits& limits,
+                        const ExactOptions& options, Deadline& clock) {
+  PlanResult r;
+  r.algorithm = "exact";
+  r.strategy = "bfs-large";
+  const std::uint64_t memory_limit = limits.max_memory_mb * 1024 * 1024;
+  std::uint64_t best_len = no_bound;
+  std::string note;
+  if (options.incumbent) {
+    Bitset check = start;
+    engine.apply(check, *options.incumbent);
+    if (engine.collected(check)) {
+      r.plan = *options.incumbent;
+      r.has_plan = true;
+      best_len = r.plan.size();
+    } else {
+      note = "incumbent ignored: it does not collect; ";
+    }
+  }
+  auto finish = [&](Status st, std::string n, std::uint64_t mem) {
+    r.status = st;
+    r.note = note + std::move(n);
+    r.seconds = clock.elapsed();
+    r.peak_memory_mb = mib(mem);
+    return r;
+  };
+  if (engine.collected(start)) {
+    r.plan.clear();
+    r.has_plan = true;
+    r.optimal = true;
+    return finish(Status::Found, "start is already collected", 0);
+  }
+  const auto dirs = engine.world().directions();
+  detail::ConfigStore store(start.word_count() ? start.word_count() : 1);
+  store.insert(start.words(), detail::ConfigStore::no_node, Direction::Up);
+  std::uint32_t p = 0, depth = 0, layer_end = 1;
+  Bitset cur(start.size());
+  while (true) {
+    if (p == store.size()) {
+      if (best_len != no_bound) {
+        r.optimal = true;
+        r.lower_bound = best_len;
+        return finish(Status::Found, "optimal (incumbent; reachable set exhausted)", store.memory_bytes());
+      }
+      return finish(Status::Infeasible, "reachable configurations exhausted, none collected", store.memory_bytes());
+    }
+    if (p == layer_end) {
+      ++depth;
+      layer_end = store.size();
+    }
+    // Every configuration of depth < depth + 1 has been generated and is not collected.
+    r.lower_bound = std::max<std::uint64_t>(r.lower_bound, depth + std::uint64_t{1});
+    if (depth + std::uint64_t{1} >= best_len) {
+      r.optimal = true;
+      r.lower_bound = best_len;
+      return finish(Status::Found, "optimal (the incumbent meets the breadth-first bound)", store.memory_bytes());
+    }
+    if (limits.max_horizon && depth + std::uint64_t{1} > limits.max_horizon)
+      return finish(Status::LimitReached, "no plan within the horizon", store.memory_bytes());
+    std::copy(store.config(p), store.config(p) + store.words(), cur.words());
+    ++r.nodes_expanded;
+    if (limits.max_nodes && r.nodes_expanded > limits.max_nodes)
+      return finish(Status::LimitReached, "node limit reached", store.memory_bytes());
+    if ((r.nodes_expanded & 255) == 0 && clock.expired())
+      return finish(Status::LimitReached, "time limit reached", store.memory_bytes());
+    for (auto d : dirs) {
+      Bitset next = cur;
+      engine.apply(next, d);
+      if (next == cur) continue;
+      if (memory_limit && store.memory_bytes() + store.next_growth_bytes() > memory_limit)
+        return finish(Status::LimitReached, "memory limit reached", store.memory_bytes());
+      auto [id, inserted] = store.insert(next.words(), p, d);
+      if (!inserted) continue;
+      if (engine.collected(next)) {
+        // Breadth-first: the first collected configuration generated is a shortest plan.
+        r.plan = store.path(id);
+        r.has_plan = true;
+        r.optimal = true;
+        r.lower_bound = r.plan.size();
+        return finish(Status::Found, "optimal (breadth-first)", store.memory_bytes());
+      }
+    }
+    ++p;
+  }
+}
+
+}  // namespace
+
+PlanResult exact_search(const Engine& engine, const Bitset& start, const Limits& limits, const ExactOptions& options) {
+  Deadline clock(limits.max_seconds);
+  if (engine.model().large()) return search_large(engine, start, limits, options, clock);
+  return search_small(engine, start, limits, options, clock);
+}
+
+}  // namespace tilt::plan

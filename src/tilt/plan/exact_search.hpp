@@ -1,0 +1,35 @@
+#pragma once
+// The exact collection solver: shortest collecting plans (shortest synchronizing words
+// when the start is "every cell full") for every motion model, from any start
+// configuration, within limits. See docs/algorithms.md "Exact solver" for the method,
+// its guarantees and measurements.
+#include <cstdint>
+#include <optional>
+
+#include "tilt/core/bitset.hpp"
+#include "tilt/core/direction.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/core/limits.hpp"
+#include "tilt/plan/plan_result.hpp"
+
+namespace tilt::plan {
+
+/// Options of exact_search().
+struct ExactOptions {
+  /// A known collecting plan: an upper bound. It is checked with the engine first and
+  /// ignored (with a note) when it does not collect from the start.
+  std::optional<Plan> incumbent;
+  /// Small particles only: collect in this grid cell (SPEC.md "a command may ask for a
+  /// given cell"). Ignored for large particles.
+  std::optional<std::int32_t> cell;
+  /// Compute a quick greedy upper bound (pair merging) when no incumbent is given.
+  bool greedy_incumbent = true;
+};
+
+/// Shortest collecting plan for any model (engine.model()), from any start configuration.
+/// status Found + optimal=true when proven; Infeasible when proven impossible;
+/// LimitReached with the best plan known (if any) and the proven lower bound otherwise.
+PlanResult exact_search(const Engine& engine, const Bitset& start, const Limits& limits,
+                        const ExactOptions& options = {});
+
+}  // namespace tilt::plan
