@@ -67,7 +67,8 @@ enum class BfsOutcome { Done, Overflow, Limit };
 // distance does not fit T, Limit when the deadline or memory limit stops it.
 template <class T>
 BfsOutcome backward_bfs(std::vector<T>& dist, const std::vector<Preimages>& pre, std::uint32_t n,
-                        const Deadline& deadline, std::uint64_t frontier_cap, std::int32_t& max_level) {
+                        const Deadline& deadline, std::uint64_t frontier_cap, std::int32_t& max_level,
+                        std::int32_t& scanned) {
   constexpr T unreached = std::numeric_limits<T>::max();
   std::vector<PairItem> frontier, next;
   bool next_overflow = false;  // next level too large to list: find it by scanning the table
@@ -99,6 +100,7 @@ BfsOutcome backward_bfs(std::vector<T>& dist, const std::vector<Preimages>& pre,
   std::uint64_t level = 1;
   while (!next.empty() || next_overflow) {
     const bool scan = next_overflow;
+    scanned += scan ? 1 : 0;
     frontier.swap(next);
     next.clear();
     next_overflow = false;
@@ -164,14 +166,15 @@ std::optional<PairGraph> build_pair_graph(const World& world, MoveKind move, con
   BfsOutcome out;
   try {
     g.d16_.assign(g.pairs_, PairGraph::unreached16);
-    out = backward_bfs(g.d16_, pre, n, deadline, cap, max_level);
+    out = backward_bfs(g.d16_, pre, n, deadline, cap, max_level, g.scanned_levels_);
     if (out == BfsOutcome::Overflow) {
       g.d16_.clear();
       g.d16_.shrink_to_fit();
       if (budget && 4 * g.pairs_ > budget) return std::nullopt;
       g.wide_ = true;
+      g.scanned_levels_ = 0;
       g.d32_.assign(g.pairs_, PairGraph::unreached32);
-      out = backward_bfs(g.d32_, pre, n, deadline, cap, max_level);
+      out = backward_bfs(g.d32_, pre, n, deadline, cap, max_level, g.scanned_levels_);
     }
   } catch (const std::bad_alloc&) {
     return std::nullopt;

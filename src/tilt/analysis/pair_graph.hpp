@@ -70,6 +70,9 @@ class PairGraph {
   MoveKind move() const { return move_; }
   /// Whether the 32-bit table was needed (some distance >= 65535).
   bool wide() const { return wide_; }
+  /// BFS levels whose frontier exceeded the memory budget and were found by scanning the
+  /// table instead of a frontier list (a statistic; distances are the same either way).
+  std::int32_t scanned_levels() const { return scanned_levels_; }
 
   /// Bytes a table for a world with n free cells needs (16-bit entries).
   static std::uint64_t table_bytes(std::int64_t n) {
@@ -97,6 +100,7 @@ class PairGraph {
   std::vector<std::uint32_t> d32_;
   std::uint64_t pairs_ = 0, mergeable_pairs_ = 0, unmergeable_same_component_ = 0;
   std::int32_t max_distance_ = 0;
+  std::int32_t scanned_levels_ = 0;
   std::optional<std::pair<std::int32_t, std::int32_t>> witness_;
 };
 
