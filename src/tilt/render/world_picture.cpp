@@ -1,0 +1,341 @@
+// World and frame pictures. Cells are drawn as horizontal runs (one rectangle per run of
+// equal cells) so that SVG/PDF output stays small for large worlds such as maze512.
+#include "tilt/render/world_picture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "tilt/core/engine.hpp"
+#include "tilt/core/input_error.hpp"
+#include "tilt/render/detail/canvas.hpp"
+
+namespace tilt::render {
+
+using detail::draw_text;
+using detail::HAlign;
+using detail::set_color;
+using detail::VAlign;
+
+namespace {
+
+const Rgb free_c{1, 1, 1}, obstacle_c = rgb_hex(0x404040), target_c = rgb_hex(0x9ad19a),
+          grid_c = rgb_hex(0xdcdcdc), small_c = rgb_hex(0x1f4e9c), large_c = rgb_hex(0xe08a00),
+          large_edge_c = rgb_hex(0x8a4f00), designated_c = rgb_hex(0xc00000), text_c = rgb_hex(0x202020);
+
+constexpr double margin = 8, panel_gap = 14, caption_h = 18, title_h = 26, legend_row_h = 18;
+
+struct Layout {
+  double cs = 1;           // cell size
+  double layer_gap = 0;    // between the layers of a 3D world
+  double layer_label_h = 0;
+  double caption = 0;
+  int columns = 1, rows = 1;
+  double panel_w = 0, panel_h = 0;  // grid part of a panel
+  double legend_h = 0;
+  double width = 0, height = 0;
+};
+
+struct LegendItem {
+  std::string label;
+  Rgb color;
+  int shape;  // 0 square, 1 disc, 2 outline square
+};
+
+std::vector<LegendItem> legend_items(const World& w, const Model& m, const PictureOptions& o) {
+  std::vector<LegendItem> items;
+  items.push_back({"obstacle", obstacle_c, 0});
+  if (!w.targets().empty()) items.push_back({m.large() && m.sticky ? "sticky target" : "target", target_c, 0});
+  if (o.particles) {
+    if (m.large()) {
+      items.push_back({"large particle", large_c, 1});
+      if (w.designated()) items.push_back({"designated particle", designated_c, 1});
+    } else {
+      items.push_back({"particles (size / number = merged count)", small_c, 1});
+    }
+  }
+  for (std::size_t i = 0; i < o.highlights.size(); ++i)
+    items.push_back({o.highlights[i].label, o.highlights[i].color.value_or(palette(i)), o.highlights[i].outline_only ? 2 : 0});
+  return items;
+}
+
+double estimate_width(const std::string& s, double size) { return 0.62 * size * static_cast<double>(s.size()); }
+
+// Legend rows needed for a given width.
+int legend_rows(const std::vector<LegendItem>& items, double width) {
+  int rows = 1;
+  double x = margin;
+  for (const auto& it : items) {
+    double w = 20 + estimate_width(it.label, 11) + 14;
+    if (x + w > width - margin && x > margin) {
+      ++rows;
+      x = margin;
+    }
+    x += w;
+  }
+  return rows;
+}
+
+int choose_columns(const World& w, std::size_t n, double layer_cells) {
+  if (n <= 1) return 1;
+  int best = 1;
+  double best_score = 1e300;
+  for (int c = 1; c <= static_cast<int>(n); ++c) {
+    int r = static_cast<int>((n + c - 1) / c);
+    double pw = c * (w.width() * w.layers() + layer_cells) + (c - 1) * 2.0;
+    double ph = r * (w.height() + 3.0);
+    double aspect = pw / ph;
+    double score = std::abs(std::log(aspect / (4.0 / 3.0))) + 0.02 * (static_cast<double>(c) * r - n);
+    if (score < best_score) {
+      best_score = score;
+      best = c;
+    }
+  }
+  return best;
+}
+
+Layout make_layout(const World& w, const Model& m, std::size_t n, const PictureOptions& o, bool captions) {
+  Layout L;
+  const int layers = w.layers();
+  L.columns = o.columns > 0 ? std::min<int>(o.columns, static_cast<int>(std::max<std::size_t>(n, 1)))
+                            : choose_columns(w, n, layers > 1 ? (layers - 1) * 1.0 : 0.0);
+  L.rows = static_cast<int>((std::max<std::size_t>(n, 1) + L.columns - 1) / L.columns);
+  double cells_w = static_cast<double>(L.columns) * (w.width() * layers + (layers - 1) * 1.0);
+  double cells_h = static_cast<double>(L.rows) * w.height();
+  if (o.cell_size > 0) {
+    L.cs = o.cell_size;
+  } else {
+    double avail = o.max_side - 2 * margin - std::max(L.columns, L.rows) * (panel_gap + caption_h);
+    L.cs = std::floor(std::max(avail, 100.0) / std::max(cells_w, cells_h));
+    L.cs = std::clamp(L.cs, 1.0, 40.0);
+  }
+  L.layer_gap = layers > 1 ? std::max(L.cs, 8.0) : 0;
+  L.layer_label_h = layers > 1 ? 14 : 0;
+  L.caption = captions ? caption_h : 0;
+  L.panel_w = w.width() * L.cs * layers + (layers - 1) * L.layer_gap;
+  L.panel_h = w.height() * L.cs;
+  double content_w = L.columns * L.panel_w + (L.columns - 1) * panel_gap;
+  double min_w = std::max(content_w + 2 * margin, 260.0);
+  int lrows = legend_rows(legend_items(w, m, o), min_w);
+  L.legend_h = lrows * legend_row_h + 4;
+  L.width = min_w;
+  L.height = margin + (o.title.empty() ? 0 : title_h) +
+             L.rows * (L.caption + L.panel_h + L.layer_label_h) + (L.rows - 1) * panel_gap + 8 + L.legend_h + margin;
+  return L;
+}
+
+// Draws runs of cells satisfying pred in one layer as rectangles.
+template <class Pred>
+void fill_runs(cairo_t* cr, const World& w, int z, double ox, double oy, double cs, Pred pred) {
+  for (int y = 0; y < w.height(); ++y) {
+    int x = 0;
+    while (x < w.width()) {
+      if (!pred(w.index(x, y, z))) {
+        ++x;
+        continue;
+      }
+      int x0 = x;
+      while (x < w.width() && pred(w.index(x, y, z))) ++x;
+      cairo_rectangle(cr, ox + x0 * cs, oy + y * cs, (x - x0) * cs, cs);
+    }
+  }
+  cairo_fill(cr);
+}
+
+void draw_panel(cairo_t* cr, const World& w, const Model& m, const PictureOptions& o, const Layout& L, double px,
+                double py, const Frame* frame) {
+  const double cs = L.cs;
+  std::int32_t maxm = 1;
+  if (frame)
+    for (auto [i, c] : frame->occupied) maxm = std::max(maxm, c);
+  for (int z = 0; z < w.layers(); ++z) {
+    double ox = px + z * (w.width() * cs + L.layer_gap), oy = py;
+    set_color(cr, free_c);
+    cairo_rectangle(cr, ox, oy, w.width() * cs, w.height() * cs);
+    cairo_fill(cr);
+    if (o.grid_lines && cs >= 6) {
+      set_color(cr, grid_c);
+      cairo_set_line_width(cr, 0.6);
+      for (int x = 1; x < w.width(); ++x) {
+        cairo_move_to(cr, ox + x * cs, oy);
+        cairo_line_to(cr, ox + x * cs, oy + w.height() * cs);
+      }
+      for (int y = 1; y < w.height(); ++y) {
+        cairo_move_to(cr, ox, oy + y * cs);
+        cairo_line_to(cr, ox + w.width() * cs, oy + y * cs);
+      }
+      cairo_stroke(cr);
+    }
+    set_color(cr, target_c);
+    fill_runs(cr, w, z, ox, oy, cs, [&](std::int32_t i) { return w.is_target(i); });
+    set_color(cr, obstacle_c);
+    fill_runs(cr, w, z, ox, oy, cs, [&](std::int32_t i) { return !w.is_free(i); });
+    // Highlights.
+    for (std::size_t h = 0; h < o.highlights.size(); ++h) {
+      const CellSet& set = o.highlights[h];
+      Rgb c = set.color.value_or(palette(h));
+      for (auto i : set.cells) {
+        if (i < 0 || i >= w.grid_size()) continue;
+        Cell p = w.cell(i);
+        if (p.z != z) continue;
+        if (set.outline_only) {
+          set_color(cr, c);
+          double lw = std::max(1.0, cs * 0.12);
+          cairo_set_line_width(cr, lw);
+          cairo_rectangle(cr, ox + p.x * cs + lw / 2, oy + p.y * cs + lw / 2, cs - lw, cs - lw);
+          cairo_stroke(cr);
+        } else {
+          set_color(cr, c, 0.55);
+          cairo_rectangle(cr, ox + p.x * cs, oy + p.y * cs, cs, cs);
+          cairo_fill(cr);
+        }
+      }
+    }
+    // Particles.
+    if (frame && o.particles) {
+      for (auto [i, mult] : frame->occupied) {
+        Cell p = w.cell(i);
+        if (p.z != z) continue;
+        double cx = ox + (p.x + 0.5) * cs, cy = oy + (p.y + 0.5) * cs;
+        bool designated = w.designated() && *w.designated() == i && frame->step == 0;
+        if (cs < 5) {  // too small for discs: fill the cell
+          set_color(cr, m.large() ? (designated ? designated_c : large_c) : small_c);
+          cairo_rectangle(cr, ox + p.x * cs, oy + p.y * cs, cs, cs);
+          cairo_fill(cr);
+          continue;
+        }
+        if (m.large()) {
+          cairo_new_sub_path(cr);
+          cairo_arc(cr, cx, cy, cs * 0.42, 0, 2 * M_PI);
+          set_color(cr, designated ? designated_c : large_c);
+          cairo_fill_preserve(cr);
+          set_color(cr, large_edge_c);
+          cairo_set_line_width(cr, std::max(0.6, cs * 0.05));
+          cairo_stroke(cr);
+          continue;
+        }
+        bool label = o.counts && mult > 1 && cs >= 14;
+        double r = label ? cs * 0.42 : cs * (0.2 + 0.22 * std::sqrt(static_cast<double>(mult) / maxm));
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, cx, cy, r, 0, 2 * M_PI);
+        set_color(cr, small_c);
+        cairo_fill(cr);
+        if (label) {
+          std::string t = std::to_string(mult);
+          double fs = cs * (t.size() <= 2 ? 0.45 : t.size() == 3 ? 0.34 : 0.26);
+          cairo_set_source_rgb(cr, 1, 1, 1);
+          draw_text(cr, t, cx, cy, fs, HAlign::Center, VAlign::Middle, true);
+        }
+      }
+    }
+    if (w.layers() > 1) {
+      set_color(cr, text_c);
+      draw_text(cr, "z = " + std::to_string(z), ox + w.width() * cs / 2, oy + w.height() * cs + 2, 10, HAlign::Center,
+                VAlign::Top);
+    }
+  }
+}
+
+std::string caption_of(const Frame& f, const Model& m) {
+  std::string s = f.step == 0 ? std::string("start") : "step " + std::to_string(f.step);
+  if (f.command) s += std::string(" (") + to_letter(*f.command) + ")";
+  s += " \u00b7 " + std::to_string(f.unique()) + (m.large() ? " particles" : " unique");
+  if (f.delivered) s += " \u00b7 " + std::to_string(f.delivered) + " delivered";
+  return s;
+}
+
+void draw_legend(cairo_t* cr, const std::vector<LegendItem>& items, double width, double y0) {
+  double x = margin, y = y0;
+  for (const auto& it : items) {
+    double w = 20 + estimate_width(it.label, 11) + 14;
+    if (x + w > width - margin && x > margin) {
+      x = margin;
+      y += legend_row_h;
+    }
+    double cy = y + legend_row_h / 2;
+    if (it.shape == 1) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x + 7, cy, 5.5, 0, 2 * M_PI);
+      set_color(cr, it.color);
+      cairo_fill(cr);
+    } else if (it.shape == 2) {
+      set_color(cr, it.color);
+      cairo_set_line_width(cr, 2);
+      cairo_rectangle(cr, x + 2, cy - 5, 10, 10);
+      cairo_stroke(cr);
+    } else {
+      set_color(cr, it.color, it.color == obstacle_c || it.color == target_c ? 1.0 : 0.55);
+      cairo_rectangle(cr, x + 1, cy - 6, 12, 12);
+      cairo_fill_preserve(cr);
+      set_color(cr, rgb_hex(0x808080));
+      cairo_set_line_width(cr, 0.6);
+      cairo_stroke(cr);
+    }
+    set_color(cr, text_c);
+    draw_text(cr, it.label, x + 18, cy, 11, HAlign::Left, VAlign::Middle);
+    x += w;
+  }
+}
+
+void draw_all(const std::string& path, const World& w, const Model& m, const std::vector<Frame>& frames,
+              const PictureOptions& o, bool captions) {
+  Layout L = make_layout(w, m, frames.size(), o, captions);
+  if (L.width > 32767 || L.height > 32767)
+    throw InputError(path, 0, 0,
+                     "picture too large (" + std::to_string(static_cast<long>(L.width)) + " x " +
+                         std::to_string(static_cast<long>(L.height)) + "): use fewer frames or a smaller cell size");
+  detail::Canvas canvas(path, L.width, L.height);
+  cairo_t* cr = canvas.cr();
+  double y = margin;
+  if (!o.title.empty()) {
+    set_color(cr, text_c);
+    draw_text(cr, o.title, L.width / 2, y + 2, 14, HAlign::Center, VAlign::Top, true);
+    y += title_h;
+  }
+  double content_w = L.columns * L.panel_w + (L.columns - 1) * panel_gap;
+  double x0 = (L.width - content_w) / 2;
+  for (std::size_t k = 0; k < std::max<std::size_t>(frames.size(), 1); ++k) {
+    int col = static_cast<int>(k) % L.columns, row = static_cast<int>(k) / L.columns;
+    double px = x0 + col * (L.panel_w + panel_gap);
+    double py = y + row * (L.caption + L.panel_h + L.layer_label_h + panel_gap);
+    const Frame* f = frames.empty() ? nullptr : &frames[k];
+    if (captions && f) {
+      set_color(cr, text_c);
+      draw_text(cr, caption_of(*f, m), px, py + L.caption - 5, 11, HAlign::Left, VAlign::Baseline);
+    }
+    draw_panel(cr, w, m, o, L, px, py + L.caption, f);
+  }
+  draw_legend(cr, legend_items(w, m, o), L.width, L.height - margin - L.legend_h);
+  canvas.finish();
+}
+
+}  // namespace
+
+double effective_cell_size(const World& world, std::size_t frame_count, const PictureOptions& options) {
+  return make_layout(world, Model{}, frame_count, options, true).cs;
+}
+
+std::pair<double, double> frames_picture_size(const World& world, const Model& model, std::size_t frame_count,
+                                              const PictureOptions& options) {
+  Layout L = make_layout(world, model, frame_count, options, true);
+  return {L.width, L.height};
+}
+
+std::pair<double, double> world_picture_size(const World& world, const Model& model, const PictureOptions& options) {
+  Layout L = make_layout(world, model, 1, options, false);
+  return {L.width, L.height};
+}
+
+void draw_world(const std::string& path, const World& world, const Model& model, const PictureOptions& options) {
+  Engine engine(world, model);
+  Replayer r(engine);
+  std::vector<Frame> frames{r.frame()};
+  draw_all(path, world, model, frames, options, false);
+}
+
+void draw_frames(const std::string& path, const World& world, const Model& model, const std::vector<Frame>& frames,
+                 const PictureOptions& options) {
+  draw_all(path, world, model, frames, options, true);
+}
+
+}  // namespace tilt::render

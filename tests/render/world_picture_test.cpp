@@ -1,0 +1,186 @@
+// World pictures and replay frames: multiplicities against the engine and the reference
+// simulator, PNG pixels at known cells (read back with cairo), well-formed SVG, PDF.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include "ascii_world.hpp"
+#include "checkers/reference_simulator.hpp"
+#include "image_check.hpp"
+#include "support/test_support.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/render/frames.hpp"
+#include "tilt/render/world_picture.hpp"
+
+namespace fs = std::filesystem;
+using namespace tilt;
+using namespace tilt::render;
+using tilt::render::test::ascii_world;
+using tilt::render::test::Image;
+
+namespace {
+fs::path temp_file(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("tilt_render_wp_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+const std::vector<Model> all_models = {
+    {MoveKind::Discrete, ParticleSize::Small, false}, {MoveKind::Maximal, ParticleSize::Small, false},
+    {MoveKind::Discrete, ParticleSize::Large, false}, {MoveKind::Maximal, ParticleSize::Large, false},
+    {MoveKind::Discrete, ParticleSize::Large, true},  {MoveKind::Maximal, ParticleSize::Large, true}};
+}  // namespace
+
+// The multiplicities sum to the particles not yet delivered, the occupied cells equal the
+// fast engine's configuration, and for small particles each count equals the number of
+// initial particles the independent reference simulator puts there.
+TEST(Replayer, MultiplicitiesMatchEngineAndReference) {
+  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+    std::mt19937_64 rng(seed);
+    tilt::test::RandomWorldOptions opt;
+    opt.particle_density = 0.6;
+    opt.target_density = seed % 3 == 0 ? 0.1 : 0.0;
+    World w = tilt::test::random_world(rng, opt);
+    Plan plan = tilt::test::random_plan(rng, w, 12);
+    for (const Model& m : all_models) {
+      Engine e(w, m);
+      Replayer r(e);
+      Bitset c = e.start();
+      std::size_t total = w.particles().size();
+      for (std::size_t k = 0; k <= plan.size(); ++k) {
+        if (k > 0) {
+          r.step(plan[k - 1]);
+          e.apply(c, plan[k - 1]);
+        }
+        Frame f = r.frame();
+        ASSERT_EQ(f.config, c) << "seed " << seed << " step " << k;
+        std::size_t sum = 0;
+        for (auto [i, n] : f.occupied) {
+          ASSERT_TRUE(c.test(static_cast<std::size_t>(i)));
+          ASSERT_GE(n, 1);
+          if (m.large()) {
+            ASSERT_EQ(n, 1);
+          }
+          sum += static_cast<std::size_t>(n);
+        }
+        ASSERT_EQ(sum + f.delivered, total) << "seed " << seed << " step " << k;
+      }
+      // Reference: the independent simulator keeps every particle; count them per cell.
+      checkers::ReferenceSimulator ref(w, m);
+      ref.apply(plan);
+      std::map<std::int32_t, int> expect;
+      for (const auto& p : ref.particles())
+        if (!p.delivered) ++expect[w.index(p.cell)];
+      Frame f = r.frame();
+      std::map<std::int32_t, int> got(f.occupied.begin(), f.occupied.end());
+      ASSERT_EQ(got, expect) << "seed " << seed;
+      ASSERT_EQ(f.delivered, ref.delivered()) << "seed " << seed;
+    }
+  }
+}
+
+TEST(FrameSteps, StartEveryKAndEnd) {
+  EXPECT_EQ(frame_steps(10, 4), (std::vector<std::size_t>{0, 4, 8, 10}));
+  EXPECT_EQ(frame_steps(8, 4), (std::vector<std::size_t>{0, 4, 8}));
+  EXPECT_EQ(frame_steps(5, 0), (std::vector<std::size_t>{0, 5}));
+  EXPECT_EQ(frame_steps(0, 3), (std::vector<std::size_t>{0}));
+}
+
+TEST(UniqueCounts, FollowsThePlan) {
+  World w = ascii_world({"#####", "#...#", "#...#", "#####"});
+  Engine e(w, Model{});
+  Plan p = parse_plan("ull", 2);
+  EXPECT_EQ(unique_counts(e, p), (std::vector<std::size_t>{6, 3, 2, 1}));
+}
+
+// Pixel colours at known cells: obstacle dark, free white, target green, particle blue.
+TEST(WorldPicture, PngPixelsAtKnownCells) {
+  World w = ascii_world({"######", "#o..T#", "#.##.#", "######"});
+  PictureOptions o;
+  o.cell_size = 20;
+  auto path = temp_file("world.png");
+  draw_world(path.string(), w, Model{}, o);
+  Image img = tilt::render::test::read_png(path.string());
+  ASSERT_TRUE(img.ok);
+  auto [pw, ph] = world_picture_size(w, Model{}, o);
+  EXPECT_EQ(img.width, static_cast<int>(std::ceil(pw)));
+  EXPECT_EQ(img.height, static_cast<int>(std::ceil(ph)));
+  // Locate the grid: the panel is centred horizontally, 8 units from the top.
+  double x0 = (pw - 6 * 20) / 2, y0 = 8;
+  auto centre = [&](int cx, int cy) { return img.at(int(x0 + cx * 20 + 10), int(y0 + cy * 20 + 10)); };
+  auto corner = [&](int cx, int cy) { return img.at(int(x0 + cx * 20 + 2), int(y0 + cy * 20 + 2)); };
+  EXPECT_LT(Image::r(centre(0, 0)), 100);  // obstacle
+  EXPECT_LT(Image::r(centre(2, 2)), 100);  // inner obstacle
+  EXPECT_EQ(centre(2, 1) & 0xffffff, 0xffffffu);  // free, empty
+  auto t = centre(4, 1);                          // target: green dominates
+  EXPECT_GT(Image::g(t), Image::r(t) + 30);
+  auto p = centre(1, 1);  // particle: blue dominates
+  EXPECT_GT(Image::b(p), Image::r(p) + 60);
+  EXPECT_EQ(corner(1, 1) & 0xffffff, 0xffffffu);  // the dot does not fill its cell
+}
+
+// A merged cell's dot is bigger than a single particle's and carries its count.
+TEST(WorldPicture, FramesShowMergedParticles) {
+  World w = ascii_world({"#####", "#...#", "#...#", "#####"});
+  Engine e(w, Model{});
+  Plan plan = parse_plan("ull", 2);
+  auto frames = replay_frames(e, plan, frame_steps(plan.size(), 3));
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames.back().occupied, (std::vector<std::pair<std::int32_t, std::int32_t>>{{w.index(1, 1), 6}}));
+  PictureOptions o;
+  o.cell_size = 24;
+  o.columns = 2;
+  auto path = temp_file("frames.png");
+  draw_frames(path.string(), w, Model{}, frames, o);
+  Image img = tilt::render::test::read_png(path.string());
+  ASSERT_TRUE(img.ok);
+  auto [pw, ph] = frames_picture_size(w, Model{}, 2, o);
+  EXPECT_EQ(img.width, static_cast<int>(std::ceil(pw)));
+  // Count blue pixels per panel: panel 0 has 6 small dots, panel 1 one big dot with a label.
+  double panel_w = 5 * 24, gap = 14, x0 = (pw - (2 * panel_w + gap)) / 2;
+  auto blue_in = [&](int k) {
+    int n = 0;
+    for (int y = 8 + 18; y < 8 + 18 + 4 * 24; ++y)  // margin + caption, 4 rows of cells
+      for (int x = int(x0 + k * (panel_w + gap)); x < int(x0 + k * (panel_w + gap) + panel_w); ++x) {
+        auto p = img.at(x, y);
+        if (Image::b(p) > 120 && Image::r(p) < 80) ++n;
+      }
+    return n;
+  };
+  int b0 = blue_in(0), b2 = blue_in(1);
+  EXPECT_GT(b0, 0);
+  EXPECT_GT(b2, 0);
+  EXPECT_LT(b2, b0);  // one dot (minus its white digit) against six
+}
+
+TEST(WorldPicture, SvgIsWellFormedAndPdfStartsRight) {
+  World w = ascii_world({"#######", "#o...T#", "#.###.#", "#..o..#", "#######"});
+  Model large{MoveKind::Discrete, ParticleSize::Large, true};
+  Engine e(w, large);
+  Plan plan = parse_plan("rrrru", 2);
+  PictureOptions o;
+  o.title = "a <title> & more";
+  o.highlights.push_back({"witness & co", {w.index(2, 3), w.index(3, 3)}, std::nullopt, false});
+  o.highlights.push_back({"frame", {w.index(5, 2)}, std::nullopt, true});
+  auto frames = replay_frames(e, plan, frame_steps(plan.size(), 2));
+  auto svg = temp_file("frames.svg");
+  draw_frames(svg.string(), w, large, frames, o);
+  std::string text = tilt::render::test::slurp(svg.string());
+  EXPECT_EQ(tilt::render::test::xml_problem(text), "");
+  auto pdf = temp_file("world.pdf");
+  draw_world(pdf.string(), w, large, o);
+  EXPECT_EQ(tilt::render::test::slurp(pdf.string()).substr(0, 5), "%PDF-");
+}
+
+TEST(WorldPicture, ThreeDimensionalLayersSideBySide) {
+  std::vector<CellKind> kinds(3 * 3 * 2, CellKind::Free);
+  World w(3, 3, 2, kinds);
+  PictureOptions o;
+  o.cell_size = 10;
+  auto [pw, ph] = frames_picture_size(w, Model{}, 1, o);
+  EXPECT_GE(pw, 2 * 3 * 10 + 8);
+  auto path = temp_file("w3.png");
+  draw_world(path.string(), w, Model{}, o);
+  EXPECT_TRUE(tilt::render::test::read_png(path.string()).ok);
+}
