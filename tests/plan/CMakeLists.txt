@@ -1,0 +1,1 @@
+tilt_add_test(test_plan SOURCES exact_test.cpp LIBS tilt_plan tilt_checkers)

@@ -1,0 +1,366 @@
+// Exact planners (paper_bfs, exact_search) against an independent brute-force oracle:
+// a breadth-first search over std::set<Cell> configurations whose single steps come from
+// the reference simulator (checkers/, never the fast engine). Every returned plan is
+// replayed by checkers::validate. The paper's optimal lengths for its 17 solved maps are
+// reproduced from ../shared/worlds/becker (skipped when absent).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <queue>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "checkers/plan_validator.hpp"
+#include "checkers/reference_simulator.hpp"
+#include "support/test_support.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/plan/bfs.hpp"
+#include "tilt/plan/exact_search.hpp"
+
+namespace tilt {
+namespace {
+
+using Config = std::set<Cell>;
+
+// One command applied to a configuration, by the reference simulator.
+Config ref_step(const World& world, const Model& model, const Config& c, Direction d) {
+  World w = world;
+  std::vector<std::int32_t> ps;
+  for (const auto& cell : c) ps.push_back(w.index(cell));
+  w.set_particles(ps);
+  checkers::ReferenceSimulator sim(w, model);
+  sim.apply(d);
+  auto occ = sim.occupied_cells();
+  return Config(occ.begin(), occ.end());
+}
+
+bool ref_collected(const World& world, const Model& model, const Config& c, std::optional<Cell> cell) {
+  if (cell) return c.empty() || (c.size() == 1 && *c.begin() == *cell);
+  World w = world;
+  std::vector<std::int32_t> ps;
+  for (const auto& x : c) ps.push_back(w.index(x));
+  w.set_particles(ps);
+  return checkers::ReferenceSimulator(w, model).collected();
+}
+
+// Shortest collecting plan length by plain BFS, or nothing when none exists.
+std::optional<std::size_t> oracle(const World& world, const Model& model, std::optional<Cell> cell = {}) {
+  Config start;
+  {
+    checkers::ReferenceSimulator sim(world, model);  // delivers sticky starters
+    auto occ = sim.occupied_cells();
+    start = Config(occ.begin(), occ.end());
+  }
+  std::map<Config, std::size_t> dist{{start, 0}};
+  std::queue<Config> q;
+  q.push(start);
+  while (!q.empty()) {
+    Config c = q.front();
+    q.pop();
+    const std::size_t dc = dist[c];
+    if (ref_collected(world, model, c, cell)) return dc;
+    for (auto d : world.directions()) {
+      Config n = ref_step(world, model, c, d);
+      if (dist.emplace(n, dc + 1).second) q.push(n);
+    }
+  }
+  return std::nullopt;
+}
+
+std::string describe(const World& w) {
+  std::ostringstream o;
+  for (int y = 0; y < w.height(); ++y) {
+    for (int x = 0; x < w.width(); ++x) {
+      const auto i = w.index(x, y);
+      const bool p = std::find(w.particles().begin(), w.particles().end(), i) != w.particles().end();
+      o << (!w.is_free(i) ? '#' : w.is_target(i) ? (p ? '*' : 'T') : (p ? 'o' : '.'));
+    }
+    o << '\n';
+  }
+  return o.str();
+}
+
+void expect_valid(const World& w, const Model& m, const plan::PlanResult& r, std::optional<std::int32_t> cell,
+                  const std::string& ctx) {
+  ASSERT_TRUE(r.has_plan) << ctx;
+  Goal g;
+  g.cell = cell;
+  auto v = checkers::validate(w, m, r.plan, g);
+  EXPECT_TRUE(v.ok) << ctx << " plan " << to_string(r.plan) << ": " << v.reason;
+}
+
+struct Case {
+  Model model;
+  test::RandomWorldOptions opt;
+  int count;
+};
+
+void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too) {
+  std::mt19937_64 rng(seed0);
+  int found = 0, infeasible = 0;
+  for (int k = 0; k < cs.count; ++k) {
+    const std::uint64_t seed = seed0 * 1000 + static_cast<std::uint64_t>(k);
+    rng.seed(seed);
+    World w = test::random_world(rng, cs.opt);
+    Engine e(w, cs.model);
+    const std::string ctx = "seed " + std::to_string(seed) + "\n" + describe(w);
+    const auto want = oracle(w, cs.model);
+    Limits lim;
+    lim.max_seconds = 20;
+    auto r = plan::exact_search(e, e.start(), lim);
+    if (want) {
+      ++found;
+      ASSERT_EQ(r.status, plan::Status::Found) << ctx << r.note;
+      EXPECT_TRUE(r.optimal) << ctx;
+      EXPECT_EQ(r.plan.size(), *want) << ctx << "plan " << to_string(r.plan);
+      EXPECT_EQ(r.lower_bound, *want) << ctx;
+      expect_valid(w, cs.model, r, std::nullopt, ctx);
+    } else {
+      ++infeasible;
+      EXPECT_EQ(r.status, plan::Status::Infeasible) << ctx << r.note;
+      EXPECT_FALSE(r.optimal) << ctx;
+    }
+    if (use_bfs_too) {
+      auto b = plan::paper_bfs(e, e.start(), lim);
+      if (want) {
+        ASSERT_EQ(b.status, plan::Status::Found) << ctx;
+        EXPECT_EQ(b.plan.size(), *want) << ctx;
+        expect_valid(w, cs.model, b, std::nullopt, ctx);
+      } else {
+        EXPECT_EQ(b.status, plan::Status::Infeasible) << ctx;
+      }
+    }
+  }
+  // The sample must exercise both outcomes where the model allows failures.
+  ::testing::Test::RecordProperty("found", found);
+  ::testing::Test::RecordProperty("infeasible", infeasible);
+  EXPECT_GT(found, cs.count / 4);
+}
+
+TEST(ExactSearch, MatchesBruteForceSmallDiscrete) {
+  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 160};
+  cs.opt.max_width = 5;
+  cs.opt.max_height = 4;
+  cs.opt.obstacle_density = 0.25;
+  cs.opt.particle_density = 1.0;
+  run_differential(cs, 11, true);
+}
+
+TEST(ExactSearch, MatchesBruteForceSmallDiscretePartialStart) {
+  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 80};
+  cs.opt.max_width = 5;
+  cs.opt.max_height = 5;
+  cs.opt.obstacle_density = 0.3;
+  cs.opt.particle_density = 0.4;
+  run_differential(cs, 12, false);
+}
+
+TEST(ExactSearch, MatchesBruteForceSmallMaximal) {
+  Case cs{Model{MoveKind::Maximal, ParticleSize::Small, false}, {}, 100};
+  cs.opt.max_width = 5;
+  cs.opt.max_height = 4;
+  cs.opt.obstacle_density = 0.3;
+  cs.opt.particle_density = 0.7;
+  run_differential(cs, 13, true);
+}
+
+TEST(ExactSearch, MatchesBruteForceSmall3D) {
+  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 30};
+  cs.opt.max_width = 3;
+  cs.opt.max_height = 3;
+  cs.opt.max_layers = 2;
+  cs.opt.obstacle_density = 0.3;
+  run_differential(cs, 14, false);
+}
+
+TEST(ExactSearch, MatchesBruteForceLarge) {
+  for (auto mk : {MoveKind::Discrete, MoveKind::Maximal}) {
+    Case cs{Model{mk, ParticleSize::Large, false}, {}, 40};
+    cs.opt.max_width = 4;
+    cs.opt.max_height = 4;
+    cs.opt.obstacle_density = 0.25;
+    cs.opt.particle_density = 0.35;
+    run_differential(cs, mk == MoveKind::Discrete ? 15 : 16, true);
+  }
+}
+
+TEST(ExactSearch, MatchesBruteForceLargeSticky) {
+  for (auto mk : {MoveKind::Discrete, MoveKind::Maximal}) {
+    Case cs{Model{mk, ParticleSize::Large, true}, {}, 30};
+    cs.opt.max_width = 4;
+    cs.opt.max_height = 4;
+    cs.opt.obstacle_density = 0.2;
+    cs.opt.particle_density = 0.4;
+    cs.opt.target_density = 0.1;
+    cs.opt.connected = true;
+    run_differential(cs, mk == MoveKind::Discrete ? 17 : 18, false);
+  }
+}
+
+TEST(ExactSearch, CollectsInTheAskedCell) {
+  std::mt19937_64 rng;
+  for (int k = 0; k < 60; ++k) {
+    const std::uint64_t seed = 1900 + static_cast<std::uint64_t>(k);
+    rng.seed(seed);
+    test::RandomWorldOptions o;
+    o.max_width = 5;
+    o.max_height = 4;
+    o.obstacle_density = 0.25;
+    o.particle_density = 0.6;
+    World w = test::random_world(rng, o);
+    const auto& fc = w.free_cells();
+    const std::int32_t cell = fc[std::uniform_int_distribution<std::size_t>(0, fc.size() - 1)(rng)];
+    const Model m{k % 2 ? MoveKind::Maximal : MoveKind::Discrete, ParticleSize::Small, false};
+    Engine e(w, m);
+    const std::string ctx = "seed " + std::to_string(seed) + " cell " + std::to_string(cell) + "\n" + describe(w);
+    const auto want = oracle(w, m, w.cell(cell));
+    plan::ExactOptions opt;
+    opt.cell = cell;
+    auto r = plan::exact_search(e, e.start(), {}, opt);
+    if (want) {
+      ASSERT_EQ(r.status, plan::Status::Found) << ctx << r.note;
+      EXPECT_EQ(r.plan.size(), *want) << ctx;
+      expect_valid(w, m, r, cell, ctx);
+    } else {
+      EXPECT_EQ(r.status, plan::Status::Infeasible) << ctx << r.note;
+    }
+  }
+}
+
+TEST(ExactSearch, IncumbentIsUsedAndCheckedFirst) {
+  std::mt19937_64 rng(21);
+  test::RandomWorldOptions o;
+  o.max_width = 5;
+  o.max_height = 5;
+  o.obstacle_density = 0.2;
+  o.connected = true;
+  for (int k = 0; k < 20; ++k) {
+    World w = test::random_world(rng, o);
+    Engine e(w, Model{});
+    auto ref = plan::exact_search(e, e.start(), {});
+    ASSERT_EQ(ref.status, plan::Status::Found);
+    // An optimal incumbent without greedy: the search must prove it optimal.
+    plan::ExactOptions opt;
+    opt.incumbent = ref.plan;
+    opt.greedy_incumbent = false;
+    auto r = plan::exact_search(e, e.start(), {}, opt);
+    EXPECT_EQ(r.status, plan::Status::Found);
+    EXPECT_TRUE(r.optimal);
+    EXPECT_EQ(r.plan.size(), ref.plan.size());
+    // A bogus incumbent (does not collect) is ignored, not trusted.
+    if (!ref.plan.empty()) {
+      opt.incumbent = Plan{};
+      auto r2 = plan::exact_search(e, e.start(), {}, opt);
+      EXPECT_EQ(r2.plan.size(), ref.plan.size());
+      EXPECT_NE(r2.note.find("incumbent ignored"), std::string::npos);
+    }
+  }
+}
+
+TEST(ExactSearch, LimitsGiveHonestBounds) {
+  std::mt19937_64 rng(31);
+  test::RandomWorldOptions o;
+  o.max_width = 8;
+  o.max_height = 8;
+  o.obstacle_density = 0.2;
+  o.connected = true;
+  int stopped = 0;
+  for (int k = 0; k < 20; ++k) {
+    World w = test::random_world(rng, o);
+    Engine e(w, Model{});
+    auto full = plan::exact_search(e, e.start(), {});
+    ASSERT_EQ(full.status, plan::Status::Found);
+    Limits lim;
+    lim.max_nodes = 5;
+    auto r = plan::exact_search(e, e.start(), lim);
+    if (r.status == plan::Status::LimitReached) {
+      ++stopped;
+      EXPECT_FALSE(r.optimal);
+      EXPECT_LE(r.lower_bound, full.plan.size());
+      EXPECT_LE(r.nodes_expanded, 6u);
+      if (r.has_plan) {
+        EXPECT_GE(r.plan.size(), full.plan.size());
+        expect_valid(w, Model{}, r, std::nullopt, "limit run");
+      }
+    } else {
+      EXPECT_EQ(r.plan.size(), full.plan.size());
+    }
+    Limits mem;
+    mem.max_memory_mb = 1;
+    auto rm = plan::exact_search(e, e.start(), mem);
+    EXPECT_LE(rm.peak_memory_mb, 1u);
+    EXPECT_LE(rm.lower_bound, full.plan.size());
+  }
+  EXPECT_GT(stopped, 0);
+  // Large particles, breadth-first: the node limit stops it with a depth lower bound.
+  World w = test::random_world(rng, o);
+  Engine e(w, Model{MoveKind::Discrete, ParticleSize::Large, false});
+  Limits lim;
+  lim.max_nodes = 3;
+  auto r = plan::exact_search(e, e.start(), lim);
+  if (r.status == plan::Status::LimitReached) {
+    EXPECT_LE(r.nodes_expanded, 4u);
+  }
+}
+
+TEST(PaperBfs, CountsNodesTakenFromTheQueue) {
+  // A 1 x 3 corridor full of particles: root {0,1,2}; u and d do nothing (pruned), r gives
+  // {1,2}, l gives {0,1}. Queue: root, {1,2}, {0,1}; from {1,2}: r gives {2} (collected).
+  // BFS then takes {0,1} and {2} from the queue: 4 configurations taken, plan "rr".
+  World w(3, 1, 1, {CellKind::Free, CellKind::Free, CellKind::Free});
+  Engine e(w, Model{});
+  auto r = plan::paper_bfs(e, e.start(), {});
+  ASSERT_EQ(r.status, plan::Status::Found);
+  EXPECT_EQ(to_string(r.plan), "rr");
+  EXPECT_EQ(r.nodes_expanded, 4u);
+  EXPECT_NE(r.note.find("e = 5"), std::string::npos) << r.note;
+}
+
+// --- the paper's maps -------------------------------------------------------------------
+
+World read_map(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  int h = 0, wd = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("height", 0) == 0) h = std::stoi(line.substr(7));
+    if (line.rfind("width", 0) == 0) wd = std::stoi(line.substr(6));
+    if (line.rfind("map", 0) == 0) break;
+  }
+  std::vector<CellKind> kinds(static_cast<std::size_t>(wd * h), CellKind::Obstacle);
+  for (int y = 0; y < h && std::getline(in, line); ++y)
+    for (int x = 0; x < wd && x < static_cast<int>(line.size()); ++x)
+      if (line[static_cast<std::size_t>(x)] == '.' || line[static_cast<std::size_t>(x)] == 'G')
+        kinds[static_cast<std::size_t>(y * wd + x)] = CellKind::Free;
+  return World(wd, h, 1, std::move(kinds));
+}
+
+TEST(ExactSearch, ReproducesThePaperOptima) {
+  const std::map<int, std::pair<int, int>> paper = {  // map -> (free cells, optimal moves)
+      {1, {14, 10}}, {2, {18, 9}},   {3, {25, 18}},  {5, {24, 15}},  {6, {26, 16}},  {7, {27, 17}},
+      {8, {28, 17}}, {9, {29, 18}},  {10, {30, 19}}, {14, {20, 14}}, {15, {21, 15}}, {16, {22, 15}},
+      {17, {23, 16}}, {18, {19, 9}}, {19, {15, 11}}, {20, {16, 12}}, {21, {17, 11}}};
+  int seen = 0;
+  for (const auto& [id, want] : paper) {
+    char name[64];
+    std::snprintf(name, sizeof name, "worlds/becker/becker_map%02d.map", id);
+    auto path = test::shared_path(name);
+    if (!path) continue;
+    ++seen;
+    World w = read_map(*path);
+    EXPECT_EQ(w.free_count(), want.first) << name;
+    Engine e(w, Model{});
+    auto r = plan::exact_search(e, e.start(), {});
+    ASSERT_EQ(r.status, plan::Status::Found) << name;
+    EXPECT_TRUE(r.optimal) << name;
+    EXPECT_EQ(static_cast<int>(r.plan.size()), want.second) << name;
+    expect_valid(w, Model{}, r, std::nullopt, name);
+  }
+  if (seen == 0) GTEST_SKIP() << "../shared/worlds/becker absent";
+}
+
+}  // namespace
+}  // namespace tilt
