@@ -36,6 +36,9 @@ struct WorldOptions {
   double threshold = 0.5;
   bool largest_component = false;
   std::string swamp_water = "free";
+  std::string resize;                ///< image: "WxH" grid size to resample to (empty = keep)
+  std::string resample = "nearest";  ///< image: nearest | average
+  std::string input_format;          ///< force a reader (tilt map pbm pgm png); empty = detect
 };
 /// Adds the world-reading options.
 void add_world_options(CLI::App* cmd, WorldOptions& o);

@@ -1,0 +1,65 @@
+// `tiltlab convert IN OUT [--format F]`: between world formats (.tilt, .map, .pbm, .pgm;
+// images in), and to the synchronizing-word solvers' DFA text (`--format synchro`, .aut).
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "tilt/core/input_error.hpp"
+#include "tilt/io/world_io.hpp"
+
+namespace tilt::cli {
+namespace {
+
+struct ConvertOptions {
+  std::string in, out, format, move = "discrete";
+  WorldOptions world;
+  bool json = false;
+};
+
+int convert(const ConvertOptions& o) {
+  std::optional<io::Format> f;
+  if (!o.format.empty()) f = io::parse_format(o.format);
+  if (!f) f = io::format_from_extension(o.out);
+  if (!f) throw InputError(o.out, 0, 0, "cannot tell the output format from the name; give --format tilt|map|pbm|pgm|synchro");
+  const World w = load_world(o.in, o.world);
+  const MoveKind move = o.move == "maximal" ? MoveKind::Maximal : MoveKind::Discrete;
+  io::write_world(w, o.out, f, move);
+  if (o.json) {
+    nlohmann::json j;
+    j["input"] = o.in;
+    j["output"] = o.out;
+    j["format"] = std::string(io::to_string(*f));
+    j["width"] = w.width();
+    j["height"] = w.height();
+    j["layers"] = w.layers();
+    j["free_cells"] = w.free_count();
+    j["particles"] = w.particles().size();
+    if (*f == io::Format::Synchro) j["model"] = o.move;
+    print_json(j);
+  } else {
+    std::cout << "wrote " << o.out << " (" << io::to_string(*f) << ", " << w.width() << " x " << w.height()
+              << (w.layers() > 1 ? " x " + std::to_string(w.layers()) : std::string()) << ", " << w.free_count()
+              << " free cells)\n";
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_convert(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<ConvertOptions>();
+  auto* cmd = app.add_subcommand("convert", "Convert a world between formats (image -> .tilt/.map included; DFA text)");
+  cmd->add_option("IN", o->in, "Input world (.tilt, .map, .pbm, .pgm, .png)")->required();
+  cmd->add_option("OUT", o->out, "Output file; format from --format or the extension (.tilt .map .pbm .pgm .aut)")
+      ->required();
+  cmd->add_option("--format", o->format, "Output format")
+      ->check(CLI::IsMember({"tilt", "map", "pbm", "pgm", "synchro"}));
+  cmd->add_option("--model", o->move, "synchro only: the DFA's move kind, discrete or maximal (small particles)")
+      ->check(CLI::IsMember({"discrete", "maximal"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  add_world_options(cmd, o->world);
+  cmd->callback([o, &run] { run = [o] { return convert(*o); }; });
+}
+
+}  // namespace tilt::cli

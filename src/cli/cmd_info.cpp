@@ -1,0 +1,95 @@
+// `tiltlab info WORLD [--json]`: size, dimension, free/obstacle cells, components of free
+// space, particles, targets and the exact diameter of the free space (iFUB, see
+// tilt/io/world_summary.hpp). The answer is built as one JSON object; text output prints
+// its fields in `display_order` and then any other field, so adding a field is one line.
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "tilt/io/world_summary.hpp"
+
+namespace tilt::cli {
+namespace {
+
+struct InfoOptions {
+  std::string path;
+  WorldOptions world;
+  bool json = false;
+  std::int64_t max_bfs_visits = 0;
+};
+
+// Text output prints these first, in this order.
+const std::vector<std::string> display_order = {
+    "world",      "dimensions",    "width",          "height",         "layers",     "free_cells",
+    "obstacle_cells", "components", "largest_component", "particles", "targets",    "diameter",
+    "diameter_exact", "diameter_upper", "designated", "metadata"};
+
+nlohmann::json info_json(const InfoOptions& o, const World& w) {
+  const io::WorldSummary s = io::summarize(w, o.max_bfs_visits);
+  nlohmann::json j;
+  j["world"] = o.path;
+  j["dimensions"] = w.dimensions();
+  j["width"] = w.width();
+  j["height"] = w.height();
+  j["layers"] = w.layers();
+  j["free_cells"] = w.free_count();
+  j["obstacle_cells"] = static_cast<std::int64_t>(w.grid_size()) - w.free_count();
+  j["components"] = s.components;
+  j["largest_component"] = s.largest_component;
+  j["particles"] = w.particles().size();
+  j["targets"] = w.targets().size();
+  j["diameter"] = s.diameter;
+  j["diameter_exact"] = s.diameter_exact;
+  j["diameter_upper"] = s.diameter_upper;
+  j["designated"] = w.designated() ? cell_json(w, *w.designated()) : nlohmann::json(nullptr);
+  nlohmann::json meta = nlohmann::json::object();
+  for (const auto& [k, v] : w.metadata()) meta[k] = v;
+  j["metadata"] = meta;
+  return j;
+}
+
+std::string text_value(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_null()) return "none";
+  if (v.is_array() && !v.empty() && v.front().is_number()) {
+    std::string s;
+    for (const auto& e : v) s += (s.empty() ? "" : ",") + e.dump();
+    return s;
+  }
+  return v.dump();
+}
+
+void print_text(const nlohmann::json& j) {
+  for (const auto& k : display_order)
+    if (j.contains(k)) std::cout << k << ": " << text_value(j.at(k)) << "\n";
+  for (const auto& [k, v] : j.items())
+    if (std::find(display_order.begin(), display_order.end(), k) == display_order.end())
+      std::cout << k << ": " << text_value(v) << "\n";
+}
+
+}  // namespace
+
+void add_info(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<InfoOptions>();
+  auto* cmd = app.add_subcommand("info", "Describe a world: size, free space, components, particles, diameter");
+  cmd->add_option("WORLD", o->path, "World file (.tilt, .map, .pbm, .pgm, .png)")->required();
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->add_option("--max-bfs-visits", o->max_bfs_visits,
+                  "Work limit for the exact diameter, in visited cells (0 = none); when hit, bounds are reported")
+      ->check(CLI::NonNegativeNumber);
+  add_world_options(cmd, o->world);
+  cmd->callback([o, &run] {
+    run = [o] {
+      const World w = load_world(o->path, o->world);
+      const auto j = info_json(*o, w);
+      if (o->json) {
+        print_json(j);
+      } else {
+        print_text(j);
+      }
+      return exit_ok;
+    };
+  });
+}
+
+}  // namespace tilt::cli

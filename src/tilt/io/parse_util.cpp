@@ -1,0 +1,82 @@
+#include "tilt/io/parse_util.hpp"
+
+#include <cstdio>
+
+#include "tilt/core/world.hpp"
+
+namespace tilt::io::detail {
+
+std::vector<Line> split_lines(std::string_view text, bool strip) {
+  std::vector<Line> out;
+  std::size_t pos = 0;
+  int number = 0;
+  while (pos < text.size()) {
+    const std::size_t e = text.find('\n', pos);
+    std::string_view l = text.substr(pos, e == std::string_view::npos ? std::string_view::npos : e - pos);
+    pos = e == std::string_view::npos ? text.size() : e + 1;
+    ++number;
+    if (strip) {
+      while (!l.empty() && (l.back() == '\r' || l.back() == ' ')) l.remove_suffix(1);
+    } else if (!l.empty() && l.back() == '\r') {
+      l.remove_suffix(1);
+    }
+    out.push_back({l, number});
+  }
+  return out;
+}
+
+std::pair<int, int> position_of(std::string_view text, std::size_t offset) {
+  int line = 1, col = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return {line, col};
+}
+
+std::string show_char(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 33 && u < 127) return std::string("'") + c + "'";
+  if (c == ' ') return "' ' (space)";
+  if (c == '\t') return "'\\t' (tab)";
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "byte 0x%02X", u);
+  return buf;
+}
+
+bool is_binary_byte(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  return u >= 0x80 || (u < 32 && c != '\t' && c != '\r' && c != '\n');
+}
+
+bool parse_small_uint(std::string_view s, std::int64_t& out) {
+  if (s.empty() || s.size() > 9) return false;
+  std::int64_t v = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+    v = v * 10 + (c - '0');
+  }
+  out = v;
+  return true;
+}
+
+void check_grid_size(std::int64_t w, std::int64_t h, std::int64_t l, const std::string& name, int line, int col) {
+  // Each factor is below 2^31 here, so compare step by step to avoid overflow.
+  const bool too_big = w > max_grid_cells || h > max_grid_cells || l > max_grid_cells || w * h > max_grid_cells ||
+                       w * h * l > max_grid_cells;
+  if (too_big)
+    throw InputError(name, line, col,
+                     "world too large: " + std::to_string(w) + " x " + std::to_string(h) +
+                         (l > 1 ? " x " + std::to_string(l) : std::string()) + " cells (limit " +
+                         std::to_string(max_grid_cells) + " grid cells)");
+}
+
+void require_free_cell(std::int64_t free_cells, const std::string& name, int line, int col) {
+  if (free_cells == 0) throw InputError(name, line, col, "world has no free cell");
+}
+
+}  // namespace tilt::io::detail

@@ -1,0 +1,162 @@
+// Format detection, file reading/writing and the largest-component filter (world_io.hpp).
+#include "tilt/io/world_io.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tilt/core/input_error.hpp"
+#include "tilt/io/parse_util.hpp"
+
+namespace tilt::io {
+namespace {
+
+// Largest file the readers accept (a .tilt of max_grid_cells plus line ends fits).
+constexpr std::uintmax_t max_file_bytes = std::uintmax_t{1} << 29;
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return s;
+}
+
+std::optional<Format> sniff(std::string_view b) {
+  static constexpr unsigned char png_sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() >= 8 && std::equal(b.begin(), b.begin() + 8, reinterpret_cast<const char*>(png_sig))) return Format::Png;
+  if (b.size() >= 3 && b[0] == 'P' && (b[2] == ' ' || b[2] == '\n' || b[2] == '\r' || b[2] == '\t' || b[2] == '#')) {
+    if (b[1] == '1' || b[1] == '4') return Format::Pbm;
+    if (b[1] == '2' || b[1] == '5') return Format::Pgm;
+  }
+  if (b.substr(0, 5) == "type ") return Format::Map;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view to_string(Format f) {
+  switch (f) {
+    case Format::Tilt: return "tilt";
+    case Format::Map: return "map";
+    case Format::Pbm: return "pbm";
+    case Format::Pgm: return "pgm";
+    case Format::Png: return "png";
+    case Format::Synchro: return "synchro";
+  }
+  return "?";
+}
+
+std::optional<Format> parse_format(std::string_view name) {
+  const std::string n = lower(std::string(name));
+  if (n == "tilt") return Format::Tilt;
+  if (n == "map") return Format::Map;
+  if (n == "pbm") return Format::Pbm;
+  if (n == "pgm") return Format::Pgm;
+  if (n == "png") return Format::Png;
+  if (n == "synchro" || n == "aut") return Format::Synchro;
+  return std::nullopt;
+}
+
+std::optional<Format> format_from_extension(const std::string& path) {
+  const std::string ext = lower(std::filesystem::path(path).extension().string());
+  if (ext.size() < 2) return std::nullopt;
+  return parse_format(std::string_view(ext).substr(1));
+}
+
+World parse_world(std::string_view bytes, const std::string& name, const ReadOptions& o) {
+  std::optional<Format> f = o.format;
+  if (!f) f = sniff(bytes);
+  if (!f) f = format_from_extension(name);
+  if (!f) f = Format::Tilt;
+  World w = [&] {
+    switch (*f) {
+      case Format::Map: return parse_map(bytes, name, o.swamp_water_blocked);
+      case Format::Pbm:
+      case Format::Pgm: return parse_pnm(bytes, name, o);
+      case Format::Png: return parse_png(bytes, name, o);
+      case Format::Synchro: throw InputError(name, 0, 0, "the synchro (.aut) format is write-only: it holds no grid");
+      case Format::Tilt: break;
+    }
+    return parse_tilt(bytes, name);
+  }();
+  if (o.largest_component) w = keep_largest_component(w);
+  return w;
+}
+
+World read_world(const std::string& path, const ReadOptions& o) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, 0, "cannot open: no such file");
+  if (std::filesystem::is_directory(status)) throw InputError(path, 0, 0, "cannot read: is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, 0, "cannot open for reading");
+  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > max_file_bytes)
+    throw InputError(path, 0, 0, "file too large (limit " + std::to_string(max_file_bytes) + " bytes)");
+  std::string bytes;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    bytes.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() > max_file_bytes)
+      throw InputError(path, 0, 0, "file too large (limit " + std::to_string(max_file_bytes) + " bytes)");
+  }
+  if (in.bad()) throw InputError(path, 0, 0, "read error");
+  return parse_world(bytes, path, o);
+}
+
+void write_world(const World& world, const std::string& path, std::optional<Format> format, MoveKind move) {
+  const Format f = format ? *format : format_from_extension(path).value_or(Format::Tilt);
+  std::string text;
+  switch (f) {
+    case Format::Tilt: text = format_tilt(world); break;
+    case Format::Map: text = format_map(world); break;
+    case Format::Pbm: text = format_pbm(world); break;
+    case Format::Pgm: text = format_pgm(world); break;
+    case Format::Synchro: text = format_synchro(world, move); break;
+    case Format::Png: throw InputError(path, 0, 0, "writing PNG is not supported (use .pbm or .pgm)");
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path, 0, 0, "cannot open for writing");
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.close();
+  if (!out) throw InputError(path, 0, 0, "write failed");
+}
+
+World keep_largest_component(const World& world) {
+  const auto n = static_cast<std::size_t>(world.grid_size());
+  std::vector<std::int32_t> comp(n, -1), stack;
+  std::vector<std::int64_t> sizes;
+  for (const auto s : world.free_cells()) {
+    if (comp[static_cast<std::size_t>(s)] >= 0) continue;
+    const auto id = static_cast<std::int32_t>(sizes.size());
+    std::int64_t size = 0;
+    comp[static_cast<std::size_t>(s)] = id;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const auto c = stack.back();
+      stack.pop_back();
+      ++size;
+      for (const auto d : all_directions) {
+        const auto nb = world.neighbour(c, d);
+        if (nb != no_cell && comp[static_cast<std::size_t>(nb)] < 0) {
+          comp[static_cast<std::size_t>(nb)] = id;
+          stack.push_back(nb);
+        }
+      }
+    }
+    sizes.push_back(size);
+  }
+  if (sizes.size() <= 1) return world;
+  const auto best = static_cast<std::int32_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  std::vector<CellKind> kinds(n, CellKind::Obstacle);
+  for (const auto i : world.free_cells())
+    if (comp[static_cast<std::size_t>(i)] == best) kinds[static_cast<std::size_t>(i)] = world.kind(i);
+  std::vector<std::int32_t> particles;
+  for (const auto p : world.particles())
+    if (comp[static_cast<std::size_t>(p)] == best) particles.push_back(p);
+  World out(world.width(), world.height(), world.layers(), std::move(kinds), std::move(particles));
+  if (world.dimensions() == 3) out.set_dimensions(3);
+  for (const auto& [k, v] : world.metadata()) out.add_metadata(k, v);
+  if (auto d = world.designated(); d && comp[static_cast<std::size_t>(*d)] == best) out.set_designated(d);
+  return out;
+}
+
+}  // namespace tilt::io

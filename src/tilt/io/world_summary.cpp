@@ -1,0 +1,197 @@
+#include "tilt/io/world_summary.hpp"
+
+#include <algorithm>
+
+namespace tilt::io {
+namespace {
+
+// Free-space graph over dense indices with a reusable BFS (stamped distances, so a BFS
+// costs only the size of its component).
+class FreeGraph {
+ public:
+  explicit FreeGraph(const World& w) : k_(static_cast<int>(w.directions().size())) {
+    const auto n = static_cast<std::size_t>(w.free_count());
+    adj_.assign(n * static_cast<std::size_t>(k_), -1);
+    for (std::size_t v = 0; v < n; ++v) {
+      const auto i = w.free_cells()[v];
+      int slot = 0;
+      for (const auto d : w.directions()) {
+        const auto nb = w.neighbour(i, d);
+        if (nb != no_cell) adj_[v * static_cast<std::size_t>(k_) + static_cast<std::size_t>(slot++)] = w.dense(nb);
+      }
+    }
+    dist_.assign(n, 0);
+    stamp_.assign(n, 0);
+    queue_.resize(n);
+  }
+  std::size_t size() const { return dist_.size(); }
+
+  // BFS from s; returns the eccentricity; order() lists the component's cells by distance.
+  std::int64_t bfs(std::int32_t s) {
+    ++cur_;
+    std::size_t head = 0, tail = 0;
+    queue_[tail++] = s;
+    stamp_[static_cast<std::size_t>(s)] = cur_;
+    dist_[static_cast<std::size_t>(s)] = 0;
+    while (head < tail) {
+      const std::int32_t v = queue_[head++];
+      const std::int32_t dv = dist_[static_cast<std::size_t>(v)] + 1;
+      const std::int32_t* a = &adj_[static_cast<std::size_t>(v) * static_cast<std::size_t>(k_)];
+      for (int j = 0; j < k_ && a[j] >= 0; ++j) {
+        const auto u = static_cast<std::size_t>(a[j]);
+        if (stamp_[u] != cur_) {
+          stamp_[u] = cur_;
+          dist_[u] = dv;
+          queue_[tail++] = a[j];
+        }
+      }
+    }
+    reached_ = tail;
+    visits_ += static_cast<std::int64_t>(tail);
+    return dist_[static_cast<std::size_t>(queue_[tail - 1])];
+  }
+  // After bfs(): cells of the component in BFS order, and their distances.
+  std::int32_t order(std::size_t k) const { return queue_[k]; }
+  std::size_t reached() const { return reached_; }
+  std::int32_t dist(std::int32_t v) const { return dist_[static_cast<std::size_t>(v)]; }
+  std::int64_t visits() const { return visits_; }
+
+ private:
+  int k_;
+  std::vector<std::int32_t> adj_, dist_, queue_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t cur_ = 0;
+  std::size_t reached_ = 0;
+  std::int64_t visits_ = 0;
+};
+
+struct Bounds {
+  std::int64_t lower = 0, upper = 0;
+  std::int64_t runs = 0;
+  bool out_of_budget = false;  // stopped by the visit budget (upper stays a bound)
+};
+
+// iFUB on the component of `start`; stops early once upper <= skip_below (the component
+// cannot beat the best diameter found elsewhere) or when the visit budget is exhausted.
+Bounds ifub(FreeGraph& g, std::int32_t start, std::int64_t skip_below, std::int64_t budget) {
+  Bounds b;
+  auto run = [&](std::int32_t s) {
+    ++b.runs;
+    return g.bfs(s);
+  };
+  // 4-sweep: a -> farthest r1 -> farthest a2; the middle of the r1-a2 path is the start u.
+  run(start);
+  const std::int32_t r1 = g.order(g.reached() - 1);
+  const std::int64_t e_r1 = run(r1);
+  b.lower = e_r1;
+  const std::int32_t a2 = g.order(g.reached() - 1);
+  // Distances from r1, kept as sorted (cell, distance) pairs: the next BFS overwrites them.
+  std::vector<std::pair<std::int32_t, std::int32_t>> dist_r1;
+  dist_r1.reserve(g.reached());
+  for (std::size_t k = 0; k < g.reached(); ++k) dist_r1.emplace_back(g.order(k), g.dist(g.order(k)));
+  std::sort(dist_r1.begin(), dist_r1.end());
+  b.lower = std::max(b.lower, run(a2));
+  std::int32_t u = a2;
+  {
+    const std::int64_t half = e_r1 / 2;
+    for (std::size_t k = 0; k < g.reached(); ++k) {
+      const auto c = g.order(k);
+      if (g.dist(c) != e_r1 - half) continue;
+      const auto it = std::lower_bound(dist_r1.begin(), dist_r1.end(), std::pair<std::int32_t, std::int32_t>{c, -1});
+      if (it != dist_r1.end() && it->first == c && it->second == half) {
+        u = c;
+        break;
+      }
+    }
+  }
+  const std::int64_t ecc_u = run(u);
+  b.lower = std::max(b.lower, ecc_u);
+  // Cells by decreasing distance from u (the BFS order reversed).
+  std::vector<std::int32_t> by_level(g.reached()), level(g.reached());
+  for (std::size_t k = 0; k < g.reached(); ++k) {
+    by_level[k] = g.order(g.reached() - 1 - k);
+    level[k] = g.dist(by_level[k]);
+  }
+  std::int64_t i = ecc_u;
+  b.upper = 2 * ecc_u;
+  std::size_t k = 0;
+  while (b.upper > b.lower) {
+    if (b.upper <= skip_below) return b;
+    // Process the fringe F_i: every cell at distance i from u.
+    while (k < by_level.size() && level[k] == i) {
+      if (budget > 0 && g.visits() >= budget) {
+        b.out_of_budget = true;
+        return b;
+      }
+      b.lower = std::max(b.lower, run(by_level[k]));
+      ++k;
+      if (b.lower >= b.upper) break;
+    }
+    if (b.lower >= b.upper) break;
+    // Every cell left is within i-1 of u, so any pair among them is within 2(i-1);
+    // pairs involving a processed cell are covered by its eccentricity.
+    if (b.lower > 2 * (i - 1)) {
+      b.upper = b.lower;
+      break;
+    }
+    b.upper = 2 * (i - 1);
+    --i;
+  }
+  b.upper = b.lower;  // the loop ends only when the bounds meet: exact
+  return b;
+}
+
+}  // namespace
+
+WorldSummary summarize(const World& world, std::int64_t max_bfs_visits) {
+  WorldSummary s;
+  FreeGraph g(world);
+  const auto n = g.size();
+  std::vector<std::int32_t> comp_start;
+  std::vector<std::int64_t> comp_size;
+  {
+    // Components first (one BFS per component; cheap), largest first for pruning.
+    std::vector<char> seen(n, 0);
+    std::vector<std::pair<std::int64_t, std::int32_t>> comps;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (seen[v]) continue;
+      g.bfs(static_cast<std::int32_t>(v));
+      for (std::size_t k = 0; k < g.reached(); ++k) seen[static_cast<std::size_t>(g.order(k))] = 1;
+      comps.emplace_back(static_cast<std::int64_t>(g.reached()), static_cast<std::int32_t>(v));
+    }
+    std::stable_sort(comps.begin(), comps.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    s.components = static_cast<std::int64_t>(comps.size());
+    s.largest_component = comps.empty() ? 0 : comps.front().first;
+    for (auto& c : comps) {
+      comp_start.push_back(c.second);
+      comp_size.push_back(c.first);
+    }
+  }
+  const std::int64_t base = g.visits();
+  const std::int64_t budget = max_bfs_visits > 0 ? base + max_bfs_visits : 0;
+  std::int64_t upper = 0;  // proven bound for components whose diameter stayed open
+  for (std::size_t c = 0; c < comp_start.size(); ++c) {
+    if (comp_size[c] - 1 <= s.diameter) break;  // sorted by size: no later component can beat it
+    if (budget > 0 && g.visits() >= budget) {
+      upper = std::max(upper, comp_size[c] - 1);  // a component of k cells has diameter <= k-1
+      continue;
+    }
+    const Bounds b = ifub(g, comp_start[c], s.diameter, budget);
+    s.bfs_runs += b.runs;
+    s.diameter = std::max(s.diameter, b.lower);
+    if (b.out_of_budget) upper = std::max(upper, std::min(b.upper, comp_size[c] - 1));
+    // otherwise exact, or pruned because its upper bound is <= the diameter found so far
+  }
+  s.diameter_upper = std::max(upper, s.diameter);
+  s.diameter_exact = s.diameter_upper == s.diameter;
+  return s;
+}
+
+std::int64_t diameter_all_pairs(const World& world) {
+  FreeGraph g(world);
+  std::int64_t best = 0;
+  for (std::size_t v = 0; v < g.size(); ++v) best = std::max(best, g.bfs(static_cast<std::int32_t>(v)));
+  return best;
+}
+
+}  // namespace tilt::io

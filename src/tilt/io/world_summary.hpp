@@ -1,0 +1,33 @@
+#pragma once
+// Structural facts about a world's free space that `tiltlab info` reports: face-connected
+// components and the diameter (largest shortest-path distance between two free cells of
+// one component). The diameter is computed exactly with iFUB (Crescenzi, Grossi, Habib,
+// Lanzi, Marino: "On computing the diameter of real-world undirected graphs", TCS 2013):
+// a 4-sweep picks a central start u; eccentricities of cells far from u, level by level,
+// raise the lower bound until it exceeds twice the next level — a proof of exactness that
+// usually needs a handful of BFS runs instead of one per cell. With a work limit the
+// answer may stay a proven interval [lower, upper].
+#include <cstdint>
+
+#include "tilt/core/world.hpp"
+
+namespace tilt::io {
+
+/// Components and diameter of a world's free space.
+struct WorldSummary {
+  std::int64_t components = 0;         ///< face-connected components of free space
+  std::int64_t largest_component = 0;  ///< cells in the largest component
+  std::int64_t diameter = 0;           ///< exact diameter, or the best proven lower bound
+  std::int64_t diameter_upper = 0;     ///< proven upper bound (== diameter when exact)
+  bool diameter_exact = false;         ///< whether diameter is proven exact
+  std::int64_t bfs_runs = 0;           ///< breadth-first searches the diameter needed
+};
+
+/// Computes the summary. `max_bfs_visits` bounds the diameter's work in visited cells
+/// (0 = no limit); when hit, the diameter is reported as bounds.
+WorldSummary summarize(const World& world, std::int64_t max_bfs_visits = 0);
+
+/// Plain BFS diameter (all-pairs, O(n^2)): the oracle for tests on small worlds.
+std::int64_t diameter_all_pairs(const World& world);
+
+}  // namespace tilt::io
