@@ -2,6 +2,9 @@
 # Z3 is linked PRIVATE so no Z3 type leaks through the public headers.
 add_library(tilt_smt
   cnf_solver.cpp
+  cnf_builder.cpp
+  encoding.cpp
+  bounded_planner.cpp
 )
 target_include_directories(tilt_smt PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_smt PUBLIC tilt_core PRIVATE PkgConfig::Z3)

@@ -1,0 +1,236 @@
+// solve_bounded: the incremental horizon loop over one Z3 solver. The encoding (pure CNF
+// from encoding.cpp) is copied into Z3 as it grows; horizon k is asked under the
+// assumption of its goal literal, so "unsat" at k means no plan of exactly k commands,
+// and the first sat horizon is the optimum. A found plan is replayed by the fast engine
+// here; the CLI and the tests replay it again with the independent validator.
+#include "tilt/smt/bounded_planner.hpp"
+
+#include <z3++.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "tilt/core/engine.hpp"
+#include "tilt/smt/cnf_builder.hpp"
+#include "tilt/smt/encoding.hpp"
+
+namespace tilt::smt {
+namespace {
+
+using detail::CnfBuilder;
+using detail::Encoding;
+using detail::Lit;
+using detail::lit_false;
+using detail::lit_true;
+
+double now_seconds() {
+  using clock = std::chrono::steady_clock;
+  static const auto t0 = clock::now();
+  return std::chrono::duration<double>(clock::now() - t0).count();
+}
+
+std::string snake(std::string s) {
+  for (char& c : s)
+    if (c == ' ' || c == '-' || c == '.') c = '_';
+  return s;
+}
+
+// The fast engine's verdict on a plan (a self-check; not the independent validator).
+bool engine_meets_goal(const World& world, const SmtOptions& o, std::optional<std::int32_t> designated, const Plan& plan) {
+  const Engine engine(world, o.model);
+  Bitset config = engine.start();
+  std::int32_t tracked = no_cell;
+  bool delivered = false;
+  if (designated) {
+    if (engine.sticky() && world.is_target(*designated))
+      delivered = true;
+    else
+      tracked = *designated;
+  }
+  for (auto d : plan) {
+    if (tracked != no_cell) {
+      tracked = engine.track(config, tracked, d);
+      if (tracked == no_cell) delivered = true;
+    }
+    engine.apply(config, d);
+  }
+  switch (o.goal.kind) {
+    case GoalKind::Collect:
+      if (!engine.collected(config)) return false;
+      if (o.goal.cell && !engine.model().large())
+        return config.count() == 1 && config.test(static_cast<std::size_t>(*o.goal.cell));
+      return true;
+    case GoalKind::Deliver: return delivered || (tracked != no_cell && world.is_target(tracked));
+    case GoalKind::Occupy: return config.test(static_cast<std::size_t>(*o.goal.cell));
+    case GoalKind::Reach: return config == *o.goal.configuration;
+  }
+  return false;
+}
+
+std::string smt2_text(const CnfBuilder& cnf, Lit goal, std::uint32_t k) {
+  std::ostringstream out;
+  out << "; tiltlab smt: bounded-horizon query, horizon " << k << " (pure CNF over Booleans)\n"
+      << "; o<t>_<x>_<y>: cell occupied after t commands; x<t>_<letter>: command t; others auxiliary\n"
+      << "(set-logic QF_UF)\n";
+  for (int v = 1; v <= cnf.variables(); ++v) out << "(declare-const " << cnf.name(v) << " Bool)\n";
+  auto lit = [&](Lit a) {
+    if (a == lit_true) return std::string("true");
+    if (a == lit_false) return std::string("false");
+    return a > 0 ? cnf.name(a) : "(not " + cnf.name(-a) + ")";
+  };
+  for (std::size_t i = 0; i < cnf.clause_count(); ++i) {
+    const Lit* b = cnf.clause_begin(i);
+    const Lit* e = cnf.clause_end(i);
+    if (e - b == 0) {
+      out << "(assert false)\n";
+    } else if (e - b == 1) {
+      out << "(assert " << lit(*b) << ")\n";
+    } else {
+      out << "(assert (or";
+      for (const Lit* p = b; p != e; ++p) out << ' ' << lit(*p);
+      out << "))\n";
+    }
+  }
+  out << "(assert " << lit(goal) << ")\n(check-sat)\n";
+  return out.str();
+}
+
+}  // namespace
+
+std::string_view to_string(SmtStatus s) {
+  switch (s) {
+    case SmtStatus::Found: return "found";
+    case SmtStatus::NoneWithinHorizon: return "none_within_horizon";
+    case SmtStatus::Unknown: return "unknown";
+  }
+  return "unknown";
+}
+
+SmtAnswer solve_bounded(const World& world, const SmtOptions& o) {
+  const double t_begin = now_seconds();
+  SmtAnswer ans;
+  std::optional<std::int32_t> designated = o.designated ? o.designated : world.designated();
+  if (o.goal.kind != GoalKind::Deliver) designated.reset();
+  CnfBuilder cnf;
+  Encoding enc(world, o.model, o.goal, designated, o.prune_repeats, cnf);
+
+  z3::context ctx;
+  z3::solver solver(ctx, "QF_FD");
+  std::vector<z3::expr> vars;
+  std::size_t copied = 0;
+  auto z3lit = [&](Lit a) -> z3::expr {
+    if (a == lit_true) return ctx.bool_val(true);
+    if (a == lit_false) return ctx.bool_val(false);
+    return a > 0 ? vars[static_cast<std::size_t>(a - 1)] : !vars[static_cast<std::size_t>(-a - 1)];
+  };
+  auto sync = [&] {
+    while (static_cast<int>(vars.size()) < cnf.variables())
+      vars.push_back(ctx.bool_const(cnf.name(static_cast<int>(vars.size()) + 1).c_str()));
+    for (; copied < cnf.clause_count(); ++copied) {
+      z3::expr_vector lits(ctx);
+      for (const Lit* p = cnf.clause_begin(copied); p != cnf.clause_end(copied); ++p) lits.push_back(z3lit(*p));
+      solver.add(z3::mk_or(lits));
+    }
+  };
+
+  Lit last_goal = lit_false;
+  bool stopped = false;
+  for (std::uint32_t k = 0; k <= o.max_horizon; ++k) {
+    const double t_k = now_seconds();
+    if (o.max_seconds > 0 && t_k - t_begin >= o.max_seconds) {
+      ans.status = SmtStatus::Unknown;
+      ans.horizon = k;
+      ans.reason_unknown = "time limit";
+      stopped = true;
+      break;
+    }
+    if (k > 0) enc.add_step();
+    const Lit g = enc.goal_literal();
+    last_goal = g;
+    sync();
+    z3::check_result r;
+    if (g == lit_false) {
+      r = z3::unsat;
+    } else {
+      if (o.max_seconds > 0) {
+        const double left = std::max(0.001, o.max_seconds - (now_seconds() - t_begin));
+        z3::params p(ctx);
+        p.set("timeout", static_cast<unsigned>(std::min(4.0e9, std::ceil(left * 1000.0))));
+        solver.set(p);
+      }
+      z3::expr_vector assumptions(ctx);
+      if (g != lit_true) assumptions.push_back(z3lit(g));
+      r = solver.check(assumptions);
+    }
+    HorizonRecord rec;
+    rec.horizon = k;
+    rec.answer = r == z3::sat ? "sat" : r == z3::unsat ? "unsat" : "unknown";
+    rec.seconds = now_seconds() - t_k;
+    rec.variables = cnf.variables();
+    rec.clauses = cnf.clause_count();
+    ans.horizons.push_back(rec);
+    if (r == z3::unsat) {
+      ans.proven_none_up_to = k;
+      continue;
+    }
+    ans.horizon = k;
+    if (r == z3::sat) {
+      ans.status = SmtStatus::Found;
+      z3::model m = solver.get_model();
+      for (std::uint32_t t = 0; t < k; ++t) {
+        const auto& dirs = enc.directions();
+        for (std::size_t di = 0; di < dirs.size(); ++di)
+          if (m.eval(z3lit(enc.command(static_cast<int>(t), di)), true).is_true()) {
+            ans.plan.push_back(dirs[di]);
+            break;
+          }
+      }
+      ans.engine_replay_ok = ans.plan.size() == k && engine_meets_goal(world, o, designated, ans.plan);
+    } else {
+      ans.status = SmtStatus::Unknown;
+      ans.reason_unknown = solver.reason_unknown();
+      if (o.max_seconds > 0 && now_seconds() - t_begin >= o.max_seconds * 0.999) ans.reason_unknown = "time limit";
+    }
+    stopped = true;
+    break;
+  }
+  if (!stopped) {
+    ans.status = SmtStatus::NoneWithinHorizon;
+    ans.horizon = o.max_horizon;
+  }
+  const z3::stats st = solver.statistics();
+  for (unsigned i = 0; i < st.size(); ++i) {
+    const std::string key = snake(st.key(i));
+    const double v = st.is_uint(i) ? static_cast<double>(st.uint_value(i)) : st.double_value(i);
+    ans.statistics.emplace_back(key, v);
+    auto as_u = static_cast<std::uint64_t>(v);
+    if (key.find("conflicts") != std::string::npos) ans.conflicts += as_u;
+    else if (key.find("decisions") != std::string::npos) ans.decisions += as_u;
+    else if (key.find("propagations") != std::string::npos) ans.propagations += as_u;
+  }
+  ans.variables = cnf.variables();
+  ans.clauses = cnf.clause_count();
+  if (o.want_smt2) ans.smt2 = smt2_text(cnf, last_goal, ans.horizon);
+  ans.seconds = now_seconds() - t_begin;
+  return ans;
+}
+
+EncodingGrowth encoding_growth(const World& world, const SmtOptions& o, std::uint32_t k) {
+  std::optional<std::int32_t> designated = o.designated ? o.designated : world.designated();
+  if (o.goal.kind != GoalKind::Deliver) designated.reset();
+  CnfBuilder cnf;
+  Encoding enc(world, o.model, o.goal, designated, o.prune_repeats, cnf);
+  EncodingGrowth g;
+  for (std::uint32_t t = 0; t <= k; ++t) {
+    if (t > 0) enc.add_step();
+    enc.goal_literal();
+    g.variables.push_back(cnf.variables());
+    g.clauses.push_back(cnf.clause_count());
+  }
+  return g;
+}
+
+}  // namespace tilt::smt
