@@ -7,3 +7,4 @@ function(tilt_add_bench name)
 endfunction()
 
 # One line per benchmark program:
+tilt_add_bench(exact_bench SOURCES exact_bench.cpp LIBS tilt_plan tilt_generate)

@@ -46,6 +46,11 @@ struct Automaton {
   std::vector<std::int32_t> pre_begin, pre;  // CSR preimages: letter a, cell t
   std::vector<std::uint16_t> pair;    // n x n merge distances (symmetric), inf16 = never
   bool has_pairs = false;
+  // Triple merge distances (uint8, 254 = "254 or more", 255 = never), triangular index
+  // b3[k] + b2[j] + i for i < j < k.
+  std::vector<std::uint8_t> triple;
+  std::vector<std::uint64_t> b2, b3;
+  bool has_triples = false;
   std::vector<std::uint16_t> to_cell;  // distance of a lone particle to the asked cell
   std::int32_t cell = -1;              // dense index of the asked cell, or -1
 
@@ -55,7 +60,13 @@ struct Automaton {
   }
   std::uint64_t memory_bytes() const {
     return next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 +
-           pair.capacity() * 2 + to_cell.capacity() * 2;
+           pair.capacity() * 2 + to_cell.capacity() * 2 + triple.capacity() + b2.capacity() * 8 + b3.capacity() * 8;
+  }
+  std::uint32_t t3(std::int32_t i, std::int32_t j, std::int32_t k) const {  // any order, distinct
+    if (i > j) std::swap(i, j);
+    if (j > k) std::swap(j, k);
+    if (i > j) std::swap(i, j);
+    return triple[b3[static_cast<std::size_t>(k)] + b2[static_cast<std::size_t>(j)] + static_cast<std::size_t>(i)];
   }
 };
 
@@ -137,6 +148,79 @@ Automaton build_automaton(const Engine& engine, std::uint64_t memory_limit) {
   return A;
 }
 
+// Triple merge distances: D3(S) = 1 + min over letters of D(image of S), where the image
+// is a triple (D3), a pair (pair distance) or a single cell (0). Seeds are the triples one
+// command maps onto a pair or a cell; then a bucketed backward BFS over preimage triples.
+// Only built when the table and its buckets fit the memory budget.
+void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds) {
+  if (!A.has_pairs || A.n < 3) return;
+  const auto n = static_cast<std::uint64_t>(A.n);
+  const std::uint64_t count = n * (n - 1) * (n - 2) / 6;
+  const std::uint64_t bytes = count * (1 + 16);  // table + bucket entries (estimate)
+  if (count > 20'000'000 || (memory_limit && A.memory_bytes() + bytes > memory_limit)) return;
+  A.b2.resize(n + 1);
+  A.b3.resize(n + 1);
+  for (std::uint64_t k = 0; k <= n; ++k) {
+    A.b2[k] = k * (k - (k > 0)) / 2;
+    A.b3[k] = k >= 3 ? k * (k - 1) * (k - 2) / 6 : 0;
+  }
+  A.triple.assign(count, 255);
+  std::vector<std::vector<std::uint64_t>> bucket(256);
+  auto pack = [](std::uint64_t i, std::uint64_t j, std::uint64_t k) { return i | (j << 21) | (k << 42); };
+  for (std::int32_t k = 2; k < A.n; ++k)
+    for (std::int32_t j = 1; j < k; ++j)
+      for (std::int32_t i = 0; i < j; ++i) {
+        std::uint32_t best = inf16;
+        for (int a = 0; a < A.letters; ++a) {
+          const std::int32_t x = A.step(a, i), y = A.step(a, j), z = A.step(a, k);
+          std::uint32_t v;
+          if (x == y && y == z) v = 1;
+          else if (x == y || x == z) v = 1u + A.d(y == x ? x : y, y == x ? z : x);
+          else if (y == z) v = 1u + A.d(x, y);
+          else continue;
+          if (v < best) best = v;
+        }
+        if (best >= inf16) continue;  // some pair of the image never merges
+        if (best > 254) best = 254;
+        A.triple[A.b3[k] + A.b2[j] + i] = static_cast<std::uint8_t>(best);
+        bucket[best].push_back(pack(i, j, k));
+      }
+  for (std::uint32_t d = 1; d < 254; ++d) {
+    if (seconds > 0 && clock.elapsed() > seconds) {
+      // An unfinished table is not a lower bound: drop it.
+      std::vector<std::uint8_t>().swap(A.triple);
+      return;
+    }
+    for (std::size_t e = 0; e < bucket[d].size(); ++e) {
+      const std::uint64_t pk = bucket[d][e];
+      const auto i = static_cast<std::int32_t>(pk & 0x1FFFFF), j = static_cast<std::int32_t>((pk >> 21) & 0x1FFFFF),
+                 k = static_cast<std::int32_t>(pk >> 42);
+      if (A.t3(i, j, k) != d) continue;
+      for (int a = 0; a < A.letters; ++a) {
+        const std::size_t base = static_cast<std::size_t>(a) * n;
+        for (auto p = A.pre_begin[base + i]; p < A.pre_begin[base + i + 1]; ++p)
+          for (auto q = A.pre_begin[base + j]; q < A.pre_begin[base + j + 1]; ++q)
+            for (auto r = A.pre_begin[base + k]; r < A.pre_begin[base + k + 1]; ++r) {
+              std::int32_t u = A.pre[p], v = A.pre[q], w = A.pre[r];
+              if (u > v) std::swap(u, v);
+              if (v > w) std::swap(v, w);
+              if (u > v) std::swap(u, v);
+              auto& slot = A.triple[A.b3[w] + A.b2[v] + u];
+              if (slot <= d + 1) continue;
+              slot = static_cast<std::uint8_t>(d + 1);
+              bucket[d + 1].push_back(pack(u, v, w));
+            }
+      }
+    }
+    std::vector<std::uint64_t>().swap(bucket[d]);
+  }
+  // Saturated: triples never reached from below 254 are at least 254 away (or never merge).
+  if (!bucket[254].empty())
+    for (auto& v : A.triple)
+      if (v == 255) v = 254;
+  A.has_triples = true;
+}
+
 void set_target(Automaton& A, std::int32_t dense_cell) {
   const auto n = static_cast<std::size_t>(A.n);
   A.cell = dense_cell;
@@ -193,6 +277,9 @@ bool is_goal(const Automaton& A, const std::uint64_t* w, std::size_t words) {
 
 // Lower bound for the configuration whose cells are `cells`; returns as soon as it
 // reaches `cutoff` (the caller prunes then). inf16 when some pair never merges.
+// max over pairs of D2, then triples: all of them for small configurations, otherwise
+// the triples made of the worst pair and each third particle. Any maximum over merge
+// distances of sub-configurations is admissible.
 std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t cutoff) {
   std::uint32_t h = 0;
   if (A.cell >= 0)
@@ -205,14 +292,44 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
     }
   if (!A.has_pairs) return h;
   const std::size_t m = cells.size();
+  std::int32_t wa = -1, wb = -1;
+  std::uint32_t hp = 0;
   for (std::size_t i = 0; i + 1 < m; ++i) {
     const std::uint16_t* row = A.pair.data() + static_cast<std::size_t>(cells[i]) * A.n;
     for (std::size_t j = i + 1; j < m; ++j) {
       const std::uint32_t v = row[cells[j]];
-      if (v > h) {
-        h = v;
-        if (h >= cutoff) return h;
+      if (v > hp) {
+        hp = v;
+        wa = cells[i];
+        wb = cells[j];
       }
+    }
+  }
+  if (hp == inf16) return inf16;
+  h = std::max(h, hp);
+  if (h >= cutoff || !A.has_triples || m < 3) return h;
+  constexpr std::size_t all_triples_up_to = 14;
+  if (m <= all_triples_up_to) {
+    for (std::size_t i = 0; i + 2 < m; ++i)
+      for (std::size_t j = i + 1; j + 1 < m; ++j) {
+        for (std::size_t k = j + 1; k < m; ++k) {
+          const std::uint32_t v =
+              A.triple[A.b3[static_cast<std::size_t>(cells[k])] + A.b2[static_cast<std::size_t>(cells[j])] +
+                       static_cast<std::size_t>(cells[i])];
+          if (v > h) {
+            h = v;
+            if (h >= cutoff) return h;
+          }
+        }
+      }
+    return h;
+  }
+  for (auto c : cells) {
+    if (c == wa || c == wb) continue;
+    const std::uint32_t v = A.t3(wa, wb, c);
+    if (v > h) {
+      h = v;
+      if (h >= cutoff) return h;
     }
   }
   return h;
@@ -290,7 +407,9 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     }
     set_target(A, dc);
   }
+  build_triples(A, memory_limit, clock, limits.max_seconds > 0 ? limits.max_seconds / 4 : 0);
   if (!A.has_pairs) r.strategy = "astar-no-pair-table";
+  else if (A.has_triples) r.strategy = "astar-triples";
   std::uint64_t peak = A.memory_bytes();
 
   // Start configuration over dense indices.
@@ -351,7 +470,10 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::uint64_t ub = best_len;
   if (limits.max_horizon && ub > limits.max_horizon + std::uint64_t{1}) ub = limits.max_horizon + std::uint64_t{1};
   if (ub > inf16 - 1) ub = inf16 - 1;  // depths are stored in 16 bits
-  if (ub != no_bound && h0 >= ub) {
+  // Whether a node was cut only because of the horizon / 16-bit cap (then an exhausted
+  // open list proves nothing about longer plans).
+  bool cut_by_cap = false;
+  if (h0 >= ub) {
     if (best_len != no_bound && h0 >= best_len) {
       r.optimal = true;
       r.lower_bound = best_len;
@@ -400,7 +522,8 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         r.lower_bound = best_len;
         return finish(Status::Found, note + "optimal (A* lower bound met the best plan)");
       }
-      if (ub == no_bound) return finish(Status::Infeasible, note + "reachable configurations exhausted, none collected");
+      if (best_len == no_bound && !cut_by_cap)
+        return finish(Status::Infeasible, note + "reachable configurations exhausted, none collected");
       r.lower_bound = std::max<std::uint64_t>(r.lower_bound, ub);
       return finish(Status::LimitReached, note + "no plan within the horizon");
     }
@@ -443,7 +566,10 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         }
         continue;
       }
-      if (gc + 1 >= ub) continue;  // a non-goal child needs at least one more command
+      if (gc + 1 >= ub) {  // a non-goal child needs at least one more command
+        if (best_len == no_bound) cut_by_cap = true;
+        continue;
+      }
       if (memory_limit) {
         const std::uint64_t need = memory_now() + store.next_growth_bytes() + 64;
         if (need > memory_limit) {
@@ -463,7 +589,11 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       for_each_bit(child.data(), words, [&](std::int32_t c) { child_cells.push_back(c); });
       const std::uint64_t cutoff = ub - gc;  // h >= cutoff means f >= ub
       const std::uint32_t h = lower_bound(A, child_cells, static_cast<std::uint32_t>(std::min<std::uint64_t>(cutoff, inf16)));
-      if (h == inf16 || gc + h >= ub) continue;
+      if (h == inf16) continue;  // some pair can never merge: a dead end, not a cut
+      if (gc + h >= ub) {
+        if (best_len == no_bound) cut_by_cap = true;
+        continue;
+      }
       push(cid, std::max<std::uint64_t>(gc + h, fmin));
     }
     peak = std::max(peak, memory_now());
