@@ -13,5 +13,7 @@ using Runner = std::function<int()>;
 void add_info(CLI::App& app, Runner& run);
 void add_simulate(CLI::App& app, Runner& run);
 void add_convert(CLI::App& app, Runner& run);
+/// `tiltlab smt`: bounded-horizon reachability by Z3 (cmd_smt.cpp).
+void add_smt(CLI::App& app, Runner& run);
 
 }  // namespace tilt::cli

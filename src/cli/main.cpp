@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   tilt::cli::add_info(app, run);
   tilt::cli::add_simulate(app, run);
   tilt::cli::add_convert(app, run);
+  tilt::cli::add_smt(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
