@@ -100,7 +100,7 @@ void run_sweep(const Variant& v, GoalKind kind, int instances, std::uint64_t see
     wo.max_width = max_side;
     wo.max_height = max_side;
     wo.obstacle_density = 0.25;
-    wo.particle_density = std::uniform_real_distribution<double>(0.15, 0.8)(rng);
+    wo.particle_density = std::uniform_real_distribution<double>(0.1, kind == GoalKind::Reach ? 0.8 : 0.5)(rng);
     wo.target_density = (v.targets || kind == GoalKind::Deliver) ? 0.12 : 0.0;
     wo.connected = rng() % 2 == 0;
     World w = test::random_world(rng, wo);
@@ -110,7 +110,14 @@ void run_sweep(const Variant& v, GoalKind kind, int instances, std::uint64_t see
     const auto& free = w.free_cells();
     auto pick = [&](const std::vector<std::int32_t>& xs) { return xs[std::uniform_int_distribution<std::size_t>(0, xs.size() - 1)(rng)]; };
     if (kind == GoalKind::Deliver) designated = pick(w.particles());
-    if (kind == GoalKind::Occupy || (kind == GoalKind::Collect && !v.model.large() && rng() % 3 == 0)) g.cell = pick(free);
+    if (kind == GoalKind::Collect && !v.model.large() && rng() % 3 == 0) g.cell = pick(free);
+    if (kind == GoalKind::Occupy) {  // prefer a cell that is empty at the start
+      std::vector<std::int32_t> empty;
+      const Bitset start = Engine(w, v.model).start();
+      for (auto i : free)
+        if (!start.test(static_cast<std::size_t>(i))) empty.push_back(i);
+      g.cell = pick(empty.empty() ? free : empty);
+    }
     if (kind == GoalKind::Reach) {
       const Engine e(w, v.model);
       Bitset c = e.start();
@@ -164,7 +171,7 @@ class Sweep : public ::testing::TestWithParam<std::tuple<int, GoalKind>> {};
 
 TEST_P(Sweep, MinimalHorizonEqualsBfsOptimum) {
   const auto& v = variants[std::get<0>(GetParam())];
-  run_sweep(v, std::get<1>(GetParam()), 200, 1000, 4, 6);
+  run_sweep(v, std::get<1>(GetParam()), 200, 1000, 5, 6);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModelsAllGoals, Sweep,
