@@ -51,6 +51,16 @@ struct Automaton {
   std::vector<std::uint8_t> triple;
   std::vector<std::uint64_t> b2, b3;
   bool has_triples = false;
+  // Triple index for the full triple bound: for each pair i < j and level t, the bitset
+  // of the cells c with D3(i, j, c) > t (third[((b2[j] + i) * levels + t) * words ...]);
+  // pmax[i * n + j] = max over c of D3(i, j, c); far[(i * levels + t) * words ...] =
+  // bitset of the cells j with pmax(i, j) > t.
+  std::vector<std::uint64_t> third;
+  std::vector<std::uint8_t> pmax;
+  std::vector<std::uint64_t> far;
+  int levels = 0;
+  std::size_t words = 1;
+  bool saturated = false;
   std::vector<std::uint16_t> to_cell;  // distance of a lone particle to the asked cell
   std::int32_t cell = -1;              // dense index of the asked cell, or -1
 
@@ -60,7 +70,8 @@ struct Automaton {
   }
   std::uint64_t memory_bytes() const {
     return next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 +
-           pair.capacity() * 2 + to_cell.capacity() * 2 + triple.capacity() + b2.capacity() * 8 + b3.capacity() * 8;
+           pair.capacity() * 2 + to_cell.capacity() * 2 + triple.capacity() + b2.capacity() * 8 + b3.capacity() * 8 +
+           third.capacity() * 8 + pmax.capacity() + far.capacity() * 8;
   }
   std::uint32_t t3(std::int32_t i, std::int32_t j, std::int32_t k) const {  // any order, distinct
     if (i > j) std::swap(i, j);
@@ -215,10 +226,52 @@ void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
     std::vector<std::uint64_t>().swap(bucket[d]);
   }
   // Saturated: triples never reached from below 254 are at least 254 away (or never merge).
-  if (!bucket[254].empty())
+  if (!bucket[254].empty()) {
+    A.saturated = true;
     for (auto& v : A.triple)
       if (v == 255) v = 254;
+  }
   A.has_triples = true;
+  // The per-pair threshold bitsets and the far bitsets (when they fit as well).
+  A.words = (n + 63) / 64;
+  A.pmax.assign(n * n, 0);
+  for (std::int32_t j = 1; j < A.n; ++j)
+    for (std::int32_t i = 0; i < j; ++i) {
+      std::uint32_t head = 0;
+      for (std::int32_t c = 0; c < A.n; ++c)
+        if (c != i && c != j) head = std::max(head, A.t3(i, j, c));
+      A.pmax[static_cast<std::size_t>(i) * n + j] = static_cast<std::uint8_t>(head);
+      A.pmax[static_cast<std::size_t>(j) * n + i] = static_cast<std::uint8_t>(head);
+      A.levels = std::max(A.levels, static_cast<int>(head) + 1);
+    }
+  const auto L = static_cast<std::size_t>(A.levels);
+  const std::uint64_t third_bytes = n * (n - 1) / 2 * L * A.words * 8;
+  if ((memory_limit && A.memory_bytes() + third_bytes + n * L * A.words * 8 > memory_limit) ||
+      third_bytes > (std::uint64_t{3} << 30)) {
+    std::vector<std::uint8_t>().swap(A.pmax);
+    A.levels = 0;
+    return;
+  }
+  A.third.assign(n * (n - 1) / 2 * L * A.words, 0);
+  for (std::int32_t j = 1; j < A.n; ++j)
+    for (std::int32_t i = 0; i < j; ++i) {
+      std::uint64_t* base = A.third.data() + (A.b2[static_cast<std::size_t>(j)] + static_cast<std::size_t>(i)) * L * A.words;
+      for (std::int32_t c = 0; c < A.n; ++c) {
+        if (c == i || c == j) continue;
+        const std::uint32_t v = A.t3(i, j, c);
+        for (std::uint32_t t = 0; t < v; ++t)
+          base[t * A.words + (static_cast<std::size_t>(c) >> 6)] |= std::uint64_t{1} << (c & 63);
+      }
+    }
+  A.far.assign(n * static_cast<std::size_t>(A.levels) * A.words, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const int head = A.pmax[i * n + j];
+      for (int t = 0; t < head; ++t)
+        A.far[(i * static_cast<std::size_t>(A.levels) + static_cast<std::size_t>(t)) * A.words + (j >> 6)] |=
+            std::uint64_t{1} << (j & 63);
+    }
 }
 
 void set_target(Automaton& A, std::int32_t dense_cell) {
@@ -275,63 +328,81 @@ bool is_goal(const Automaton& A, const std::uint64_t* w, std::size_t words) {
   return (w[A.cell >> 6] >> (A.cell & 63)) & 1u;
 }
 
-// Lower bound for the configuration whose cells are `cells`; returns as soon as it
-// reaches `cutoff` (the caller prunes then). inf16 when some pair never merges.
-// max over pairs of D2, then triples: all of them for small configurations, otherwise
-// the triples made of the worst pair and each third particle. Any maximum over merge
-// distances of sub-configurations is admissible.
-std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t cutoff) {
-  std::uint32_t h = 0;
+// Lower bound for the configuration whose cells are `cells` (ascending dense indices,
+// `bits` the same set as a bitset); `known` is a bound already known to hold (e.g. the
+// parent's bound minus one). inf16 when some pair (or triple) can never merge.
+// With the triple index: the exact maximum of D3 over all triples of the configuration
+// (for each pair whose best triple beats the bound so far, walk its sorted list to the
+// first cell of the configuration); without it, the maximum of D2 over all pairs. Any
+// maximum over merge distances of sub-configurations is admissible; max over all
+// triples is also consistent.
+std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
+                          std::uint32_t known) {
+  std::uint32_t h = known;
+  const std::size_t m = cells.size();
   if (A.cell >= 0)
-    for (auto c : cells) {
-      const std::uint32_t v = A.to_cell[static_cast<std::size_t>(c)];
-      if (v > h) {
-        h = v;
-        if (h >= cutoff) return h;
+    for (auto c : cells) h = std::max<std::uint32_t>(h, A.to_cell[static_cast<std::size_t>(c)]);
+  if (!A.has_pairs || m < 2) return h;
+  if (m == 2) {
+    const std::uint32_t v = A.d(cells[0], cells[1]);
+    return v == inf16 ? inf16 : std::max(h, v);
+  }
+  const std::uint32_t dead = A.saturated ? 256 : 255;
+  if (A.has_triples && !A.third.empty()) {
+    const auto n = static_cast<std::size_t>(A.n);
+    const std::size_t W = A.words;
+    const auto L = static_cast<std::size_t>(A.levels);
+    for (std::size_t a = 0; a + 1 < m; ++a) {
+      const auto i = static_cast<std::size_t>(cells[a]);
+      if (h + 1 >= L) break;  // nothing can beat h
+      const std::uint64_t* f = A.far.data() + (i * L + h) * W;
+      // Candidates j > i in the configuration with pmax(i, j) > h.
+      for (std::size_t w = i >> 6; w < W; ++w) {
+        std::uint64_t cand = f[w] & bits[w];
+        if (w == (i >> 6)) cand &= (i & 63) == 63 ? 0 : (~std::uint64_t{0} << ((i & 63) + 1));
+        while (cand) {
+          const std::size_t j = (w << 6) + static_cast<std::size_t>(std::countr_zero(cand));
+          cand &= cand - 1;
+          const std::size_t top = A.pmax[i * n + j];
+          const std::uint64_t* t = A.third.data() + (A.b2[j] + i) * L * W;
+          // Raise h while some third particle c of the configuration has D3(i, j, c) > h.
+          while (h < top) {
+            const std::uint64_t* row = t + h * W;
+            bool hit = false;
+            for (std::size_t k = 0; k < W; ++k)
+              if (row[k] & bits[k]) {
+                hit = true;
+                break;
+              }
+            if (!hit) break;
+            ++h;
+          }
+          if (h >= dead) return inf16;
+        }
       }
     }
-  if (!A.has_pairs) return h;
-  const std::size_t m = cells.size();
-  std::int32_t wa = -1, wb = -1;
-  std::uint32_t hp = 0;
+    return h;
+  }
   for (std::size_t i = 0; i + 1 < m; ++i) {
     const std::uint16_t* row = A.pair.data() + static_cast<std::size_t>(cells[i]) * A.n;
     for (std::size_t j = i + 1; j < m; ++j) {
       const std::uint32_t v = row[cells[j]];
-      if (v > hp) {
-        hp = v;
-        wa = cells[i];
-        wb = cells[j];
+      if (v > h) {
+        if (v == inf16) return inf16;
+        h = v;
       }
     }
   }
-  if (hp == inf16) return inf16;
-  h = std::max(h, hp);
-  if (h >= cutoff || !A.has_triples || m < 3) return h;
-  constexpr std::size_t all_triples_up_to = 14;
-  if (m <= all_triples_up_to) {
-    for (std::size_t i = 0; i + 2 < m; ++i)
-      for (std::size_t j = i + 1; j + 1 < m; ++j) {
-        for (std::size_t k = j + 1; k < m; ++k) {
-          const std::uint32_t v =
-              A.triple[A.b3[static_cast<std::size_t>(cells[k])] + A.b2[static_cast<std::size_t>(cells[j])] +
-                       static_cast<std::size_t>(cells[i])];
-          if (v > h) {
-            h = v;
-            if (h >= cutoff) return h;
-          }
+  if (!A.has_triples) return h;
+  for (std::size_t i = 0; i + 2 < m; ++i)
+    for (std::size_t j = i + 1; j + 1 < m; ++j)
+      for (std::size_t k = j + 1; k < m; ++k) {
+        const std::uint32_t v = A.t3(cells[i], cells[j], cells[k]);
+        if (v > h) {
+          if (v >= dead) return inf16;
+          h = v;
         }
       }
-    return h;
-  }
-  for (auto c : cells) {
-    if (c == wa || c == wb) continue;
-    const std::uint32_t v = A.t3(wa, wb, c);
-    if (v > h) {
-      h = v;
-      if (h >= cutoff) return h;
-    }
-  }
   return h;
 }
 
@@ -438,7 +509,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     r.optimal = true;
     return finish(Status::Found, "start is already collected");
   }
-  const std::uint32_t h0 = lower_bound(A, cells, inf16);
+  const std::uint32_t h0 = lower_bound(A, cells, s.data(), 0);
   if (h0 == inf16) return finish(Status::Infeasible, "two particles can never be merged (pair graph)");
   r.lower_bound = h0;
 
@@ -484,6 +555,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
 
   detail::ConfigStore store(words);
   std::vector<std::uint16_t> gval;
+  std::vector<std::uint16_t> hval;  // the node's lower bound (kept for re-opened nodes)
   std::vector<std::vector<std::uint32_t>> open;  // buckets by f; LIFO inside
   std::uint64_t open_entries = 0;
   auto push = [&](std::uint32_t id, std::uint64_t f) {
@@ -493,6 +565,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   };
   store.insert(s.data(), detail::ConfigStore::no_node, Direction::Up);
   gval.push_back(0);
+  hval.push_back(static_cast<std::uint16_t>(h0));
   push(0, h0);
   std::vector<std::uint64_t> child(words);
   std::vector<std::int32_t> child_cells;
@@ -500,7 +573,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::uint32_t goal_parent = detail::ConfigStore::no_node;
   int goal_letter = -1;
   auto memory_now = [&]() {
-    std::uint64_t b = A.memory_bytes() + store.memory_bytes() + gval.capacity() * 2 + open_entries * 4 +
+    std::uint64_t b = A.memory_bytes() + store.memory_bytes() + gval.capacity() * 2 + hval.capacity() * 2 + open_entries * 4 +
                       open.capacity() * sizeof(std::vector<std::uint32_t>);
     return b;
   };
@@ -537,6 +610,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       cells.clear();
       for_each_bit(store.config(id), words, [&](std::int32_t c) { cells.push_back(c); });
     }
+    const std::uint32_t hp = hval[id];
     ++r.nodes_expanded;
     if (limits.max_nodes && r.nodes_expanded > limits.max_nodes) {
       best_plan_into_result();
@@ -578,18 +652,21 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         }
       }
       auto [cid, inserted] = store.insert(child.data(), id, A.dirs[static_cast<std::size_t>(a)]);
+      std::uint32_t h;
       if (!inserted) {
         if (gval[cid] <= gc) continue;
         store.set_parent(cid, id, A.dirs[static_cast<std::size_t>(a)]);
         gval[cid] = static_cast<std::uint16_t>(gc);
+        h = hval[cid];
       } else {
         gval.push_back(static_cast<std::uint16_t>(gc));
+        child_cells.clear();
+        for_each_bit(child.data(), words, [&](std::int32_t c) { child_cells.push_back(c); });
+        // One command lowers the true distance by at most one: hp - 1 is a valid start.
+        h = lower_bound(A, child_cells, child.data(), hp > 0 ? hp - 1 : 0);
+        hval.push_back(static_cast<std::uint16_t>(h));
       }
-      child_cells.clear();
-      for_each_bit(child.data(), words, [&](std::int32_t c) { child_cells.push_back(c); });
-      const std::uint64_t cutoff = ub - gc;  // h >= cutoff means f >= ub
-      const std::uint32_t h = lower_bound(A, child_cells, static_cast<std::uint32_t>(std::min<std::uint64_t>(cutoff, inf16)));
-      if (h == inf16) continue;  // some pair can never merge: a dead end, not a cut
+      if (h == inf16) continue;  // some pair or triple never merges: a dead end
       if (gc + h >= ub) {
         if (best_len == no_bound) cut_by_cap = true;
         continue;
