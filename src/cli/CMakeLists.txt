@@ -5,6 +5,8 @@ add_executable(tiltlab
   cmd_info.cpp
   cmd_simulate.cpp
   cmd_convert.cpp
+  cmd_render.cpp
+  cmd_replay.cpp
   cmd_analyze.cpp
 )
 target_include_directories(tiltlab PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -13,3 +15,4 @@ target_link_libraries(tiltlab PRIVATE
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_sources(tiltlab PRIVATE cmd_smt.cpp)  # smt
 target_link_libraries(tiltlab PRIVATE tilt_smt)  # smt
+target_link_libraries(tiltlab PRIVATE tilt_render)  # render, replay, experiment

@@ -13,6 +13,9 @@ using Runner = std::function<int()>;
 void add_info(CLI::App& app, Runner& run);
 void add_simulate(CLI::App& app, Runner& run);
 void add_convert(CLI::App& app, Runner& run);
+/// `tiltlab render` / `tiltlab replay`: pictures and the replay page (cmd_render.cpp, cmd_replay.cpp).
+void add_render(CLI::App& app, Runner& run);
+void add_replay(CLI::App& app, Runner& run);
 /// `tiltlab smt`: bounded-horizon reachability by Z3 (cmd_smt.cpp).
 void add_smt(CLI::App& app, Runner& run);
 
