@@ -2,6 +2,7 @@
 // world-reading options mapped onto tilt::io::ReadOptions, cells as JSON, JSON printing.
 #include "cli/common.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include "tilt/core/input_error.hpp"
@@ -51,6 +52,7 @@ void add_world_options(CLI::App* cmd, WorldOptions& o) {
   g->add_option("--swamp-water", o.swamp_water, ".map files: whether S and W cells are free or blocked")
       ->check(CLI::IsMember({"free", "blocked"}))
       ->capture_default_str();
+  g->add_option("--crop", o.crop, "Images: keep only the rectangle X,Y,W,H (pixels) before anything else");
   g->add_option("--resize", o.resize, "Images: resample to a W x H grid first, e.g. 133x148");
   g->add_option("--resample", o.resample, "Images: how --resize samples: nearest (pixel at the cell centre) or average")
       ->check(CLI::IsMember({"nearest", "average"}))
@@ -76,6 +78,25 @@ World load_world(const std::string& path, const WorldOptions& o) {
     if (w <= 0 || h <= 0) throw InputError("--resize", 0, 0, "expected WxH with positive integers, got '" + o.resize + "'");
     r.resize_width = w;
     r.resize_height = h;
+  }
+  if (!o.crop.empty()) {
+    std::vector<int> v;
+    std::size_t pos = 0;
+    while (v.size() < 5) {
+      const auto comma = o.crop.find(',', pos);
+      const std::string part = o.crop.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+      if (part.empty() || part.size() > 6 || part.find_first_not_of("0123456789") != std::string::npos) break;
+      v.push_back(std::stoi(part));
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+    if (v.size() != 4 || v[2] <= 0 || v[3] <= 0 ||
+        std::count(o.crop.begin(), o.crop.end(), ',') != 3)
+      throw InputError("--crop", 0, 0, "expected X,Y,W,H (non-negative integers, W and H positive), got '" + o.crop + "'");
+    r.crop_x = v[0];
+    r.crop_y = v[1];
+    r.crop_width = v[2];
+    r.crop_height = v[3];
   }
   if (!o.input_format.empty()) r.format = io::parse_format(o.input_format);
   return io::read_world(path, r);

@@ -36,6 +36,7 @@ struct WorldOptions {
   double threshold = 0.5;
   bool largest_component = false;
   std::string swamp_water = "free";
+  std::string crop;                  ///< image: "X,Y,W,H" rectangle to keep first (empty = all)
   std::string resize;                ///< image: "WxH" grid size to resample to (empty = keep)
   std::string resample = "nearest";  ///< image: nearest | average
   std::string input_format;          ///< force a reader (tilt map pbm pgm png); empty = detect

@@ -1,8 +1,7 @@
 // Images as worlds: PBM (P1/P4), PGM (P2/P5) and PNG (libpng). A pixel is free when its
 // brightness / maxval is above ReadOptions::threshold (default 0.5). An image may first be
-// resampled to a grid size (nearest pixel or box average, docs/formats.md): that is how
-// the paper's 660 x 800 leaf picture becomes its 133 x 148 world. Every free cell holds a
-// particle. Writers: P4 PBM and P5 PGM.
+// cropped and resampled to a grid size (nearest pixel or box average, docs/formats.md).
+// Every free cell holds a particle. Writers: P4 PBM and P5 PGM.
 #include <png.h>
 
 #include <cmath>
@@ -46,7 +45,29 @@ double box_average(const Grey& g, std::int64_t gw, std::int64_t gh, std::int64_t
   return area > 0 ? sum / area : 0;
 }
 
-World grey_to_world(const Grey& g, const std::string& name, const ReadOptions& o) {
+// Cuts the crop rectangle out of the image (checked against its size).
+Grey crop(const Grey& g, const std::string& name, const ReadOptions& o) {
+  if (o.crop_width == 0 && o.crop_height == 0) return g;
+  if (o.crop_width <= 0 || o.crop_height <= 0 || o.crop_x < 0 || o.crop_y < 0)
+    throw InputError("--crop", 0, 0, "expected X,Y,W,H with W and H positive");
+  if (std::int64_t{o.crop_x} + o.crop_width > g.width || std::int64_t{o.crop_y} + o.crop_height > g.height)
+    throw InputError(name, 1, 1, "crop rectangle " + std::to_string(o.crop_x) + "," + std::to_string(o.crop_y) + "," +
+                                     std::to_string(o.crop_width) + "," + std::to_string(o.crop_height) +
+                                     " does not fit the " + std::to_string(g.width) + " x " + std::to_string(g.height) +
+                                     " image");
+  Grey c;
+  c.width = o.crop_width;
+  c.height = o.crop_height;
+  c.maxval = g.maxval;
+  c.v.resize(static_cast<std::size_t>(c.width * c.height));
+  for (std::int64_t y = 0; y < c.height; ++y)
+    for (std::int64_t x = 0; x < c.width; ++x)
+      c.v[static_cast<std::size_t>(y * c.width + x)] = g.v[static_cast<std::size_t>((y + o.crop_y) * g.width + x + o.crop_x)];
+  return c;
+}
+
+World grey_to_world(const Grey& image, const std::string& name, const ReadOptions& o) {
+  const Grey g = crop(image, name, o);
   if (!(o.threshold >= 0 && o.threshold < 1))
     throw InputError("--threshold", 0, 0, "threshold must be in [0, 1), got " + std::to_string(o.threshold));
   if ((o.resize_width > 0) != (o.resize_height > 0) || o.resize_width < 0 || o.resize_height < 0)

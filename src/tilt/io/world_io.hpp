@@ -35,6 +35,10 @@ struct ReadOptions {
   double threshold = 0.5;            ///< image: free iff brightness/maxval > threshold
   bool largest_component = false;    ///< keep only the largest 4/6-connected free component (any format)
   bool swamp_water_blocked = false;  ///< .map: `S` and `W` are obstacles instead of free
+  int crop_x = 0;                    ///< image: left column of the crop rectangle
+  int crop_y = 0;                    ///< image: top row of the crop rectangle
+  int crop_width = 0;                ///< image: crop to this many columns first (0 = no crop)
+  int crop_height = 0;               ///< image: crop to this many rows first (0 = no crop)
   int resize_width = 0;              ///< image: resample to this many columns (0 = keep)
   int resize_height = 0;             ///< image: resample to this many rows (0 = keep)
   Resample resample = Resample::Nearest;  ///< image: how to resample when resizing
