@@ -1,8 +1,8 @@
 # Collection planners. Each planner family adds its sources to the list below.
 add_library(tilt_plan
   plan_result.cpp
-  free_space.cpp collect_ab.cpp sticky_target.cpp
+  free_space.cpp collect_ab.cpp sticky_target.cpp merge_words.cpp greedy.cpp plan_shortening.cpp beam.cpp
   bfs.cpp exact_search.cpp
 )
 target_include_directories(tilt_plan PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tilt_plan PUBLIC tilt_core)
+target_link_libraries(tilt_plan PUBLIC tilt_core tilt_analysis)

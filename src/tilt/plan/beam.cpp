@@ -1,0 +1,302 @@
+#include "tilt/plan/beam.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "tilt/plan/fast_popcount.hpp"
+
+namespace tilt::plan {
+namespace {
+
+// out[q] = t[q + s] for every bit q (bits shifted in from outside are zero).
+void shift_towards_low(const std::uint64_t* t, std::uint64_t* out, std::size_t n, std::int64_t s) {
+  if (s >= 0) {
+    const std::size_t qw = static_cast<std::size_t>(s) >> 6;
+    const unsigned r = static_cast<unsigned>(s & 63);
+    for (std::size_t j = 0; j < n; ++j) {
+      std::uint64_t v = 0;
+      if (j + qw < n) {
+        v = t[j + qw] >> r;
+        if (r && j + qw + 1 < n) v |= t[j + qw + 1] << (64 - r);
+      }
+      out[j] = v;
+    }
+  } else {
+    const std::size_t qw = static_cast<std::size_t>(-s) >> 6;
+    const unsigned r = static_cast<unsigned>((-s) & 63);
+    for (std::size_t j = n; j-- > 0;) {
+      std::uint64_t v = 0;
+      if (j >= qw) {
+        v = t[j - qw] << r;
+        if (r && j >= qw + 1) v |= t[j - qw - 1] >> (64 - r);
+      }
+      out[j] = v;
+    }
+  }
+}
+
+// Preimages of cell sets under one command, for small particles.
+class Preimage {
+ public:
+  explicit Preimage(const Engine& engine) : engine_(engine), world_(engine.world()) {
+    const auto n = static_cast<std::size_t>(world_.grid_size());
+    words_ = (n + 63) / 64;
+    maximal_ = engine.model().maximal();
+    const std::int64_t w = world_.width(), plane = std::int64_t{world_.width()} * world_.height();
+    const std::int64_t shift[6] = {-w, w, -1, 1, -plane, plane};
+    for (auto d : world_.directions()) {
+      const auto k = static_cast<std::size_t>(d);
+      shift_[k] = shift[k];
+      movable_[k] = Bitset(n);
+      still_[k] = Bitset(n);
+      for (auto c : world_.free_cells()) {
+        if (world_.neighbour(c, d) != no_cell)
+          movable_[k].set(static_cast<std::size_t>(c));
+        else
+          still_[k].set(static_cast<std::size_t>(c));
+      }
+      if (maximal_) {
+        // Cells grouped by where they slide to: pre(T) = union of the groups of T's cells.
+        std::vector<std::vector<std::int32_t>> groups(n);
+        for (auto c : world_.free_cells()) groups[static_cast<std::size_t>(engine.slide(c, d))].push_back(c);
+        for (auto c : world_.free_cells()) {
+          auto& g = groups[static_cast<std::size_t>(c)];
+          if (g.empty()) continue;
+          front_[k].push_back(c);
+          group_begin_[k].push_back(static_cast<std::int32_t>(group_cells_[k].size()));
+          group_cells_[k].insert(group_cells_[k].end(), g.begin(), g.end());
+        }
+        group_begin_[k].push_back(static_cast<std::int32_t>(group_cells_[k].size()));
+      }
+    }
+  }
+  std::size_t words() const { return words_; }
+  /// out = pre(t, d); both arrays of words() words.
+  void apply(const std::uint64_t* t, Direction d, std::uint64_t* out) const {
+    const auto k = static_cast<std::size_t>(d);
+    if (!maximal_) {
+      shift_towards_low(t, out, words_, shift_[k]);
+      const auto* m = movable_[k].words();
+      const auto* s = still_[k].words();
+      for (std::size_t j = 0; j < words_; ++j) out[j] = (out[j] & m[j]) | (t[j] & s[j]);
+      return;
+    }
+    std::memset(out, 0, words_ * 8);
+    const auto& fronts = front_[k];
+    for (std::size_t g = 0; g < fronts.size(); ++g) {
+      const auto f = static_cast<std::size_t>(fronts[g]);
+      if (!((t[f >> 6] >> (f & 63)) & 1u)) continue;
+      for (auto i = group_begin_[k][g]; i < group_begin_[k][g + 1]; ++i) {
+        const auto c = static_cast<std::size_t>(group_cells_[k][static_cast<std::size_t>(i)]);
+        out[c >> 6] |= std::uint64_t{1} << (c & 63);
+      }
+    }
+  }
+
+ private:
+  const Engine& engine_;
+  const World& world_;
+  std::size_t words_ = 0;
+  bool maximal_ = false;
+  std::int64_t shift_[6] = {};
+  Bitset movable_[6], still_[6];
+  std::vector<std::int32_t> front_[6], group_begin_[6], group_cells_[6];
+};
+
+std::uint64_t hash_words(const std::uint64_t* w, std::size_t n) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (std::size_t j = 0; j < n; ++j) {
+    h ^= w[j] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+  }
+  return h ^ (h >> 33);
+}
+
+std::size_t popcount_and(const std::uint64_t* a, const std::uint64_t* b, std::size_t n) {
+  return detail::popcount_and_words(a, b, n);
+}
+std::size_t popcount(const std::uint64_t* a, std::size_t n) { return detail::popcount_words(a, n); }
+
+}  // namespace
+
+PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits, const BeamOptions& options) {
+  const Deadline deadline(limits.max_seconds);
+  const World& world = engine.world();
+  PlanResult result;
+  result.algorithm = "beam";
+  result.strategy = "backward_preimage";
+  const auto finish = [&](Status s, std::string note) -> PlanResult {
+    result.status = s;
+    if (!note.empty()) result.note = result.note.empty() ? note : result.note + "; " + note;
+    result.seconds = deadline.elapsed();
+    if (s != Status::Found) {
+      result.plan.clear();
+      result.has_plan = false;
+    }
+    return std::move(result);
+  };
+  if (engine.model().large()) return finish(Status::LimitReached, "backward beam search is for small particles only");
+  const std::size_t need = start.count();
+  result.lower_bound = need > 1 ? 1 : 0;
+  if (need == 0) return finish(Status::LimitReached, "no particles");
+  if (need == 1 && (!options.cell || start.test(static_cast<std::size_t>(*options.cell)))) {
+    result.has_plan = true;
+    return finish(Status::Found, "");
+  }
+
+  const Preimage pre(engine);
+  const std::size_t W = pre.words();
+  std::size_t width = std::max<std::size_t>(1, options.width);
+  const auto bytes_for = [&](std::size_t b) { return static_cast<double>(b) * 5.0 * static_cast<double>(W) * 8.0 + 64.0 * b; };
+  if (limits.max_memory_mb && bytes_for(width) > static_cast<double>(limits.max_memory_mb) * (1 << 20)) {
+    const auto fit = static_cast<std::size_t>(static_cast<double>(limits.max_memory_mb) * (1 << 20) / bytes_for(1));
+    if (fit < 1) return finish(Status::LimitReached, "memory limit too small for one beam entry");
+    result.note = "width lowered from " + std::to_string(width) + " to " + std::to_string(fit) + " by the memory limit";
+    width = fit;
+  }
+  const std::size_t max_depth = options.max_depth ? options.max_depth : 4 * static_cast<std::size_t>(world.free_count()) + 64;
+
+  // Seed: the requested cell, or the `width` cells with the largest one-step preimages.
+  std::vector<std::int32_t> seeds;
+  if (options.cell) {
+    seeds.push_back(*options.cell);
+  } else {
+    std::vector<std::pair<std::size_t, std::int32_t>> scored;
+    std::vector<std::uint64_t> one(W), out(W);
+    for (auto c : world.free_cells()) {
+      std::fill(one.begin(), one.end(), 0);
+      one[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
+      std::size_t best = 0;
+      for (auto d : world.directions()) {
+        pre.apply(one.data(), d, out.data());
+        best = std::max(best, popcount(out.data(), W));
+      }
+      scored.emplace_back(best, c);
+    }
+    std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < scored.size() && i < width; ++i) seeds.push_back(scored[i].second);
+  }
+  std::vector<std::uint64_t> cur(seeds.size() * W, 0);
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const auto c = static_cast<std::size_t>(seeds[i]);
+    cur[i * W + (c >> 6)] |= std::uint64_t{1} << (c & 63);
+  }
+  std::size_t cur_count = seeds.size();
+
+  struct Link {
+    std::uint32_t parent;
+    std::uint8_t letter;
+  };
+  std::vector<std::vector<Link>> levels;
+  const auto dirs = world.directions();
+  std::vector<std::uint64_t> next;
+  std::vector<std::uint32_t> table;  // open addressing over child indices (+1; 0 = empty)
+  std::vector<std::uint64_t> hashes;
+  std::vector<Link> links;
+  std::vector<std::size_t> covered, sizes, order;
+  const std::uint64_t* s = start.words();
+
+  for (std::size_t depth = 1; depth <= max_depth; ++depth) {
+    if (deadline.expired()) return finish(Status::LimitReached, "time limit reached at depth " + std::to_string(depth));
+    if (limits.max_horizon && depth > limits.max_horizon)
+      return finish(Status::LimitReached, "plan length limit (max_horizon) reached");
+    const std::size_t cap = cur_count * dirs.size();
+    next.resize(cap * W);
+    std::size_t tsize = 1;
+    while (tsize < 2 * cap) tsize <<= 1;
+    table.assign(tsize, 0);
+    hashes.resize(cap);
+    links.resize(cap);
+    covered.resize(cap);
+    sizes.resize(cap);
+    std::size_t made = 0;
+    std::int64_t goal = -1;
+    for (std::size_t p = 0; p < cur_count && goal < 0; ++p) {
+      if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes)
+        return finish(Status::LimitReached, "node limit reached");
+      ++result.nodes_expanded;
+      const std::uint64_t* parent = cur.data() + p * W;
+      for (auto d : dirs) {
+        std::uint64_t* child = next.data() + made * W;
+        pre.apply(parent, d, child);
+        if (std::memcmp(child, parent, W * 8) == 0) continue;
+        const std::size_t size = popcount(child, W);
+        if (size == 0) continue;
+        const auto h = hash_words(child, W);
+        std::size_t slot = static_cast<std::size_t>(h) & (tsize - 1);
+        bool dup = false;
+        while (table[slot]) {
+          const auto other = table[slot] - 1;
+          if (hashes[other] == h && std::memcmp(next.data() + other * W, child, W * 8) == 0) {
+            dup = true;
+            break;
+          }
+          slot = (slot + 1) & (tsize - 1);
+        }
+        if (dup) continue;
+        table[slot] = static_cast<std::uint32_t>(made + 1);
+        hashes[made] = h;
+        links[made] = {static_cast<std::uint32_t>(p), static_cast<std::uint8_t>(d)};
+        covered[made] = popcount_and(child, s, W);
+        sizes[made] = size;
+        if (covered[made] == need) {
+          goal = static_cast<std::int64_t>(made);
+          ++made;
+          break;
+        }
+        ++made;
+      }
+    }
+    if (goal >= 0) {
+      // Walk back: the letters from the deepest preimage step to the first are the plan.
+      Plan plan;
+      plan.push_back(static_cast<Direction>(links[static_cast<std::size_t>(goal)].letter));
+      std::size_t idx = links[static_cast<std::size_t>(goal)].parent;
+      for (std::size_t l = levels.size(); l-- > 0;) {
+        plan.push_back(static_cast<Direction>(levels[l][idx].letter));
+        idx = levels[l][idx].parent;
+      }
+      Bitset check = start;
+      engine.apply(check, plan);
+      const bool ok = check.count() == 1 &&
+                      (!options.cell || check.test(static_cast<std::size_t>(*options.cell)));
+      if (!ok) throw std::logic_error("beam_collect: backward plan does not collect forwards");
+      result.plan = std::move(plan);
+      result.has_plan = true;
+      result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb,
+                                                      (next.capacity() + cur.capacity()) * 8 >> 20);
+      return finish(Status::Found, "");
+    }
+    if (made == 0) return finish(Status::LimitReached, "the beam died out (every preimage empty or unchanged)");
+    // Keep the best `width`: most start cells covered, then largest set, then first made.
+    order.resize(made);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    const auto better = [&](std::size_t a, std::size_t b) {
+      if (covered[a] != covered[b]) return covered[a] > covered[b];
+      if (sizes[a] != sizes[b]) return sizes[a] > sizes[b];
+      return a < b;
+    };
+    if (made > width) {
+      std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(width), order.end(), better);
+      order.resize(width);
+    }
+    std::sort(order.begin(), order.end(), better);
+    std::vector<Link> kept(order.size());
+    cur.resize(order.size() * W);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      kept[i] = links[order[i]];
+      std::memcpy(cur.data() + i * W, next.data() + order[i] * W, W * 8);
+    }
+    cur_count = order.size();
+    levels.push_back(std::move(kept));
+    result.peak_memory_mb = std::max<std::uint64_t>(
+        result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + levels.size() * width * sizeof(Link)) >> 20);
+  }
+  return finish(Status::LimitReached, "depth limit reached");
+}
+
+}  // namespace tilt::plan

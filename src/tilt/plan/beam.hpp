@@ -1,0 +1,40 @@
+#pragma once
+// Beam search for collecting small particles, run BACKWARDS: a plan w collects the start
+// configuration S into one cell g iff S is contained in the preimage of {g} under w. The
+// search starts from every single cell, repeatedly replaces each set P by its preimages
+// pre(P, d) = {q : q·d ∈ P} for every command d, and keeps the `width` best sets per depth
+// (most start cells covered, then largest preimage; duplicates removed). The first set that
+// contains S yields the plan (its commands in the reverse order of the preimage steps).
+//
+// Why backwards: forward, the cardinality of a configuration is a poor guide once few
+// particles are left far apart (long plateaus); backwards, the preimage of a cell grows
+// steadily as the basin it drains, and its size is an informative, cheap (bit-parallel)
+// score. On the 8,493-cell leaf this finds plans of about 950 moves with width 100 and
+// far shorter ones with wider beams (docs/algorithms.md). Both directions need no pair
+// graph. A plan found here is always re-checked forwards with the Engine.
+#include <cstddef>
+#include <optional>
+
+#include "tilt/core/bitset.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/core/limits.hpp"
+#include "tilt/plan/plan_result.hpp"
+
+namespace tilt::plan {
+
+/// Options of beam_collect().
+struct BeamOptions {
+  std::size_t width = 1000;          ///< sets kept per depth
+  std::size_t max_depth = 0;         ///< give up beyond this depth (0: 4 * free cells + 64)
+  std::optional<std::int32_t> cell;  ///< collect in this cell (start the search there only)
+};
+
+/// Backward beam search (see above) for small particles, discrete or maximal moves.
+/// Found with the plan (never claimed optimal); LimitReached when a limit (max_seconds,
+/// max_memory_mb, max_horizon, max_nodes = sets expanded) or max_depth stops it, or when
+/// the beam dies out (every preimage empty or already seen) — a heuristic failure, not a
+/// proof. Never returns Infeasible.
+PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits,
+                        const BeamOptions& options = {});
+
+}  // namespace tilt::plan
