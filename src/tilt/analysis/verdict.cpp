@@ -195,6 +195,40 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
     for (auto p : particles) holds[static_cast<std::size_t>(comp.of(world, p))] = true;
     a.facts.particle_components = static_cast<std::int32_t>(std::count(holds.begin(), holds.end(), true));
   }
+  // The pair graph (small particles): built once; its counts are reported as facts even
+  // when a cheaper criterion decides first.
+  std::optional<PairGraph> g;
+  bool pair_graph_tried = false;
+  auto pair_facts = [&]() {
+    if (model.large() || pair_graph_tried) return;
+    pair_graph_tried = true;
+    a.facts.pair_graph_bytes_needed = PairGraph::table_bytes(world.free_count());
+    Limits pg_limits = limits;
+    if (limits.max_seconds > 0) pg_limits.max_seconds = std::max(0.001, limits.max_seconds - deadline.elapsed());
+    g = build_pair_graph(world, model.move, pg_limits);
+    if (!g) return;
+    a.facts.pair_graph_built = true;
+    a.facts.pairs = g->pairs();
+    a.facts.mergeable_pairs = g->mergeable_pairs();
+    a.facts.unmergeable_pairs = g->unmergeable_pairs();
+    a.facts.max_merge_distance = g->max_distance();
+    // World-level fact: every configuration in the first particle's component is
+    // collectable iff every pair of cells in it is mergeable.
+    const auto pc = comp.of(world, particles.front());
+    bool all = true;
+    const auto n = static_cast<std::uint32_t>(world.free_count());
+    for (std::uint32_t j = 1; j < n && all; ++j) {
+      if (comp.dense_component[j] != pc) continue;
+      for (std::uint32_t i = 0; i < j; ++i)
+        if (comp.dense_component[i] == pc &&
+            g->distance_dense(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j)) < 0) {
+          all = false;
+          break;
+        }
+    }
+    a.facts.every_configuration_collectable = all;
+  };
+
   if (engine.collected(start)) {
     a.verdict = Verdict::Collectable;
     a.reason = Reason::AlreadyCollected;
@@ -228,6 +262,7 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
         a.explanation = "the particles at " + cell_text(world, q) + " and " + cell_text(world, p) +
                         " lie in different components of the free space (" +
                         std::to_string(comp.count()) + " components), so they can never meet";
+        pair_facts();
         return finish();
       }
   }
@@ -266,15 +301,12 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
       a.explanation = "the particles at " + cell_text(world, p) + " and " + cell_text(world, q) +
                       " are trapped in different closed regions that no " + std::string(to_string(model.move)) +
                       " move leaves (" + std::to_string(occupied) + " occupied traps), so they can never meet";
+      pair_facts();
       return finish();
     }
   }
 
-  // The pair graph: necessary and sufficient pairwise conditions.
-  a.facts.pair_graph_bytes_needed = PairGraph::table_bytes(world.free_count());
-  Limits pg_limits = limits;
-  if (limits.max_seconds > 0) pg_limits.max_seconds = std::max(0.001, limits.max_seconds - deadline.elapsed());
-  const auto g = build_pair_graph(world, model.move, pg_limits);
+  pair_facts();
   if (!g) {
     a.verdict = Verdict::Unknown;
     a.reason = Reason::LimitReached;
@@ -286,28 +318,7 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
                              "decide this world";
     return finish();
   }
-  a.facts.pair_graph_built = true;
-  a.facts.pairs = g->pairs();
-  a.facts.mergeable_pairs = g->mergeable_pairs();
-  a.facts.unmergeable_pairs = g->unmergeable_pairs();
-  a.facts.max_merge_distance = g->max_distance();
-
-  // World-level fact: every configuration in the particles' components collectable iff
-  // every pair of cells in them is mergeable.
   const auto pc = comp.of(world, particles.front());
-  {
-    bool all = true;
-    const auto n = static_cast<std::uint32_t>(world.free_count());
-    for (std::uint32_t j = 1; j < n && all; ++j) {
-      if (comp.dense_component[j] != pc) continue;
-      for (std::uint32_t i = 0; i < j; ++i)
-        if (comp.dense_component[i] == pc && g->distance_dense(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j)) < 0) {
-          all = false;
-          break;
-        }
-    }
-    a.facts.every_configuration_collectable = all;
-  }
 
   // Necessary: every pair of initial particles mergeable.
   std::int32_t lower = 0;
