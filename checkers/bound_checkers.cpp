@@ -141,6 +141,9 @@ void summarise(CheckerReport& report) {
       g.x_min = std::min(g.x_min, r->x), g.x_max = std::max(g.x_max, r->x);
     }
     g.fit = fit_log_log(fx, fy);
+    for (const auto* r : runs)
+      if (r->x > 0) g.max_scaled = std::max(g.max_scaled, r->observed / std::pow(r->x, report.bound_exponent));
+    g.exceeds_bound_exponent = g.fit.valid && g.fit.points >= 3 && g.fit.ci_low > report.bound_exponent;
     report.families.push_back(std::move(g));
   }
 }
@@ -165,14 +168,16 @@ struct Range { int lo, hi; };
 // Default size ranges per family (the family's own parameter), chosen so that n spans at
 // least a decade; quick ranges keep the whole --quick sweep near a minute.
 Range default_range(const std::string& family, bool quick, bool sticky) {
-  if (family == "polyomino") return quick ? Range{8, 90} : Range{10, sticky ? 900 : 1200};
-  if (family == "maze") return quick ? Range{2, 7} : Range{2, sticky ? 22 : 24};
-  if (family == "comb") return quick ? Range{2, 9} : Range{2, sticky ? 24 : 30};
-  if (family == "spiral") return quick ? Range{3, 13} : Range{3, sticky ? 40 : 44};
-  if (family == "rooms") return quick ? Range{1, 3} : Range{1, sticky ? 7 : 8};
-  if (family == "vascular") return quick ? Range{8, 24} : Range{8, sticky ? 70 : 80};
-  if (family == "square") return quick ? Range{3, 11} : Range{3, sticky ? 30 : 36};
-  if (family == "filled_square") return quick ? Range{3, 15} : Range{3, 45};
+  // Sticky runs are validated by the reference simulator, whose large-particle step is
+  // quadratic in m: their ranges stop near a few hundred particles.
+  if (family == "polyomino") return quick ? Range{8, 120} : Range{10, sticky ? 400 : 1200};
+  if (family == "maze") return quick ? Range{2, 8} : Range{2, sticky ? 13 : 24};
+  if (family == "comb") return quick ? Range{2, 10} : Range{2, sticky ? 16 : 30};
+  if (family == "spiral") return quick ? Range{3, 15} : Range{3, sticky ? 28 : 44};
+  if (family == "rooms") return quick ? Range{1, 3} : Range{1, sticky ? 4 : 8};
+  if (family == "vascular") return quick ? Range{8, 28} : Range{8, sticky ? 40 : 80};
+  if (family == "square") return quick ? Range{3, 14} : Range{3, 30};
+  if (family == "filled_square") return quick ? Range{3, 15} : Range{3, 31};
   return quick ? Range{3, 8} : Range{3, 20};
 }
 

@@ -99,6 +99,11 @@ struct FamilyGrowth {
   double max_ratio = 0;
   LogLogFit fit;            ///< log observed against log x
   double x_min = 0, x_max = 0;
+  double max_scaled = 0;    ///< largest observed / x^bound_exponent (no constant assumed)
+  /// The whole 95% interval of the fitted exponent lies above the bound's exponent: the
+  /// growth contradicts the O(x^k) claim on this family (no single run need exceed an
+  /// explicit bound for that).
+  bool exceeds_bound_exponent = false;
 };
 
 /// A checker's verdict over a sweep.

@@ -16,3 +16,5 @@ target_link_libraries(tiltlab PRIVATE
 target_sources(tiltlab PRIVATE cmd_smt.cpp)  # smt
 target_link_libraries(tiltlab PRIVATE tilt_smt)  # smt
 target_link_libraries(tiltlab PRIVATE tilt_render)  # render, replay, experiment
+target_sources(tiltlab PRIVATE cmd_generate.cpp cmd_check.cpp)  # generate, check
+target_link_libraries(tiltlab PRIVATE tilt_generate tilt_bound_checkers)  # generate, check

@@ -20,5 +20,9 @@ void add_replay(CLI::App& app, Runner& run);
 void add_analyze(CLI::App& app, Runner& run);
 /// `tiltlab smt`: bounded-horizon reachability by Z3 (cmd_smt.cpp).
 void add_smt(CLI::App& app, Runner& run);
+/// `tiltlab generate`: seeded world families (cmd_generate.cpp).
+void add_generate(CLI::App& app, Runner& run);
+/// `tiltlab check bounds|worst`: bound checkers and worst-case search (cmd_check.cpp).
+void add_check(CLI::App& app, Runner& run);
 
 }  // namespace tilt::cli

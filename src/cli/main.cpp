@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   tilt::cli::add_replay(app, run);
   tilt::cli::add_analyze(app, run);
   tilt::cli::add_smt(app, run);
+  tilt::cli::add_generate(app, run);
+  tilt::cli::add_check(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

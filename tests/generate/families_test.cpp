@@ -200,6 +200,8 @@ TEST(Families, BadArguments) {
   EXPECT_THROW(gen::generate("vascular", 4, 0), std::invalid_argument);
   EXPECT_THROW(gen::maze(5, 0, 1.5), std::invalid_argument);
   EXPECT_THROW(gen::square(5, 0, 1.0), std::invalid_argument);
+  EXPECT_THROW(gen::generate("vascular", 100000, 0), std::invalid_argument);  // refused before any work
+  EXPECT_THROW(gen::generate("rooms", 500, 0), std::invalid_argument);
 }
 
 }  // namespace

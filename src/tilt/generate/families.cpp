@@ -365,6 +365,18 @@ bool is_family(std::string_view name) {
 }
 
 World generate(std::string_view family, int size, std::uint64_t seed, const FamilyOptions& options) {
+  {
+    // grid cells the family would allocate, checked before any work is done
+    const std::int64_t s = size;
+    const std::int64_t cells = family == "maze"    ? (2 * s - 1) * (2 * s - 1)
+                               : family == "comb"  ? (2 * s - 1) * (s + 1)
+                               : family == "rooms" ? (5 * s - 1) * (5 * s - 1)
+                               : family == "polyomino" ? 4 * s
+                                                   : s * s;
+    if (size > max_family_size || cells > max_family_cells)
+      throw std::invalid_argument("size " + std::to_string(size) + " is too large for family '" + std::string(family) +
+                                  "' (at most " + std::to_string(max_family_cells) + " grid cells)");
+  }
   World w = [&]() -> World {
     if (family == "polyomino") return random_polyomino(size, seed);
     if (family == "maze") return maze(size, seed, options.loops);

@@ -63,13 +63,19 @@ World square(int size, std::uint64_t seed, double density);
 /// if any, removed); None returns the world unchanged. Metadata are kept.
 World with_target(const World& world, TargetPlacement placement, std::uint64_t seed);
 
+/// Largest grid (cells) generate() builds: 2^22, about 160 MiB of World tables.
+inline constexpr std::int64_t max_family_cells = std::int64_t{1} << 22;
+/// Largest size parameter generate() accepts.
+inline constexpr int max_family_size = 1 << 21;
+
 /// Names of all families, in documentation order.
 const std::vector<std::string>& family_names();
 /// Whether `name` is a family.
 bool is_family(std::string_view name);
 /// A family member by name with metadata `family`, `size`, `seed` (and the options used).
-/// Throws std::invalid_argument for an unknown name or a size below the family's minimum
-/// (polyomino 1, maze 1, comb 1, spiral 1, rooms 1, vascular 5, filled_square 1, square 1).
+/// Throws std::invalid_argument for an unknown name, a size below the family's minimum
+/// (polyomino 1, maze 1, comb 1, spiral 1, rooms 1, vascular 5, filled_square 1, square 1)
+/// or a grid above max_family_cells.
 World generate(std::string_view family, int size, std::uint64_t seed, const FamilyOptions& options = {});
 
 }  // namespace tilt::generate

@@ -1,0 +1,362 @@
+// `tiltlab check bounds` and `tiltlab check worst` (issue 7): the paper's complexity
+// bounds checked on generated worlds (checkers/bound_checkers.hpp) and the worst-case
+// local search (checkers/worst_search.hpp). `check bounds` exits 0 when every bound
+// holds and 1 (printing the offending world) when one does not.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "checkers/bound_checkers.hpp"
+#include "checkers/bound_plot.hpp"
+#include "checkers/bound_stats.hpp"
+#include "checkers/worst_search.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "tilt/core/input_error.hpp"
+#include "tilt/generate/families.hpp"
+#include "tilt/io/world_io.hpp"
+#include "tilt/render/plot.hpp"
+
+namespace tilt::cli {
+namespace {
+
+// "A..B" or "A" into [lo, hi] with 1 <= lo <= hi.
+std::pair<int, int> parse_sizes(const std::string& text) {
+  auto number = [&](const std::string& s) -> int {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError("--sizes", 0, 0, "expected A..B or A with positive integers, got '" + text + "'");
+    return std::stoi(s);
+  };
+  const auto dots = text.find("..");
+  const int lo = number(dots == std::string::npos ? text : text.substr(0, dots));
+  const int hi = dots == std::string::npos ? lo : number(text.substr(dots + 2));
+  if (lo < 1 || hi < lo) throw InputError("--sizes", 0, 0, "expected 1 <= A <= B, got '" + text + "'");
+  return {lo, hi};
+}
+
+std::vector<std::string> split_list(const std::vector<std::string>& items) {
+  std::vector<std::string> out;
+  for (const auto& item : items) {
+    std::stringstream ss(item);
+    std::string part;
+    while (std::getline(ss, part, ','))
+      if (!part.empty()) out.push_back(part);
+  }
+  return out;
+}
+
+nlohmann::json fit_json(const checkers::LogLogFit& f) {
+  nlohmann::json j;
+  if (f.valid) {
+    j["fitted_exponent"] = f.slope;
+    j["exponent_ci"] = {f.ci_low, f.ci_high};
+  } else {
+    j["fitted_exponent"] = nullptr;
+    j["exponent_ci"] = nullptr;
+  }
+  return j;
+}
+
+std::ofstream open_output(const std::string& path, const char* what) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path, 0, 0, std::string("cannot write the ") + what + " file");
+  return out;
+}
+
+// ---------------------------------------------------------------- check bounds
+
+struct BoundsOptions {
+  std::vector<std::string> families, checkers;
+  std::string sizes;
+  int seeds = 3;
+  bool quick = false, json = false, progress = false;
+  std::string csv, plot;
+  double max_seconds = 0;
+};
+
+int run_bounds(const BoundsOptions& o) {
+  checkers::SweepOptions s;
+  s.families = split_list(o.families);
+  s.checkers = split_list(o.checkers);
+  for (const auto& f : s.families)
+    if (!generate::is_family(f)) throw InputError("--family", 0, 0, "unknown family '" + f + "'");
+  for (const auto& c : s.checkers)
+    if (std::find(checkers::checker_names().begin(), checkers::checker_names().end(), c) ==
+        checkers::checker_names().end())
+      throw InputError("--checker", 0, 0, "unknown checker '" + c + "'");
+  if (!o.sizes.empty()) {
+    const auto [lo, hi] = parse_sizes(o.sizes);
+    s.min_size = lo, s.max_size = hi;
+  }
+  s.seeds = o.seeds;
+  s.quick = o.quick;
+  s.limits.max_seconds = o.max_seconds;
+  if (o.progress)
+    s.progress = [](const std::string& c, const std::string& f, int size) {
+      std::cerr << "check bounds: " << c << " " << f << " size " << size << "\n";
+    };
+  const auto reports = checkers::check_bounds(s);
+
+  bool holds = true;
+  for (const auto& r : reports) holds = holds && r.holds;
+
+  if (!o.csv.empty()) {
+    auto out = open_output(o.csv, "CSV");
+    out << "checker,family,size,seed,strategy,width,height,free_cells,particles,x,observed,bound,ratio,valid,holds\n";
+    for (const auto& r : reports)
+      for (const auto& run : r.runs)
+        out << r.name << ',' << run.family << ',' << run.size << ',' << run.seed << ',' << run.strategy << ','
+            << run.width << ',' << run.height << ',' << run.free_cells << ',' << run.particles << ','
+            << fmt::format("{:.17g},{:.17g},{:.17g},{:.6g}", run.x, run.observed, run.bound, run.ratio) << ','
+            << (run.valid ? "true" : "false") << ',' << (run.holds ? "true" : "false") << '\n';
+  }
+  if (!o.plot.empty()) {
+    for (const auto& r : reports) {
+      if (r.runs.empty()) continue;
+      checkers::plot_report(r, reports.size() == 1 ? o.plot : checkers::plot_path_for(o.plot, r.name));
+    }
+  }
+
+  if (o.json) {
+    nlohmann::json j;
+    j["holds"] = holds;
+    j["quick"] = o.quick;
+    j["seeds"] = o.seeds;
+    j["checkers"] = nlohmann::json::array();
+    for (const auto& r : reports) {
+      nlohmann::json c;
+      c["name"] = r.name;
+      c["theorem"] = r.theorem;
+      c["bound"] = r.bound;
+      c["holds"] = r.holds;
+      c["runs"] = r.runs.size();
+      c["max_ratio"] = r.max_ratio;
+      c.update(fit_json(r.fit));
+      c["bound_exponent"] = r.bound_exponent;
+      c["skipped"] = r.skipped;
+      c["families"] = nlohmann::json::array();
+      for (const auto& g : r.families) {
+        nlohmann::json fj{{"family", g.family},         {"runs", g.runs},   {"max_ratio", g.max_ratio},
+                          {"x_min", g.x_min},           {"x_max", g.x_max}, {"max_scaled", g.max_scaled},
+                          {"exceeds_bound_exponent", g.exceeds_bound_exponent}};
+        fj.update(fit_json(g.fit));
+        c["families"].push_back(fj);
+      }
+      c["violations"] = nlohmann::json::array();
+      for (const auto& run : r.runs)
+        if (!run.holds)
+          c["violations"].push_back({{"family", run.family}, {"size", run.size}, {"seed", run.seed},
+                                     {"strategy", run.strategy}, {"observed", run.observed}, {"bound", run.bound},
+                                     {"valid", run.valid}, {"note", run.note}, {"world", run.world_tilt}});
+      if (!r.note.empty()) c["note"] = r.note;
+      j["checkers"].push_back(c);
+    }
+    print_json(j);
+  } else {
+    for (const auto& r : reports) {
+      std::cout << fmt::format("{} ({}): {}\n", r.name, r.theorem, r.bound);
+      std::cout << fmt::format("  holds: {}   runs: {}   max observed/bound: {:.3g}", r.holds ? "yes" : "NO",
+                               r.runs.size(), r.max_ratio);
+      if (r.fit.valid)
+        std::cout << fmt::format("   exponent: {:.2f} [{:.2f}, {:.2f}] (bound {:g})", r.fit.slope, r.fit.ci_low,
+                                 r.fit.ci_high, r.bound_exponent);
+      std::cout << "\n";
+      for (const auto& g : r.families) {
+        std::cout << fmt::format("    {:<14} runs {:>4}  x {:>8.4g}..{:<8.4g} max ratio {:<9.3g}", g.family, g.runs,
+                                 g.x_min, g.x_max, g.max_ratio);
+        if (g.fit.valid)
+          std::cout << fmt::format(" exponent {:.2f} [{:.2f}, {:.2f}]", g.fit.slope, g.fit.ci_low, g.fit.ci_high);
+        if (g.exceeds_bound_exponent) std::cout << "  GROWS FASTER THAN x^" << fmt::format("{:g}", r.bound_exponent);
+        std::cout << "\n";
+      }
+      if (!r.note.empty()) std::cout << "  note: " << r.note << "\n";
+    }
+    std::cout << (holds ? "every bound holds\n" : "A BOUND DOES NOT HOLD\n");
+  }
+  if (!holds) {
+    for (const auto& r : reports)
+      for (const auto& run : r.runs)
+        if (!run.holds) {
+          std::cerr << fmt::format("{}: {} size {} seed {} {}: {}\n", r.name, run.family, run.size, run.seed,
+                                   run.strategy, run.note)
+                    << run.world_tilt;
+          return exit_bad_input;
+        }
+  }
+  return exit_ok;
+}
+
+// ---------------------------------------------------------------- check worst
+
+struct WorstCliOptions {
+  std::string objective = "collect_ab";
+  std::string strategy = "connect_to_first";
+  std::string sizes = "3..6";
+  int iterations = 1000;
+  std::uint64_t seed = 1;
+  double exponent = 3;
+  std::string save, csv, plot;
+  bool json = false;
+  Limits limits;
+};
+
+int run_worst(const WorstCliOptions& o) {
+  const auto objective = checkers::parse_worst_objective(o.objective);
+  if (!objective) throw InputError("--objective", 0, 0, "unknown objective '" + o.objective + "'");
+  const auto strategy = plan::parse_pair_strategy(o.strategy);
+  if (!strategy) throw InputError("--strategy", 0, 0, "unknown pair strategy '" + o.strategy + "'");
+  const auto [lo, hi] = parse_sizes(o.sizes);
+  if (hi > 64) throw InputError("--sizes", 0, 0, "the worst-case search takes boxes up to 64 x 64");
+  if (!o.save.empty()) std::filesystem::create_directories(o.save);
+  struct Row {
+    int side;
+    std::int64_t n, free_cells;
+    std::uint64_t commands;
+    double score;
+    bool valid, optimal;
+    std::string file;
+  };
+  std::vector<Row> rows;
+  for (int side = lo; side <= hi; ++side) {
+    checkers::WorstOptions w;
+    w.width = w.height = side;
+    w.objective = *objective;
+    w.strategy = *strategy;
+    w.exponent = o.exponent;
+    w.iterations = o.iterations;
+    w.seed = o.seed;
+    w.limits = o.limits;
+    auto r = checkers::worst_search(w);
+    Row row{side, static_cast<std::int64_t>(side) * side, r.free_cells, r.commands, r.score, r.valid, r.optimal, ""};
+    if (!o.save.empty()) {
+      std::string name = std::string(checkers::to_string(*objective));
+      if (*objective == checkers::WorstObjective::CollectAbSwarm || *objective == checkers::WorstObjective::CollectAbPair)
+        name += "_" + o.strategy;
+      row.file = (std::filesystem::path(o.save) / fmt::format("{}_{}x{}.tilt", name, side, side)).string();
+      io::write_world(r.world, row.file);
+    }
+    rows.push_back(row);
+  }
+  std::vector<double> xs, ys;
+  for (const auto& r : rows)
+    if (r.valid && r.commands > 0) xs.push_back(static_cast<double>(r.n)), ys.push_back(static_cast<double>(r.commands));
+  const auto fit = checkers::fit_log_log(xs, ys);
+  if (!o.csv.empty()) {
+    auto out = open_output(o.csv, "CSV");
+    out << "objective,strategy,side,n,free_cells,commands,score,cerny,cubic,valid,optimal,file\n";
+    for (const auto& r : rows) {
+      const double f = static_cast<double>(r.free_cells);
+      out << o.objective << ',' << o.strategy << ',' << r.side << ',' << r.n << ',' << r.free_cells << ','
+          << r.commands << ',' << fmt::format("{:.6g}", r.score) << ',' << (f - 1) * (f - 1) << ','
+          << (f * f * f - f) / 6 << ',' << (r.valid ? "true" : "false") << ',' << (r.optimal ? "true" : "false")
+          << ',' << r.file << '\n';
+    }
+  }
+  if (!o.plot.empty() && !rows.empty()) {
+    render::Plot p(720, 480);
+    p.set_title("worst case found: " + o.objective + (o.objective.rfind("collect_ab", 0) == 0 ? " (" + o.strategy + ")" : ""));
+    p.set_x_label("n = width x height");
+    p.set_y_label("commands");
+    p.set_log_x(true);
+    p.set_log_y(true);
+    std::vector<double> nx, worst, cerny, cube;
+    for (const auto& r : rows) {
+      const double f = static_cast<double>(r.free_cells);
+      nx.push_back(static_cast<double>(r.n));
+      worst.push_back(static_cast<double>(r.commands));
+      cerny.push_back((f - 1) * (f - 1));
+      cube.push_back(static_cast<double>(r.n) * r.n * r.n);
+    }
+    p.add_series("worst found", nx, worst, render::SeriesStyle::LineMarkers);
+    p.add_series("Cerny (F-1)^2", nx, cerny, render::SeriesStyle::Dashed);
+    p.add_series("Theorem 1 bound n^3", nx, cube, render::SeriesStyle::Dashed);
+    p.save(o.plot);
+  }
+  if (o.json) {
+    nlohmann::json j;
+    j["objective"] = o.objective;
+    if (o.objective.rfind("collect_ab", 0) == 0) j["strategy"] = o.strategy;
+    j["iterations"] = o.iterations;
+    j["seed"] = o.seed;
+    j["exponent"] = o.exponent;
+    j["worlds"] = nlohmann::json::array();
+    for (const auto& r : rows) {
+      const double f = static_cast<double>(r.free_cells);
+      nlohmann::json w{{"side", r.side},       {"n", r.n},         {"free_cells", r.free_cells},
+                       {"commands", r.commands}, {"score", r.score}, {"cerny", (f - 1) * (f - 1)},
+                       {"cubic_bound", (f * f * f - f) / 6},       {"valid", r.valid}, {"optimal", r.optimal}};
+      if (!r.file.empty()) w["file"] = r.file;
+      j["worlds"].push_back(w);
+    }
+    j.update(fit_json(fit));
+    j["bound_exponent"] = 3;
+    print_json(j);
+  } else {
+    std::cout << fmt::format("worst-case search: {}{}, {} iterations per size, seed {}\n", o.objective,
+                             o.objective.rfind("collect_ab", 0) == 0 ? " (" + o.strategy + ")" : "", o.iterations, o.seed);
+    std::cout << " side     n     F  commands   commands/n^k  (F-1)^2  (F^3-F)/6  valid\n";
+    for (const auto& r : rows) {
+      const double f = static_cast<double>(r.free_cells);
+      std::cout << fmt::format("{:>5} {:>5} {:>5} {:>9} {:>14.4g} {:>8.0f} {:>10.0f}  {}{}\n", r.side, r.n, r.free_cells,
+                               r.commands, r.score, (f - 1) * (f - 1), (f * f * f - f) / 6, r.valid ? "yes" : "NO",
+                               r.optimal ? "" : " (not proven optimal)");
+    }
+    if (fit.valid)
+      std::cout << fmt::format("growth of the worst found: exponent {:.2f} [{:.2f}, {:.2f}] in n (Theorem 1: 3)\n",
+                               fit.slope, fit.ci_low, fit.ci_high);
+  }
+  for (const auto& r : rows)
+    if (!r.valid) return exit_internal;  // a plan that failed validation is a bug
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_check(CLI::App& app, Runner& run) {
+  auto* check = app.add_subcommand("check", "Check the paper's bounds on generated worlds, or search for worst cases");
+  check->require_subcommand(1);
+
+  auto b = std::make_shared<BoundsOptions>();
+  auto* bounds = check->add_subcommand("bounds", "Run the bound checkers (Theorems 1-4, Corollaries 5-6) over world families");
+  bounds->add_option("--family", b->families, "Families to sweep (repeat or comma-separate; default: each checker's own)");
+  bounds->add_option("--checker", b->checkers, "Checkers to run (repeat or comma-separate; default: all)");
+  bounds->add_option("--sizes", b->sizes, "Family size range A..B (the family's own parameter; default per family)");
+  bounds->add_option("--seeds", b->seeds, "Seeds per size")->check(CLI::Range(1, 1000))->capture_default_str();
+  bounds->add_flag("--quick", b->quick, "Small sizes only (about a minute; part of the test suite)");
+  bounds->add_option("--csv", b->csv, "Write every run as a CSV row to FILE");
+  bounds->add_option("--plot", b->plot, "Log-log growth plots: FILE.svg|png (one per checker, FILE_<checker>.svg)");
+  bounds->add_option("--max-seconds", b->max_seconds, "Time limit per planner run (0 = none; stopped runs are skipped)")
+      ->check(CLI::NonNegativeNumber);
+  bounds->add_flag("--progress", b->progress, "Report progress on stderr");
+  bounds->add_flag("--json", b->json, "Print one JSON object");
+  bounds->callback([b, &run] { run = [b] { return run_bounds(*b); }; });
+
+  auto w = std::make_shared<WorstCliOptions>();
+  auto* worst = check->add_subcommand("worst", "Local search for the worlds (square boxes) that need the most commands");
+  worst->add_option("--objective", w->objective, "collect_ab | collect_ab_pair | best_heuristic | exact")
+      ->check(CLI::IsMember({"collect_ab", "collect_ab_pair", "best_heuristic", "exact"}))
+      ->capture_default_str();
+  worst->add_option("--strategy", w->strategy, "Pair rule for collect_ab objectives (closest, furthest, connect_to_first, "
+                                                "random, first_to_last)")
+      ->capture_default_str();
+  worst->add_option("--sizes", w->sizes, "Box sides A..B (square boxes)")->capture_default_str();
+  worst->add_option("--iterations", w->iterations, "Cell flips proposed per size")
+      ->check(CLI::Range(0, 10000000))
+      ->capture_default_str();
+  worst->add_option("--seed", w->seed, "Random seed")->capture_default_str();
+  worst->add_option("--exponent", w->exponent, "k in the score commands / n^k")->capture_default_str();
+  worst->add_option("--save", w->save, "Save the worst world of each size as DIR/<objective>_<W>x<H>.tilt");
+  worst->add_option("--csv", w->csv, "Write one CSV row per size to FILE");
+  worst->add_option("--plot", w->plot, "Log-log plot of the worst found against n, with (F-1)^2 and n^3");
+  worst->add_option("--max-nodes", w->limits.max_nodes, "Per evaluation: node limit (exact objective)");
+  worst->add_option("--max-seconds", w->limits.max_seconds, "Per evaluation: time limit")->check(CLI::NonNegativeNumber);
+  worst->add_flag("--json", w->json, "Print one JSON object");
+  worst->callback([w, &run] { run = [w] { return run_worst(*w); }; });
+}
+
+}  // namespace tilt::cli
