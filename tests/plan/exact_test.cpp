@@ -98,9 +98,10 @@ struct Case {
   int count;
 };
 
-void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too) {
+void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, const plan::ExactOptions& eo = {},
+                      const std::string& strategy_word = "", int* with_word_out = nullptr) {
   std::mt19937_64 rng(seed0);
-  int found = 0, infeasible = 0;
+  int found = 0, infeasible = 0, with_word = 0;
   for (int k = 0; k < cs.count; ++k) {
     const std::uint64_t seed = seed0 * 1000 + static_cast<std::uint64_t>(k);
     rng.seed(seed);
@@ -110,7 +111,9 @@ void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too) {
     const auto want = oracle(w, cs.model);
     Limits lim;
     lim.max_seconds = 20;
-    auto r = plan::exact_search(e, e.start(), lim);
+    auto r = plan::exact_search(e, e.start(), lim, eo);
+    if (!strategy_word.empty() && r.strategy.find(strategy_word) != std::string::npos) ++with_word;
+    if (with_word_out) *with_word_out = with_word;
     if (want) {
       ++found;
       ASSERT_EQ(r.status, plan::Status::Found) << ctx << r.note;
@@ -156,6 +159,34 @@ TEST(ExactSearch, MatchesBruteForceSmallDiscretePartialStart) {
   cs.opt.obstacle_density = 0.3;
   cs.opt.particle_density = 0.4;
   run_differential(cs, 12, false);
+}
+
+TEST(ExactSearch, MatchesBruteForceWithQuadruplesFirst) {
+  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 80};
+  cs.opt.max_width = 5;
+  cs.opt.max_height = 5;
+  cs.opt.obstacle_density = 0.25;
+  plan::ExactOptions eo;
+  eo.quadruples_after = 0;
+  int used = 0;
+  run_differential(cs, 19, false, eo, "quadruples", &used);
+  EXPECT_GT(used, cs.count / 2);  // the quadruple table was really in force
+}
+
+TEST(ExactSearch, MatchesBruteForceAfterQuadrupleRestart) {
+  for (auto mk : {MoveKind::Discrete, MoveKind::Maximal}) {
+    Case cs{Model{mk, ParticleSize::Small, false}, {}, 60};
+    cs.opt.max_width = 6;
+    cs.opt.max_height = 5;
+    cs.opt.obstacle_density = 0.25;
+    cs.opt.particle_density = mk == MoveKind::Discrete ? 1.0 : 0.6;
+    plan::ExactOptions eo;
+    eo.quadruples_after = 1;  // restart after one node with the triple bound
+    int restarted = 0;
+    run_differential(cs, mk == MoveKind::Discrete ? 20 : 22, false, eo, "after 1 nodes", &restarted);
+    // Maximal moves usually finish within a node or two; discrete ones restart often.
+    EXPECT_GT(restarted, mk == MoveKind::Discrete ? 5 : 0);
+  }
 }
 
 TEST(ExactSearch, MatchesBruteForceSmallMaximal) {

@@ -61,6 +61,11 @@ struct Automaton {
   int levels = 0;
   std::size_t words = 1;
   bool saturated = false;
+  // Quadruple merge distances (same encoding as triples), index b4[l] + b3[k] + b2[j] + i.
+  std::vector<std::uint8_t> quad;
+  std::vector<std::uint64_t> b4;
+  bool has_quads = false;
+  bool quad_saturated = false;
   std::vector<std::uint16_t> to_cell;  // distance of a lone particle to the asked cell
   std::int32_t cell = -1;              // dense index of the asked cell, or -1
 
@@ -71,7 +76,16 @@ struct Automaton {
   std::uint64_t memory_bytes() const {
     return next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 +
            pair.capacity() * 2 + to_cell.capacity() * 2 + triple.capacity() + b2.capacity() * 8 + b3.capacity() * 8 +
-           third.capacity() * 8 + pmax.capacity() + far.capacity() * 8;
+           third.capacity() * 8 + pmax.capacity() + far.capacity() * 8 + quad.capacity() + b4.capacity() * 8;
+  }
+  std::uint32_t q4(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) const {  // distinct
+    if (a > b) std::swap(a, b);
+    if (c > d) std::swap(c, d);
+    if (a > c) std::swap(a, c);
+    if (b > d) std::swap(b, d);
+    if (b > c) std::swap(b, c);
+    return quad[b4[static_cast<std::size_t>(d)] + b3[static_cast<std::size_t>(c)] + b2[static_cast<std::size_t>(b)] +
+                static_cast<std::size_t>(a)];
   }
   std::uint32_t t3(std::int32_t i, std::int32_t j, std::int32_t k) const {  // any order, distinct
     if (i > j) std::swap(i, j);
@@ -274,6 +288,106 @@ void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
     }
 }
 
+// Quadruple merge distances, built like the triples (seeds: quadruples that one command
+// maps onto at most three cells; then a bucketed backward BFS over preimages). Only for
+// worlds where the table and its buckets fit the memory budget.
+void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds) {
+  if (!A.has_triples || A.n < 4) return;
+  const auto n = static_cast<std::uint64_t>(A.n);
+  const std::uint64_t count = n * (n - 1) * (n - 2) * (n - 3) / 24;
+  const std::uint64_t bytes = count * (1 + 10);  // table + bucket entries (estimate)
+  if (count > 80'000'000 || (memory_limit && A.memory_bytes() + bytes > memory_limit)) return;
+  A.b4.resize(n + 1);
+  for (std::uint64_t k = 0; k <= n; ++k) A.b4[k] = k >= 4 ? k * (k - 1) * (k - 2) * (k - 3) / 24 : 0;
+  A.quad.assign(count, 255);
+  std::vector<std::vector<std::uint64_t>> bucket(256);
+  auto pack = [](std::uint64_t i, std::uint64_t j, std::uint64_t k, std::uint64_t l) {
+    return i | (j << 16) | (k << 32) | (l << 48);
+  };
+  const std::uint32_t dead3 = A.saturated ? 256 : 255;
+  std::size_t idx = 0;
+  for (std::int32_t l = 3; l < A.n; ++l)
+    for (std::int32_t k = 2; k < l; ++k)
+      for (std::int32_t j = 1; j < k; ++j)
+        for (std::int32_t i = 0; i < j; ++i, ++idx) {
+          std::uint32_t best = inf16;
+          for (int a = 0; a < A.letters; ++a) {
+            std::int32_t x[4] = {A.step(a, i), A.step(a, j), A.step(a, k), A.step(a, l)};
+            if (x[0] != x[1] && x[0] != x[2] && x[0] != x[3] && x[1] != x[2] && x[1] != x[3] && x[2] != x[3]) continue;
+            std::sort(x, x + 4);
+            const int u = static_cast<int>(std::unique(x, x + 4) - x);
+            std::uint32_t v;
+            if (u == 1) v = 1;
+            else if (u == 2) v = A.d(x[0], x[1]) == inf16 ? inf16 : 1u + A.d(x[0], x[1]);
+            else if (u == 3) {
+              const std::uint32_t t = A.t3(x[0], x[1], x[2]);
+              v = t >= dead3 ? inf16 : 1u + t;
+            } else continue;
+            best = std::min(best, v);
+          }
+          if (best >= inf16) continue;
+          if (best > 254) best = 254;
+          A.quad[idx] = static_cast<std::uint8_t>(best);
+          bucket[best].push_back(pack(i, j, k, l));
+        }
+  for (std::uint32_t d = 1; d < 254; ++d) {
+    if (seconds > 0 && clock.elapsed() > seconds) {
+      std::vector<std::uint8_t>().swap(A.quad);
+      return;
+    }
+    // Chunks with software prefetching: the table is far larger than the caches and
+    // every step is a random access, so the loads of a chunk are issued together.
+    auto qindex = [&](const std::int32_t* y) { return A.b4[y[3]] + A.b3[y[2]] + A.b2[y[1]] + static_cast<std::size_t>(y[0]); };
+    constexpr std::size_t chunk = 64;
+    std::vector<std::pair<std::size_t, std::uint64_t>> pending;
+    std::size_t own[chunk];
+    auto& cur = bucket[d];
+    for (std::size_t e0 = 0; e0 < cur.size(); e0 += chunk) {
+      const std::size_t e1 = std::min(cur.size(), e0 + chunk);
+      for (std::size_t e = e0; e < e1; ++e) {
+        const std::uint64_t pk = cur[e];
+        const std::int32_t y[4] = {static_cast<std::int32_t>(pk & 0xFFFF), static_cast<std::int32_t>((pk >> 16) & 0xFFFF),
+                                   static_cast<std::int32_t>((pk >> 32) & 0xFFFF), static_cast<std::int32_t>(pk >> 48)};
+        own[e - e0] = qindex(y);
+        __builtin_prefetch(A.quad.data() + own[e - e0]);
+      }
+      pending.clear();
+      for (std::size_t e = e0; e < e1; ++e) {
+        if (A.quad[own[e - e0]] != d) continue;
+        const std::uint64_t pk = cur[e];
+        const auto i = static_cast<std::int32_t>(pk & 0xFFFF), j = static_cast<std::int32_t>((pk >> 16) & 0xFFFF),
+                   k = static_cast<std::int32_t>((pk >> 32) & 0xFFFF), l = static_cast<std::int32_t>(pk >> 48);
+        for (int a = 0; a < A.letters; ++a) {
+          const std::size_t base = static_cast<std::size_t>(a) * n;
+          for (auto p = A.pre_begin[base + i]; p < A.pre_begin[base + i + 1]; ++p)
+            for (auto q = A.pre_begin[base + j]; q < A.pre_begin[base + j + 1]; ++q)
+              for (auto r = A.pre_begin[base + k]; r < A.pre_begin[base + k + 1]; ++r)
+                for (auto t = A.pre_begin[base + l]; t < A.pre_begin[base + l + 1]; ++t) {
+                  std::int32_t y[4] = {A.pre[p], A.pre[q], A.pre[r], A.pre[t]};
+                  std::sort(y, y + 4);
+                  const std::size_t qi = qindex(y);
+                  __builtin_prefetch(A.quad.data() + qi, 1);
+                  pending.emplace_back(qi, pack(y[0], y[1], y[2], y[3]));
+                }
+        }
+      }
+      for (const auto& [qi, pk] : pending) {
+        auto& slot = A.quad[qi];
+        if (slot <= d + 1) continue;
+        slot = static_cast<std::uint8_t>(d + 1);
+        bucket[d + 1].push_back(pk);
+      }
+    }
+    std::vector<std::uint64_t>().swap(bucket[d]);
+  }
+  if (!bucket[254].empty()) {
+    A.quad_saturated = true;
+    for (auto& v : A.quad)
+      if (v == 255) v = 254;
+  }
+  A.has_quads = true;
+}
+
 void set_target(Automaton& A, std::int32_t dense_cell) {
   const auto n = static_cast<std::size_t>(A.n);
   A.cell = dense_cell;
@@ -336,8 +450,14 @@ bool is_goal(const Automaton& A, const std::uint64_t* w, std::size_t words) {
 // first cell of the configuration); without it, the maximum of D2 over all pairs. Any
 // maximum over merge distances of sub-configurations is admissible; max over all
 // triples is also consistent.
+std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t h,
+                         std::int32_t ti, std::int32_t tj, std::int32_t tk, const std::int32_t* witness_in,
+                         std::int32_t* witness_out);
+
 std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
-                          std::uint32_t known) {
+                          std::uint32_t known, const std::int32_t* witness_in = nullptr,
+                          std::int32_t* witness_out = nullptr) {
+  if (witness_out) witness_out[0] = -1;
   std::uint32_t h = known;
   const std::size_t m = cells.size();
   if (A.cell >= 0)
@@ -352,6 +472,7 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
     const auto n = static_cast<std::size_t>(A.n);
     const std::size_t W = A.words;
     const auto L = static_cast<std::size_t>(A.levels);
+    std::size_t wi = n, wj = n;  // the pair of the worst triple found (when h was raised)
     for (std::size_t a = 0; a + 1 < m; ++a) {
       const auto i = static_cast<std::size_t>(cells[a]);
       if (h + 1 >= L) break;  // nothing can beat h
@@ -376,12 +497,22 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
               }
             if (!hit) break;
             ++h;
+            wi = i;
+            wj = j;
           }
           if (h >= dead) return inf16;
         }
       }
     }
-    return h;
+    if (!A.has_quads || m < 4) return h;
+    std::int32_t wk = -1;
+    if (wi < n) {  // the third particle: a cell of the configuration above level h - 1
+      const std::uint64_t* row = A.third.data() + ((A.b2[wj] + wi) * L + (h - 1)) * W;
+      for (std::size_t k = 0; k < W && wk < 0; ++k)
+        if (row[k] & bits[k]) wk = static_cast<std::int32_t>((k << 6) + static_cast<std::size_t>(std::countr_zero(row[k] & bits[k])));
+    }
+    return quad_bound(A, cells, h, wk >= 0 ? static_cast<std::int32_t>(wi) : -1, static_cast<std::int32_t>(wj), wk,
+                      witness_in, witness_out);
   }
   for (std::size_t i = 0; i + 1 < m; ++i) {
     const std::uint16_t* row = A.pair.data() + static_cast<std::size_t>(cells[i]) * A.n;
@@ -404,6 +535,41 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
         }
       }
   return h;
+}
+
+// The quadruple part of the bound: all quadruples of a small configuration; otherwise the
+// caller's witness quadruple (the image of the parent's worst quadruple) and the worst
+// triple (ti, tj, tk; ti < 0 when unknown) with every fourth particle. The worst
+// quadruple found goes to witness_out.
+std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t h,
+                         std::int32_t ti, std::int32_t tj, std::int32_t tk, const std::int32_t* witness_in,
+                         std::int32_t* witness_out) {
+  const std::uint32_t dead = A.quad_saturated ? 256 : 255;
+  const std::size_t m = cells.size();
+  auto take = [&](std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) {
+    const std::uint32_t v = A.q4(a, b, c, d);
+    if (v > h || (witness_out && witness_out[0] < 0)) {
+      if (v > h) h = v;
+      if (witness_out) {
+        witness_out[0] = a;
+        witness_out[1] = b;
+        witness_out[2] = c;
+        witness_out[3] = d;
+      }
+    }
+  };
+  if (m <= 8) {
+    for (std::size_t a = 0; a + 3 < m; ++a)
+      for (std::size_t b = a + 1; b + 2 < m; ++b)
+        for (std::size_t c = b + 1; c + 1 < m; ++c)
+          for (std::size_t d = c + 1; d < m; ++d) take(cells[a], cells[b], cells[c], cells[d]);
+    return h >= dead ? inf16 : h;
+  }
+  if (witness_in && witness_in[0] >= 0) take(witness_in[0], witness_in[1], witness_in[2], witness_in[3]);
+  if (ti >= 0)
+    for (auto x : cells)
+      if (x != ti && x != tj && x != tk) take(ti, tj, tk, x);
+  return h >= dead ? inf16 : h;
 }
 
 // Greedy pair merging (Eppstein's rule: merge the pair with the shortest merge word, walk
@@ -479,8 +645,16 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     set_target(A, dc);
   }
   build_triples(A, memory_limit, clock, limits.max_seconds > 0 ? limits.max_seconds / 4 : 0);
-  if (!A.has_pairs) r.strategy = "astar-no-pair-table";
-  else if (A.has_triples) r.strategy = "astar-triples";
+  auto name_strategy = [&]() {
+    if (!A.has_pairs) r.strategy = "astar-no-pair-table";
+    else if (A.has_quads) r.strategy = "astar-quadruples";
+    else if (A.has_triples) r.strategy = "astar-triples";
+    else r.strategy = "astar-pairs";
+  };
+  if (options.quadruples && options.quadruples_after && *options.quadruples_after == 0)
+    build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
+                limits.max_seconds > 0 ? limits.max_seconds / 2 : 0);
+  name_strategy();
   std::uint64_t peak = A.memory_bytes();
 
   // Start configuration over dense indices.
@@ -491,6 +665,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (c != no_cell) s[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
   });
   for_each_bit(s.data(), words, [&](std::int32_t c) { cells.push_back(c); });
+  const std::vector<std::int32_t> cells0 = cells;
   auto letters_to_plan = [&](const std::vector<int>& ls) {
     Plan p;
     p.reserve(ls.size());
@@ -509,7 +684,8 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     r.optimal = true;
     return finish(Status::Found, "start is already collected");
   }
-  const std::uint32_t h0 = lower_bound(A, cells, s.data(), 0);
+  std::int32_t w0[4] = {-1, -1, -1, -1};
+  const std::uint32_t h0 = lower_bound(A, cells, s.data(), 0, nullptr, w0);
   if (h0 == inf16) return finish(Status::Infeasible, "two particles can never be merged (pair graph)");
   r.lower_bound = h0;
 
@@ -556,6 +732,13 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   detail::ConfigStore store(words);
   std::vector<std::uint16_t> gval;
   std::vector<std::uint16_t> hval;  // the node's lower bound (kept for re-opened nodes)
+  // The node's worst quadruple (4 x 16 bits; all ones = none), carried to its children.
+  std::vector<std::uint64_t> wit;
+  auto pack_witness = [](const std::int32_t* w) {
+    if (w[0] < 0) return ~std::uint64_t{0};
+    return static_cast<std::uint64_t>(w[0]) | static_cast<std::uint64_t>(w[1]) << 16 |
+           static_cast<std::uint64_t>(w[2]) << 32 | static_cast<std::uint64_t>(w[3]) << 48;
+  };
   std::vector<std::vector<std::uint32_t>> open;  // buckets by f; LIFO inside
   std::uint64_t open_entries = 0;
   auto push = [&](std::uint32_t id, std::uint64_t f) {
@@ -563,17 +746,37 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     open[f].push_back(id);
     ++open_entries;
   };
-  store.insert(s.data(), detail::ConfigStore::no_node, Direction::Up);
-  gval.push_back(0);
-  hval.push_back(static_cast<std::uint16_t>(h0));
-  push(0, h0);
+  // Phases: A* with the triple bound first; when it has not finished within about the
+  // time the quadruple table takes to build (measured: ~200 ns per quadruple vs a few
+  // microseconds per node), build that table and restart with the stronger bound.
+  std::uint64_t phase_budget = 0, phase_nodes = 0;
+  if (options.quadruples && A.has_triples && !A.has_quads && A.n >= 4) {
+    const auto n = static_cast<std::uint64_t>(A.n);
+    const std::uint64_t quads = n * (n - 1) * (n - 2) * (n - 3) / 24;
+    if (quads <= 80'000'000)
+      phase_budget = options.quadruples_after ? *options.quadruples_after : std::max<std::uint64_t>(20'000, quads / 10);
+  }
+  auto init_search = [&](std::uint32_t h_root, const std::int32_t* w_root) {
+    store = detail::ConfigStore(words);
+    gval.clear();
+    hval.clear();
+    wit.clear();
+    open.clear();
+    open_entries = 0;
+    store.insert(s.data(), detail::ConfigStore::no_node, Direction::Up);
+    gval.push_back(0);
+    hval.push_back(static_cast<std::uint16_t>(h_root));
+    if (A.has_quads) wit.push_back(pack_witness(w_root));
+    push(0, h_root);
+  };
+  init_search(h0, w0);
   std::vector<std::uint64_t> child(words);
   std::vector<std::int32_t> child_cells;
   std::uint64_t fmin = h0;
   std::uint32_t goal_parent = detail::ConfigStore::no_node;
   int goal_letter = -1;
   auto memory_now = [&]() {
-    std::uint64_t b = A.memory_bytes() + store.memory_bytes() + gval.capacity() * 2 + hval.capacity() * 2 + open_entries * 4 +
+    std::uint64_t b = A.memory_bytes() + store.memory_bytes() + gval.capacity() * 2 + hval.capacity() * 2 + wit.capacity() * 8 + open_entries * 4 +
                       open.capacity() * sizeof(std::vector<std::uint32_t>);
     return b;
   };
@@ -610,7 +813,33 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       cells.clear();
       for_each_bit(store.config(id), words, [&](std::int32_t c) { cells.push_back(c); });
     }
+    if (phase_budget && ++phase_nodes > phase_budget) {
+      phase_budget = 0;
+      build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
+                  limits.max_seconds > 0 ? limits.max_seconds / 2 : 0);
+      if (A.has_quads) {
+        name_strategy();
+        r.strategy += " (after " + std::to_string(r.nodes_expanded) + " nodes with triples)";
+        std::int32_t w1[4] = {-1, -1, -1, -1};
+        const std::uint32_t h1 = std::max<std::uint32_t>(lower_bound(A, cells0, s.data(), 0, nullptr, w1),
+                                                         static_cast<std::uint32_t>(r.lower_bound));
+        best_plan_into_result();
+        cut_by_cap = false;  // a fresh, complete search starts
+        if (h1 >= ub) {  // the loop head concludes
+          open.clear();
+          if (best_len == no_bound) cut_by_cap = true;
+          continue;
+        }
+        init_search(h1, w1);
+        fmin = h1;
+        peak = std::max(peak, A.memory_bytes());
+        continue;
+      }
+    }
     const std::uint32_t hp = hval[id];
+    std::int32_t pw[4] = {-1, -1, -1, -1};
+    if (A.has_quads && wit[id] != ~std::uint64_t{0})
+      for (int k = 0; k < 4; ++k) pw[k] = static_cast<std::int32_t>((wit[id] >> (16 * k)) & 0xFFFF);
     ++r.nodes_expanded;
     if (limits.max_nodes && r.nodes_expanded > limits.max_nodes) {
       best_plan_into_result();
@@ -663,8 +892,16 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         child_cells.clear();
         for_each_bit(child.data(), words, [&](std::int32_t c) { child_cells.push_back(c); });
         // One command lowers the true distance by at most one: hp - 1 is a valid start.
-        h = lower_bound(A, child_cells, child.data(), hp > 0 ? hp - 1 : 0);
+        std::int32_t win[4] = {-1, -1, -1, -1}, wout[4] = {-1, -1, -1, -1};
+        if (pw[0] >= 0) {
+          for (int k = 0; k < 4; ++k) win[k] = A.step(a, pw[k]);
+          for (int x = 0; x < 4; ++x)
+            for (int y = x + 1; y < 4; ++y)
+              if (win[x] == win[y]) win[0] = -1;  // merged: no longer a quadruple
+        }
+        h = lower_bound(A, child_cells, child.data(), hp > 0 ? hp - 1 : 0, win[0] >= 0 ? win : nullptr, wout);
         hval.push_back(static_cast<std::uint16_t>(h));
+        if (A.has_quads) wit.push_back(pack_witness(wout));
       }
       if (h == inf16) continue;  // some pair or triple never merges: a dead end
       if (gc + h >= ub) {

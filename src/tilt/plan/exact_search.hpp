@@ -24,6 +24,13 @@ struct ExactOptions {
   std::optional<std::int32_t> cell;
   /// Compute a quick greedy upper bound (pair merging) when no incumbent is given.
   bool greedy_incumbent = true;
+  /// Small particles: also tabulate quadruple merge distances (a stronger lower bound)
+  /// when the table fits half the memory limit (n <= ~190 free cells).
+  bool quadruples = true;
+  /// Nodes expanded with the triple bound before the quadruple table is built and the
+  /// search restarts with it; 0 builds it first. Unset: C(n,4)/10 (about when the
+  /// table's build time is earned back), so easy instances never pay for it.
+  std::optional<std::uint64_t> quadruples_after;
 };
 
 /// Shortest collecting plan for any model (engine.model()), from any start configuration.
