@@ -9,3 +9,4 @@ endfunction()
 # One line per benchmark program:
 tilt_add_bench(engine_bench SOURCES engine_bench.cpp LIBS tilt_core tilt_io tilt_checkers)
 tilt_add_bench(exact_bench SOURCES exact_bench.cpp LIBS tilt_plan tilt_generate)
+tilt_add_bench(analysis_bench SOURCES analysis_bench.cpp LIBS tilt_analysis tilt_io)
