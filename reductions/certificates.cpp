@@ -110,6 +110,14 @@ ForwardPlan forward_plan(const Reduction& r, const Assignment& a) {
     plan.insert(plan.end(), route->begin(), route->end());
     swarm.apply(cells, *route);
   }
+  if (r.clauses.empty()) {  // no clause at all: D only climbs the final column
+    const auto route = local_route(swarm, {cells[0]}, r.target, 1000);
+    if (!route) {
+      out.reason = "the target cannot be reached (internal error)";
+      return out;
+    }
+    plan.insert(plan.end(), route->begin(), route->end());
+  }
   out.ok = true;
   out.plan = std::move(plan);
   return out;

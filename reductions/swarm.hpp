@@ -32,9 +32,11 @@ class Swarm {
 
  private:
   const World* world_;
-  Engine engine_;
   std::array<std::int32_t, 6> step_{};
+  // key_[d][cell] = (segment front << 36) | (distance to the front << 16), from Engine::slide.
+  std::array<std::vector<std::uint64_t>, 6> key_;
   mutable std::vector<std::uint64_t> scratch_;
+  mutable std::vector<std::uint16_t> count_;  // particles per segment front (kept all zero)
 };
 
 }  // namespace tilt::reductions

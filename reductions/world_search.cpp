@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "reductions/swarm.hpp"
 
@@ -19,31 +18,58 @@ std::string to_string(DeliverySearch::Status s) {
 
 namespace {
 
-// Configurations live in one flat arena of fixed stride; the hash set holds indices.
-struct Arena {
-  std::size_t stride = 0;
-  std::vector<std::int32_t> data;
-  const std::int32_t* at(std::uint32_t i) const { return data.data() + std::size_t{i} * stride; }
-};
-
-struct KeyHash {
-  const Arena* arena;
-  std::size_t operator()(std::uint32_t i) const {
-    const auto* p = arena->at(i);
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (std::size_t k = 0; k < arena->stride; ++k) {
-      h ^= static_cast<std::uint32_t>(p[k]) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-      h *= 0xff51afd7ed558ccdull;
+// Configurations live in one flat arena of fixed stride; an open-addressing table of
+// (hash, index) pairs finds them (load kept below 1/2).
+class ConfigStore {
+ public:
+  explicit ConfigStore(std::size_t stride) : stride_(stride), slots_(1024, empty) {}
+  std::size_t size() const { return count_; }
+  const std::int32_t* at(std::uint32_t i) const { return data_.data() + std::size_t{i} * stride_; }
+  /// Inserts `cfg` (stride values) unless present; returns (index, inserted).
+  std::pair<std::uint32_t, bool> insert(const std::int32_t* cfg) {
+    if (2 * (count_ + 1) > slots_.size()) grow();
+    const std::uint64_t h = hash(cfg);
+    std::size_t mask = slots_.size() - 1, k = static_cast<std::size_t>(h) & mask;
+    while (slots_[k] != empty) {
+      const auto id = static_cast<std::uint32_t>(slots_[k]);
+      if ((slots_[k] >> 32) == (h >> 32) && std::equal(cfg, cfg + stride_, at(id))) return {id, false};
+      k = (k + 1) & mask;
     }
-    return static_cast<std::size_t>(h ^ (h >> 29));
+    const auto id = static_cast<std::uint32_t>(count_++);
+    data_.insert(data_.end(), cfg, cfg + stride_);
+    slots_[k] = (h & 0xffffffff00000000ull) | id;
+    return {id, true};
   }
-};
+  double bytes() const {
+    return static_cast<double>(data_.capacity()) * 4 + static_cast<double>(slots_.size()) * 8;
+  }
 
-struct KeyEq {
-  const Arena* arena;
-  bool operator()(std::uint32_t a, std::uint32_t b) const {
-    return std::equal(arena->at(a), arena->at(a) + arena->stride, arena->at(b));
+ private:
+  static constexpr std::uint64_t empty = ~std::uint64_t{0};
+  std::uint64_t hash(const std::int32_t* p) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (std::size_t k = 0; k < stride_; ++k) {
+      h ^= static_cast<std::uint32_t>(p[k]);
+      h *= 0xff51afd7ed558ccdull;
+      h ^= h >> 29;
+    }
+    return h;
   }
+  void grow() {
+    std::vector<std::uint64_t> old(slots_.size() * 2, empty);
+    old.swap(slots_);
+    const std::size_t mask = slots_.size() - 1;
+    for (auto e : old) {
+      if (e == empty) continue;
+      std::size_t k = static_cast<std::size_t>(hash(at(static_cast<std::uint32_t>(e)))) & mask;
+      while (slots_[k] != empty) k = (k + 1) & mask;
+      slots_[k] = e;
+    }
+  }
+  std::size_t stride_;
+  std::vector<std::int32_t> data_;
+  std::vector<std::uint64_t> slots_;
+  std::size_t count_ = 0;
 };
 
 }  // namespace
@@ -59,23 +85,16 @@ DeliverySearch search_delivery(const World& world, const Limits& limits) {
   start.push_back(*world.designated());
   for (auto c : world.particles())
     if (c != *world.designated()) start.push_back(c);
-  std::sort(start.begin() + 1, start.end());
 
-  Arena arena;
-  arena.stride = start.size();
-  arena.data = start;
-  // One extra slot at the end is the probe for lookups.
+  ConfigStore store(start.size());
+  store.insert(start.data());
   std::vector<std::uint32_t> parent{0};
-  std::vector<std::uint8_t> move{0};
+  std::vector<std::uint8_t> move{255};
   std::vector<std::uint16_t> depth{0};
-  std::unordered_set<std::uint32_t, KeyHash, KeyEq> seen(1024, KeyHash{&arena}, KeyEq{&arena});
-  seen.insert(0);
   out.configurations = 1;
 
   auto memory_mb = [&] {
-    const double bytes = static_cast<double>(arena.data.capacity()) * 4 + static_cast<double>(parent.capacity()) * 7 +
-                         static_cast<double>(seen.size()) * 24 + static_cast<double>(seen.bucket_count()) * 8;
-    return bytes / (1024.0 * 1024.0);
+    return (store.bytes() + static_cast<double>(parent.capacity()) * 7) / (1024.0 * 1024.0);
   };
   auto finish = [&](DeliverySearch::Status s, std::uint32_t goal) {
     out.status = s;
@@ -109,23 +128,20 @@ DeliverySearch search_delivery(const World& world, const Limits& limits) {
     }
     if (limits.max_horizon && depth[head] >= limits.max_horizon) continue;
     ++out.expanded;
-    cur.assign(arena.at(head), arena.at(head) + arena.stride);
+    cur.assign(store.at(head), store.at(head) + start.size());
     for (auto d : dirs) {
+      // Maximal moves are idempotent: repeating the last command changes nothing.
+      if (static_cast<std::uint8_t>(d) == move[head]) continue;
       next = cur;
       swarm.apply(next, d);
-      std::sort(next.begin() + 1, next.end());
-      const auto id = static_cast<std::uint32_t>(parent.size());
-      arena.data.insert(arena.data.end(), next.begin(), next.end());
-      if (!seen.insert(id).second) {
-        arena.data.resize(arena.data.size() - arena.stride);
-        continue;
-      }
+      const auto [id, fresh] = store.insert(next.data());
+      if (!fresh) continue;
       parent.push_back(head);
       move.push_back(static_cast<std::uint8_t>(d));
       depth.push_back(static_cast<std::uint16_t>(std::min<int>(depth[head] + 1, 65535)));
       ++out.configurations;
       if (world.is_target(next[0])) return finish(DeliverySearch::Status::Delivered, id);
-      if (id == 0xffffffffu) {
+      if (id >= 0xfffffff0u) {
         out.limit = "memory";
         return finish(DeliverySearch::Status::LimitReached, 0);
       }

@@ -1,10 +1,12 @@
 #pragma once
 // Exhaustive delivery search (the reduction's own verifier, trusting no planner): breadth-
 // first search over every configuration of large particles under maximal moves reachable
-// from the world's start, with the designated particle's cell kept apart from the others
-// (canonical key: designated cell, then the other cells sorted). It answers "can the
-// designated particle reach a target cell?" exactly, with a shortest plan when it can,
-// or reports that a limit was hit.
+// from the world's start. A configuration is the list of particle cells in identity order
+// (the designated particle first), stepped by reductions::Swarm; identities are kept, so a
+// configuration and its relabelling count twice — exact all the same, and in the gadget
+// worlds no two particles can ever trade places, so nothing is counted twice there. It
+// answers "can the designated particle reach a target cell?" exactly, with a shortest plan
+// when it can, or reports that a limit was hit.
 #include <cstdint>
 #include <string>
 
