@@ -334,6 +334,19 @@ Lit Encoding::goal_literal() {
       std::vector<Lit> all;
       for (std::size_t c = 0; c < n; ++c)
         all.push_back(goal_.configuration->test(static_cast<std::size_t>(free[c])) ? o[c] : -o[c]);
+      // Redundant invariant, so that Z3 refutes a wrong particle count at once instead of
+      // by exhausting all command sequences: large particles without sticky targets keep
+      // their number; small ones and sticky targets never increase it.
+      const std::size_t m = particles_;
+      std::vector<Lit> live;
+      for (Lit a : o)
+        if (a != lit_false) live.push_back(a);
+      std::vector<Lit> at_least(m + 2, lit_false);  // at_least[j]: >= j of the cells so far
+      at_least[0] = lit_true;
+      for (Lit a : live)
+        for (std::size_t j = m + 1; j >= 1; --j) at_least[j] = cnf_.or2(at_least[j], cnf_.and2(a, at_least[j - 1]));
+      all.push_back(-at_least[m + 1]);
+      if (model_.large() && !model_.sticky) all.push_back(at_least[m]);
       return cnf_.and_n(std::move(all));
     }
   }
