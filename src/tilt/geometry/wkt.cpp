@@ -1,0 +1,183 @@
+// WKT reading (CGAL::IO::read_polygon_WKT / read_multi_polygon_WKT, which parse one line,
+// so the text is joined into one line first) and exact rasterisation (see wkt.hpp for the
+// rule). For every polygon: each edge marks the cells whose open square it meets (exact
+// segment/square intersection with Epeck: the clipped part's midpoint lies strictly
+// inside); every unmarked cell whose centre is inside the polygon (bounded side of the
+// outer ring, not inside or on a hole) is free.
+#include "tilt/geometry/wkt.hpp"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/WKT.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "tilt/core/input_error.hpp"
+
+namespace tilt::geometry {
+namespace {
+
+using Ki = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Ke = CGAL::Exact_predicates_exact_constructions_kernel;
+using PolyI = CGAL::Polygon_with_holes_2<Ki>;
+using RingE = CGAL::Polygon_2<Ke>;
+
+struct PolyE {
+  RingE outer;
+  std::vector<RingE> holes;
+};
+
+RingE to_exact(const CGAL::Polygon_2<Ki>& r) {
+  RingE out;
+  for (auto v = r.vertices_begin(); v != r.vertices_end(); ++v) out.push_back(Ke::Point_2(v->x(), v->y()));
+  return out;
+}
+
+bool finite_ring(const CGAL::Polygon_2<Ki>& r) {
+  for (auto v = r.vertices_begin(); v != r.vertices_end(); ++v)
+    if (!std::isfinite(v->x()) || !std::isfinite(v->y())) return false;
+  return true;
+}
+
+}  // namespace
+
+World rasterize_wkt(std::string_view text, const std::string& name, double cell_size, WktInfo* info) {
+  auto fail = [&](const std::string& msg) { return InputError(name, 1, 1, msg); };
+  if (!(cell_size > 0) || !std::isfinite(cell_size)) throw InputError("--cell-size", 0, 0, "cell size must be a positive number");
+  // One line, type keyword in upper case.
+  std::string line(text);
+  for (auto& ch : line)
+    if (ch == '\n' || ch == '\r' || ch == '\t') ch = ' ';
+  const auto first = line.find_first_not_of(' ');
+  if (first == std::string::npos) throw fail("empty WKT input (expected POLYGON or MULTIPOLYGON)");
+  line.erase(0, first);
+  std::size_t k = 0;
+  while (k < line.size() && std::isalpha(static_cast<unsigned char>(line[k]))) {
+    line[k] = static_cast<char>(std::toupper(static_cast<unsigned char>(line[k])));
+    ++k;
+  }
+  const std::string type = line.substr(0, k);
+  std::vector<PolyI> polys;
+  std::istringstream in(line);
+  if (type == "POLYGON") {
+    PolyI p;
+    if (!CGAL::IO::read_polygon_WKT(in, p)) throw fail("malformed WKT POLYGON");
+    polys.push_back(std::move(p));
+  } else if (type == "MULTIPOLYGON") {
+    if (!CGAL::IO::read_multi_polygon_WKT(in, polys)) throw fail("malformed WKT MULTIPOLYGON");
+  } else {
+    throw fail("expected a WKT POLYGON or MULTIPOLYGON, found '" + type.substr(0, 20) + "'");
+  }
+  if (polys.empty()) throw fail("the WKT holds no polygon");
+
+  WktInfo wi;
+  double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
+  bool any = false;
+  std::vector<PolyE> exact;
+  for (const auto& p : polys) {
+    const auto& o = p.outer_boundary();
+    if (o.size() < 3) throw fail("a polygon's outer ring has fewer than 3 distinct points");
+    if (!finite_ring(o)) throw fail("a coordinate is not a finite number");
+    if (o.area() == 0) throw fail("a polygon has zero area");
+    PolyE pe{to_exact(o), {}};
+    double area = std::abs(o.area());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) {
+      if (h->size() < 3) throw fail("a hole has fewer than 3 distinct points");
+      if (!finite_ring(*h)) throw fail("a coordinate is not a finite number");
+      pe.holes.push_back(to_exact(*h));
+      area -= std::abs(h->area());
+      ++wi.holes;
+    }
+    exact.push_back(std::move(pe));
+    wi.area += area;
+    ++wi.polygons;
+    const auto bb = o.bbox();
+    if (!any) {
+      min_x = bb.xmin(), min_y = bb.ymin(), max_x = bb.xmax(), max_y = bb.ymax();
+      any = true;
+    } else {
+      min_x = std::min(min_x, bb.xmin()), min_y = std::min(min_y, bb.ymin());
+      max_x = std::max(max_x, bb.xmax()), max_y = std::max(max_y, bb.ymax());
+    }
+  }
+  wi.min_x = min_x, wi.min_y = min_y, wi.max_x = max_x, wi.max_y = max_y;
+  const double cols = std::ceil((max_x - min_x) / cell_size), rows = std::ceil((max_y - min_y) / cell_size);
+  if (cols < 1 || rows < 1 || cols * rows > static_cast<double>(max_grid_cells))
+    throw fail("cell size " + std::to_string(cell_size) + " gives a " + std::to_string(cols) + " x " +
+               std::to_string(rows) + " grid (at most " + std::to_string(max_grid_cells) + " cells)");
+  const int W = static_cast<int>(cols), H = static_cast<int>(rows);
+  const Ke::FT x0(min_x), y1(max_y), S(cell_size);
+  auto square = [&](int c, int r) {
+    return Ke::Iso_rectangle_2(Ke::Point_2(x0 + S * c, y1 - S * (r + 1)), Ke::Point_2(x0 + S * (c + 1), y1 - S * r));
+  };
+  std::vector<CellKind> kinds(static_cast<std::size_t>(W) * static_cast<std::size_t>(H), CellKind::Obstacle);
+  std::vector<char> crossed(kinds.size());
+  for (const auto& pe : exact) {
+    std::fill(crossed.begin(), crossed.end(), 0);
+    auto mark_ring = [&](const RingE& ring) {
+      for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e) {
+        if (e->is_degenerate()) continue;
+        const double ax = CGAL::to_double(e->source().x()), ay = CGAL::to_double(e->source().y());
+        const double bx = CGAL::to_double(e->target().x()), by = CGAL::to_double(e->target().y());
+        const int c0 = std::max(0, static_cast<int>(std::floor((std::min(ax, bx) - min_x) / cell_size)) - 1);
+        const int c1 = std::min(W - 1, static_cast<int>(std::floor((std::max(ax, bx) - min_x) / cell_size)) + 1);
+        for (int c = c0; c <= c1; ++c) {
+          // Candidate rows: the segment's y-range over this column (doubles, one row slack).
+          const double cx0 = min_x + cell_size * c, cx1 = cx0 + cell_size;
+          double ylo = std::min(ay, by), yhi = std::max(ay, by);
+          if (bx != ax) {
+            const double t0 = std::clamp((cx0 - ax) / (bx - ax), 0.0, 1.0), t1 = std::clamp((cx1 - ax) / (bx - ax), 0.0, 1.0);
+            const double ya = ay + (by - ay) * t0, yb = ay + (by - ay) * t1;
+            ylo = std::min(ya, yb), yhi = std::max(ya, yb);
+          }
+          const int r0 = std::max(0, static_cast<int>(std::floor((max_y - yhi) / cell_size)) - 1);
+          const int r1 = std::min(H - 1, static_cast<int>(std::floor((max_y - ylo) / cell_size)) + 1);
+          for (int r = r0; r <= r1; ++r) {
+            char& flag = crossed[static_cast<std::size_t>(c) + static_cast<std::size_t>(W) * static_cast<std::size_t>(r)];
+            if (flag) continue;
+            const auto sq = square(c, r);
+            const auto hit = CGAL::intersection(*e, sq);
+            if (!hit) continue;
+            if (const auto* seg = boost::get<Ke::Segment_2>(&*hit)) {
+              if (sq.bounded_side(CGAL::midpoint(seg->source(), seg->target())) == CGAL::ON_BOUNDED_SIDE) flag = 1;
+            }
+          }
+        }
+      }
+    };
+    mark_ring(pe.outer);
+    for (const auto& h : pe.holes) mark_ring(h);
+    for (int r = 0; r < H; ++r)
+      for (int c = 0; c < W; ++c) {
+        const auto idx = static_cast<std::size_t>(c) + static_cast<std::size_t>(W) * static_cast<std::size_t>(r);
+        if (crossed[idx] || kinds[idx] != CellKind::Obstacle) continue;
+        const Ke::Point_2 centre(x0 + S * c + S / 2, y1 - S * r - S / 2);
+        if (CGAL::bounded_side_2(pe.outer.vertices_begin(), pe.outer.vertices_end(), centre) != CGAL::ON_BOUNDED_SIDE)
+          continue;
+        bool in_hole = false;
+        for (const auto& h : pe.holes)
+          if (CGAL::bounded_side_2(h.vertices_begin(), h.vertices_end(), centre) != CGAL::ON_UNBOUNDED_SIDE) in_hole = true;
+        if (!in_hole) kinds[idx] = CellKind::Free;
+      }
+  }
+  if (info) *info = wi;
+  World w(W, H, 1, std::move(kinds));
+  return w;
+}
+
+World read_wkt_world(const std::string& path, double cell_size, WktInfo* info) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, 0, "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return rasterize_wkt(ss.str(), path, cell_size, info);
+}
+
+}  // namespace tilt::geometry
