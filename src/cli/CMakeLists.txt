@@ -18,3 +18,5 @@ target_link_libraries(tiltlab PRIVATE tilt_smt)  # smt
 target_link_libraries(tiltlab PRIVATE tilt_render)  # render, replay, experiment
 target_sources(tiltlab PRIVATE cmd_generate.cpp cmd_check.cpp)  # generate, check
 target_link_libraries(tiltlab PRIVATE tilt_generate tilt_bound_checkers)  # generate, check
+target_sources(tiltlab PRIVATE cmd_collect.cpp)  # collect
+target_link_libraries(tiltlab PRIVATE tilt_plan)  # collect

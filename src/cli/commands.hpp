@@ -24,5 +24,7 @@ void add_smt(CLI::App& app, Runner& run);
 void add_generate(CLI::App& app, Runner& run);
 /// `tiltlab check bounds|worst`: bound checkers and worst-case search (cmd_check.cpp).
 void add_check(CLI::App& app, Runner& run);
+/// `tiltlab collect`: collection planners (cmd_collect.cpp).
+void add_collect(CLI::App& app, Runner& run);
 
 }  // namespace tilt::cli

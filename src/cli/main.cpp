@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   tilt::cli::add_smt(app, run);
   tilt::cli::add_generate(app, run);
   tilt::cli::add_check(app, run);
+  tilt::cli::add_collect(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -272,12 +272,15 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       return finish(Status::Found, "");
     }
     if (made == 0) return finish(Status::LimitReached, "the beam died out (every preimage empty or unchanged)");
-    // Keep the best `width`: most start cells covered, then largest set, then first made.
+    // Keep the best `width`: largest |P| + cover_weight * |P & start|, then most covered, then first made.
     order.resize(made);
     std::iota(order.begin(), order.end(), std::size_t{0});
+    const double wgt = options.cover_weight;
     const auto better = [&](std::size_t a, std::size_t b) {
+      const double sa = static_cast<double>(sizes[a]) + wgt * static_cast<double>(covered[a]);
+      const double sb = static_cast<double>(sizes[b]) + wgt * static_cast<double>(covered[b]);
+      if (sa != sb) return sa > sb;
       if (covered[a] != covered[b]) return covered[a] > covered[b];
-      if (sizes[a] != sizes[b]) return sizes[a] > sizes[b];
       return a < b;
     };
     if (made > width) {

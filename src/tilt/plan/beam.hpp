@@ -3,7 +3,7 @@
 // configuration S into one cell g iff S is contained in the preimage of {g} under w. The
 // search starts from every single cell, repeatedly replaces each set P by its preimages
 // pre(P, d) = {q : q·d ∈ P} for every command d, and keeps the `width` best sets per depth
-// (most start cells covered, then largest preimage; duplicates removed). The first set that
+// (largest preimage, with a bonus for the start cells it covers; duplicates removed). The first set that
 // contains S yields the plan (its commands in the reverse order of the preimage steps).
 //
 // Why backwards: forward, the cardinality of a configuration is a poor guide once few
@@ -27,6 +27,10 @@ struct BeamOptions {
   std::size_t width = 1000;          ///< sets kept per depth
   std::size_t max_depth = 0;         ///< give up beyond this depth (0: 4 * free cells + 64)
   std::optional<std::int32_t> cell;  ///< collect in this cell (start the search there only)
+  /// Score of a set P: |P| + cover_weight * |P & start|. Growing |P| alone always makes
+  /// progress (basins grow towards the whole space, which covers any start); weighting the
+  /// covered start cells steers towards the start but can stall when it dominates.
+  double cover_weight = 1.0;
 };
 
 /// Backward beam search (see above) for small particles, discrete or maximal moves.
