@@ -1,0 +1,345 @@
+// Heuristic planners (CollectAB, greedy pair merging, backward beam, post-optimisation,
+// Theorem 4 sticky delivery) on seeded random worlds. The backbone is: every plan a
+// heuristic returns is replayed by the independent validator (checkers::validate) and must
+// collect; a heuristic plan is never shorter than the optimum of paper_bfs; claims of
+// infeasibility agree with the exact BFS; and the paper's bounds hold on every run
+// (CollectAB <= n^3 commands per pair, Theorem 3 <= m n^3, Theorem 4 <= m D).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "checkers/plan_validator.hpp"
+#include "support/test_support.hpp"
+#include "tilt/analysis/pair_graph.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/plan/beam.hpp"
+#include "tilt/plan/bfs.hpp"
+#include "tilt/plan/collect_ab.hpp"
+#include "tilt/plan/free_space.hpp"
+#include "tilt/plan/greedy.hpp"
+#include "tilt/plan/plan_shortening.hpp"
+#include "tilt/plan/sticky_target.hpp"
+
+namespace tilt {
+namespace {
+
+constexpr Model small_discrete{MoveKind::Discrete, ParticleSize::Small, false};
+constexpr Model small_maximal{MoveKind::Maximal, ParticleSize::Small, false};
+
+void expect_collects(const World& w, const Model& m, const Plan& plan, const std::string& what) {
+  const auto v = checkers::validate(w, m, plan, Goal{});
+  EXPECT_TRUE(v.ok) << what << ": plan " << to_string(plan) << " does not collect: " << v.reason;
+}
+
+// The optimum by the paper's BFS (tiny worlds only), or nothing when not collectable.
+std::optional<std::size_t> optimum(const Engine& e) {
+  const auto r = plan::paper_bfs(e, e.start(), Limits{});
+  if (r.status == plan::Status::Infeasible) return std::nullopt;
+  EXPECT_EQ(r.status, plan::Status::Found);
+  return r.plan.size();
+}
+
+TEST(CollectAb, AllStrategiesCollectAndKeepTheoremBounds) {
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    std::mt19937_64 rng(seed);
+    test::RandomWorldOptions o;
+    o.max_width = 7;
+    o.max_height = 7;
+    o.particle_density = seed % 3 == 0 ? 0.4 : 1.0;
+    o.connected = seed % 4 != 0;  // some worlds have several components
+    const World w = test::random_world(rng, o);
+    const Engine e(w, small_discrete);
+    const auto n = static_cast<std::uint64_t>(w.width()) * static_cast<std::uint64_t>(w.height());
+    const bool one = plan::in_one_component(plan::free_components(w), e.start());
+    for (auto s : plan::all_pair_strategies) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " strategy " + std::string(plan::to_string(s)));
+      const auto r = plan::collect_ab(e, e.start(), s, seed, Limits{});
+      if (!one) {
+        EXPECT_EQ(r.status, plan::Status::Infeasible);
+        continue;
+      }
+      // Discrete moves in one component: CollectAB always succeeds (Theorem 1).
+      ASSERT_EQ(r.status, plan::Status::Found) << r.note;
+      expect_collects(w, small_discrete, r.plan, "collect_ab");
+      std::uint64_t total = 0;
+      for (const auto& p : r.pairs) {
+        EXPECT_LE(p.commands, n * n * n) << "Theorem 1 bound";
+        EXPECT_LT(p.occupied_after, p.occupied_before);
+        total += p.commands;
+      }
+      EXPECT_EQ(total, r.plan.size());
+      EXPECT_LE(total, static_cast<std::uint64_t>(e.start().count()) * n * n * n) << "Theorem 3 bound";
+      EXPECT_LE(r.pairs.size() + 1, e.start().count()) << "each CollectAB call removes a cell";
+    }
+  }
+}
+
+TEST(CollectAb, TwoParticlesNeverExceedNCubed) {
+  // Theorem 1 directly: two particles anywhere in a connected world.
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    test::RandomWorldOptions o;
+    o.max_width = 9;
+    o.max_height = 9;
+    o.connected = true;
+    World w = test::random_world(rng, o);
+    if (w.free_count() < 2) continue;
+    const auto& f = w.free_cells();
+    const auto a = f[rng() % f.size()];
+    auto b = f[rng() % f.size()];
+    if (a == b) b = f[(std::find(f.begin(), f.end(), a) - f.begin() + 1) % static_cast<std::ptrdiff_t>(f.size())];
+    w.set_particles({std::min(a, b), std::max(a, b)});
+    const Engine e(w, small_discrete);
+    const auto n = static_cast<std::uint64_t>(w.width()) * static_cast<std::uint64_t>(w.height());
+    for (auto s : {plan::PairStrategy::ConnectToFirst, plan::PairStrategy::Random}) {
+      const auto r = plan::collect_ab(e, e.start(), s, seed, Limits{});
+      ASSERT_EQ(r.status, plan::Status::Found);
+      ASSERT_EQ(r.pairs.size(), 1u);
+      EXPECT_LE(r.pairs[0].commands, n * n * n);
+      EXPECT_GE(r.pairs[0].commands, r.pairs[0].distance) << "a must at least walk to b";
+      expect_collects(w, small_discrete, r.plan, "collect_ab pair");
+    }
+  }
+}
+
+TEST(CollectAb, MaximalMovesNeverReturnABadPlan) {
+  for (std::uint64_t seed = 1; seed <= 80; ++seed) {
+    std::mt19937_64 rng(seed);
+    test::RandomWorldOptions o;
+    o.max_width = 6;
+    o.max_height = 6;
+    o.connected = true;
+    const World w = test::random_world(rng, o);
+    const Engine e(w, small_maximal);
+    for (auto s : plan::all_pair_strategies) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " strategy " + std::string(plan::to_string(s)));
+      const auto r = plan::collect_ab(e, e.start(), s, seed, Limits{});
+      EXPECT_NE(r.status, plan::Status::Infeasible) << "one component: CollectAB proves nothing under maximal moves";
+      if (r.has_plan) expect_collects(w, small_maximal, r.plan, "collect_ab maximal");
+    }
+  }
+}
+
+TEST(CollectAb, StrategyNamesRoundTrip) {
+  for (auto s : plan::all_pair_strategies) EXPECT_EQ(plan::parse_pair_strategy(plan::to_string(s)), s);
+  EXPECT_EQ(plan::parse_pair_strategy("connect-to-first"), plan::PairStrategy::ConnectToFirst);
+  EXPECT_FALSE(plan::parse_pair_strategy("nearest"));
+}
+
+TEST(CollectAb, ConnectToFirstPicksTheFirstTwoRowMajorCells) {
+  // Three particles in a corridor; the first two in row-major order are merged first.
+  std::vector<CellKind> k(7, CellKind::Free);
+  World w(7, 1, 1, k, {0, 3, 6});
+  const Engine e(w, small_discrete);
+  const auto r = plan::collect_ab(e, e.start(), plan::PairStrategy::ConnectToFirst, 1, Limits{});
+  ASSERT_EQ(r.status, plan::Status::Found);
+  ASSERT_FALSE(r.pairs.empty());
+  EXPECT_EQ(r.pairs[0].a, 0);
+  EXPECT_EQ(r.pairs[0].b, 3);
+  const auto f = plan::collect_ab(e, e.start(), plan::PairStrategy::FirstToLast, 1, Limits{});
+  ASSERT_FALSE(f.pairs.empty());
+  EXPECT_EQ(f.pairs[0].a, 0);
+  EXPECT_EQ(f.pairs[0].b, 6);
+  const auto c = plan::collect_ab(e, e.start(), plan::PairStrategy::Closest, 1, Limits{});
+  ASSERT_FALSE(c.pairs.empty());
+  EXPECT_EQ(c.pairs[0].distance, 3u);
+  const auto far = plan::collect_ab(e, e.start(), plan::PairStrategy::Furthest, 1, Limits{});
+  ASSERT_FALSE(far.pairs.empty());
+  EXPECT_EQ(far.pairs[0].distance, 6u);
+}
+
+// Greedy pair merging and the backward beam against the exact BFS on tiny worlds.
+void check_heuristics_against_bfs(const Model& model, std::uint64_t seeds) {
+  std::size_t nontrivial = 0, beam_plans = 0;  // the test must not be vacuous
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed) + " model " + std::string(to_string(model.move)));
+    std::mt19937_64 rng(seed * 7919);
+    test::RandomWorldOptions o;
+    o.max_width = 5;
+    o.max_height = 5;
+    o.particle_density = seed % 2 ? 1.0 : 0.5;
+    o.connected = seed % 5 != 0;
+    const World w = test::random_world(rng, o);
+    const Engine e(w, model);
+    const auto best = optimum(e);
+    if (best && *best >= 2) ++nontrivial;
+    const auto pg = analysis::build_pair_graph(w, model.move, Limits{});
+    ASSERT_TRUE(pg);
+    for (auto rule : {plan::GreedyRule::Eppstein, plan::GreedyRule::Rate}) {
+      const auto r = plan::greedy_collect(e, e.start(), *pg, Limits{}, plan::GreedyOptions{rule, 8, true});
+      if (r.status == plan::Status::Infeasible) {
+        EXPECT_FALSE(best) << "greedy claimed infeasible but BFS collects in " << *best;
+      }
+      if (r.has_plan) {
+        expect_collects(w, model, r.plan, "greedy");
+        ASSERT_TRUE(best);
+        EXPECT_GE(r.plan.size(), *best);
+        EXPECT_LE(r.lower_bound, *best) << "lower bound above the optimum";
+      } else if (model.move == MoveKind::Discrete && best) {
+        ADD_FAILURE() << "greedy found nothing for a collectable discrete world: " << r.note;
+      }
+    }
+    for (std::size_t width : {1u, 4u, 64u}) {
+      plan::BeamOptions bo;
+      bo.width = width;
+      const auto r = plan::beam_collect(e, e.start(), Limits{}, bo);
+      EXPECT_NE(r.status, plan::Status::Infeasible);
+      if (r.has_plan) {
+        ++beam_plans;
+        expect_collects(w, model, r.plan, "beam");
+        ASSERT_TRUE(best) << "beam collected a world BFS calls not collectable";
+        EXPECT_GE(r.plan.size(), *best);
+        const auto s = plan::shorten_plan(e, e.start(), r.plan, Limits{});
+        expect_collects(w, model, s, "shortened beam");
+        EXPECT_LE(s.size(), r.plan.size());
+        EXPECT_GE(s.size(), *best);
+      }
+    }
+  }
+  EXPECT_GT(nontrivial, seeds / 4);
+  EXPECT_GT(beam_plans, seeds);
+}
+
+TEST(Heuristics, DiscreteAgreeWithBfs) { check_heuristics_against_bfs(small_discrete, 150); }
+TEST(Heuristics, MaximalAgreeWithBfs) { check_heuristics_against_bfs(small_maximal, 150); }
+
+TEST(Heuristics, BeamCollectsOnARequestedCell) {
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    test::RandomWorldOptions o;
+    o.connected = true;
+    const World w = test::random_world(rng, o);
+    const Engine e(w, small_discrete);
+    const auto cell = w.free_cells()[rng() % w.free_cells().size()];
+    plan::BeamOptions bo;
+    bo.width = 64;
+    bo.cell = cell;
+    const auto r = plan::beam_collect(e, e.start(), Limits{}, bo);
+    if (!r.has_plan) continue;  // a heuristic may miss; it must never lie
+    ++found;
+    Goal g;
+    g.cell = cell;
+    EXPECT_TRUE(checkers::validate(w, small_discrete, r.plan, g).ok) << to_string(r.plan);
+  }
+  EXPECT_GT(found, 30);
+}
+
+TEST(Heuristics, LimitsStopWithoutAPlan) {
+  std::mt19937_64 rng(3);
+  test::RandomWorldOptions o;
+  o.max_width = 12;
+  o.max_height = 12;
+  o.obstacle_density = 0.2;
+  o.connected = true;
+  const World w = test::random_world(rng, o);
+  const Engine e(w, small_discrete);
+  Limits l;
+  l.max_horizon = 1;
+  const auto r = plan::collect_ab(e, e.start(), plan::PairStrategy::FirstToLast, 1, l);
+  if (e.start().count() > 2) {
+    EXPECT_EQ(r.status, plan::Status::LimitReached);
+    EXPECT_FALSE(r.has_plan);
+  }
+  plan::BeamOptions bo;
+  bo.width = 4;
+  const auto b = plan::beam_collect(e, e.start(), l, bo);
+  if (!b.has_plan) EXPECT_EQ(b.status, plan::Status::LimitReached);
+  Limits nodes;
+  nodes.max_nodes = 1;
+  const auto c = plan::beam_collect(e, e.start(), nodes, bo);
+  if (!c.has_plan) EXPECT_EQ(c.status, plan::Status::LimitReached);
+}
+
+TEST(PlanShortening, RandomCollectingPlansStayCollecting) {
+  // A collecting plan with random junk inserted: shortening never breaks it.
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    test::RandomWorldOptions o;
+    o.connected = true;
+    const World w = test::random_world(rng, o);
+    const Model model = seed % 2 ? small_discrete : Model{MoveKind::Discrete, ParticleSize::Large, false};
+    const Engine e(w, model);
+    Plan base;
+    if (!model.large()) {
+      base = plan::collect_ab(e, e.start(), plan::PairStrategy::Random, seed, Limits{}).plan;
+    } else {
+      base = test::random_plan(rng, w, 12);
+    }
+    Plan noisy;
+    for (auto d : base) {
+      if (rng() % 3 == 0) {
+        const auto junk = test::random_plan(rng, w, 1 + rng() % 3);
+        noisy.insert(noisy.end(), junk.begin(), junk.end());
+      }
+      noisy.push_back(d);
+    }
+    Bitset end = e.start();
+    e.apply(end, noisy);
+    const bool collects = e.collected(end);
+    const auto s = plan::shorten_plan(e, e.start(), noisy, Limits{});
+    EXPECT_LE(s.size(), noisy.size());
+    if (collects) {
+      Goal g;
+      EXPECT_TRUE(checkers::validate(w, model, s, g).ok) << to_string(noisy) << " -> " << to_string(s);
+    } else {
+      EXPECT_EQ(s, noisy) << "a non-collecting plan is returned unchanged";
+    }
+  }
+}
+
+TEST(Sticky, TheoremFourDeliversWithinMTimesD) {
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    test::RandomWorldOptions o;
+    o.max_width = 8;
+    o.max_height = 8;
+    o.particle_density = 0.5;
+    o.target_density = 0.08;
+    o.connected = seed % 3 != 0;
+    const World w = test::random_world(rng, o);
+    const Model model{MoveKind::Discrete, ParticleSize::Large, true};
+    const Engine e(w, model);
+    plan::StickyBound bound;
+    const auto r = plan::collect_sticky(e, e.start(), Limits{}, bound);
+    if (!e.sticky()) {  // no targets in this world
+      EXPECT_EQ(r.status, plan::Status::LimitReached);
+      continue;
+    }
+    // Oracle for infeasibility: some particle has no path to any target cell.
+    const auto dist = plan::free_space_distances(w, w.targets());
+    bool stranded = false;
+    e.start().for_each([&](std::size_t i) { stranded |= dist[i] < 0; });
+    if (stranded) {
+      EXPECT_EQ(r.status, plan::Status::Infeasible);
+      continue;
+    }
+    ASSERT_EQ(r.status, plan::Status::Found) << r.note;
+    ++found;
+    EXPECT_LE(r.plan.size(), bound.particles * bound.distance);
+    EXPECT_EQ(bound.commands, r.plan.size());
+    EXPECT_GE(r.plan.size(), r.lower_bound);
+    expect_collects(w, model, r.plan, "sticky");
+  }
+  EXPECT_GT(found, 50);
+}
+
+TEST(Sticky, RejectsOtherModels) {
+  std::mt19937_64 rng(1);
+  test::RandomWorldOptions o;
+  o.target_density = 0.2;
+  const World w = test::random_world(rng, o);
+  const Engine e(w, small_discrete);
+  EXPECT_EQ(plan::collect_sticky(e, e.start(), Limits{}).status, plan::Status::LimitReached);
+  const Engine m(w, Model{MoveKind::Maximal, ParticleSize::Large, true});
+  EXPECT_EQ(plan::collect_sticky(m, m.start(), Limits{}).status, plan::Status::LimitReached);
+}
+
+}  // namespace
+}  // namespace tilt
