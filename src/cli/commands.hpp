@@ -16,6 +16,8 @@ void add_convert(CLI::App& app, Runner& run);
 /// `tiltlab render` / `tiltlab replay`: pictures and the replay page (cmd_render.cpp, cmd_replay.cpp).
 void add_render(CLI::App& app, Runner& run);
 void add_replay(CLI::App& app, Runner& run);
+/// `tiltlab experiment paper`: the paper's experiments with tables and figures (cmd_experiment.cpp).
+void add_experiment(CLI::App& app, Runner& run);
 /// `tiltlab analyze`: collectability verdict, reason and witness (cmd_analyze.cpp).
 void add_analyze(CLI::App& app, Runner& run);
 /// `tiltlab smt`: bounded-horizon reachability by Z3 (cmd_smt.cpp).

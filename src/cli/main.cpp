@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   tilt::cli::add_convert(app, run);
   tilt::cli::add_render(app, run);
   tilt::cli::add_replay(app, run);
+  tilt::cli::add_experiment(app, run);
   tilt::cli::add_analyze(app, run);
   tilt::cli::add_smt(app, run);
   tilt::cli::add_generate(app, run);

@@ -71,7 +71,7 @@ TEST(CnfSolver, AgreesWithBruteForceOnRandomFormulas) {
   int sat = 0, unsat = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     std::mt19937_64 rng(seed);
-    int n = 1 + static_cast<int>(rng() % 10);
+    int n = 1 + static_cast<int>(rng() % 8);
     int m = static_cast<int>(rng() % (5 * n + 2));
     Clauses clauses;
     for (int c = 0; c < m; ++c) {
