@@ -5,7 +5,8 @@
 //   BM_ExactPolyomino/<cells>/<seed>   exact_search on tilt::generate::random_polyomino
 // Each run is one iteration (the searches are deterministic). Limits for the polyomino
 // runs come from the environment: TILT_EXACT_SECONDS (default 300), TILT_EXACT_MEMORY_MB
-// (default 4096). Results and the exact commands: docs/benchmarks.md "Exact solver".
+// (default 4096), TILT_EXACT_QUADS_AFTER (ExactOptions::quadruples_after; unset = automatic).
+// Results and the exact commands: docs/benchmarks.md "Exact solver".
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -115,8 +116,10 @@ void BM_ExactPolyomino(benchmark::State& state) {
   Limits lim;
   lim.max_seconds = env_or("TILT_EXACT_SECONDS", 300);
   lim.max_memory_mb = static_cast<std::uint64_t>(env_or("TILT_EXACT_MEMORY_MB", 4096));
+  plan::ExactOptions opt;
+  if (const char* q = std::getenv("TILT_EXACT_QUADS_AFTER")) opt.quadruples_after = std::strtoull(q, nullptr, 10);
   plan::PlanResult r;
-  for (auto _ : state) r = plan::exact_search(e, e.start(), lim);
+  for (auto _ : state) r = plan::exact_search(e, e.start(), lim, opt);
   report(state, r, w.free_count());
 }
 

@@ -291,6 +291,7 @@ void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
 // Quadruple merge distances, built like the triples (seeds: quadruples that one command
 // maps onto at most three cells; then a bucketed backward BFS over preimages). Only for
 // worlds where the table and its buckets fit the memory budget.
+// `seconds`: absolute deadline on `clock` (0 = none); an unfinished table is dropped.
 void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds) {
   if (!A.has_triples || A.n < 4) return;
   const auto n = static_cast<std::uint64_t>(A.n);
@@ -815,8 +816,9 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     }
     if (phase_budget && ++phase_nodes > phase_budget) {
       phase_budget = 0;
+      // The build may use the rest of the time limit (the deadline is absolute).
       build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
-                  limits.max_seconds > 0 ? limits.max_seconds / 2 : 0);
+                  limits.max_seconds);
       if (A.has_quads) {
         name_strategy();
         r.strategy += " (after " + std::to_string(r.nodes_expanded) + " nodes with triples)";
