@@ -5,6 +5,7 @@
 // with BFS finding nothing of length <= K, and every plan passes checkers::validate.
 // Also the paper's maps 01, 02, 18 (optima 10, 9, 9) when ../shared is present.
 #include "tilt/smt/bounded_planner.hpp"
+#include "tilt/smt/cnf_solver.hpp"
 
 #include <gtest/gtest.h>
 
@@ -281,6 +282,15 @@ TEST(BoundedPlanner, Smt2DumpHasTheQuery) {
   ASSERT_EQ(a.status, SmtStatus::Found);
   EXPECT_NE(a.smt2.find("(check-sat)"), std::string::npos);
   EXPECT_NE(a.smt2.find("(declare-const x0_u Bool)"), std::string::npos);
+  // The dump re-checked from text: sat at the optimum, unsat one horizon below it.
+  std::string err;
+  EXPECT_EQ(smt::check_smt2(a.smt2, 0, &err), smt::CnfAnswer::Result::Sat) << err;
+  o.max_horizon = static_cast<std::uint32_t>(a.plan.size()) - 1;
+  const auto b = smt::solve_bounded(w, o);
+  ASSERT_EQ(b.status, SmtStatus::NoneWithinHorizon);
+  EXPECT_EQ(smt::check_smt2(b.smt2, 0, &err), smt::CnfAnswer::Result::Unsat) << err;
+  EXPECT_EQ(smt::check_smt2("(assert (", 0, &err), smt::CnfAnswer::Result::Unknown);
+  EXPECT_FALSE(err.empty());
 }
 
 TEST(BoundedPlanner, InconsistentGoalsThrow) {

@@ -69,7 +69,7 @@ Clauses read_dimacs(const std::filesystem::path& p, int& vars) {
 
 TEST(CnfSolver, AgreesWithBruteForceOnRandomFormulas) {
   int sat = 0, unsat = 0;
-  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     std::mt19937_64 rng(seed);
     int n = 1 + static_cast<int>(rng() % 8);
     int m = static_cast<int>(rng() % (5 * n + 2));

@@ -52,4 +52,26 @@ CnfAnswer solve_cnf(int variables, const std::vector<std::vector<int>>& clauses,
   return answer;
 }
 
+CnfAnswer::Result check_smt2(const std::string& script, double max_seconds, std::string* error) {
+  try {
+    z3::context ctx;
+    z3::solver solver(ctx);
+    if (max_seconds > 0) {
+      z3::params p(ctx);
+      double ms = std::ceil(max_seconds * 1000.0);
+      p.set("timeout", static_cast<unsigned>(ms > 4.0e9 ? 4.0e9 : ms));
+      solver.set(p);
+    }
+    solver.add(ctx.parse_string(script.c_str()));
+    switch (solver.check()) {
+      case z3::sat: return CnfAnswer::Result::Sat;
+      case z3::unsat: return CnfAnswer::Result::Unsat;
+      default: return CnfAnswer::Result::Unknown;
+    }
+  } catch (const z3::exception& e) {
+    if (error) *error = e.msg();
+    return CnfAnswer::Result::Unknown;
+  }
+}
+
 }  // namespace tilt::smt
