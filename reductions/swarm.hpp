@@ -7,11 +7,11 @@
 // O(p log p) for p particles instead of O(free cells) — what makes the exhaustive search
 // of gadget worlds (hundreds of particles in tens of thousands of cells) affordable.
 // tests/reductions checks it against Engine::apply and Engine::track.
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "tilt/core/direction.hpp"
-#include "tilt/core/engine.hpp"
 #include "tilt/core/world.hpp"
 
 namespace tilt::reductions {
@@ -33,10 +33,10 @@ class Swarm {
  private:
   const World* world_;
   std::array<std::int32_t, 6> step_{};
-  // key_[d][cell] = (segment front << 36) | (distance to the front << 16), from Engine::slide.
+  // key_[d][dense cell] = (dense index of its segment front << 36) | (distance to it << 16).
   std::array<std::vector<std::uint64_t>, 6> key_;
   mutable std::vector<std::uint64_t> scratch_;
-  mutable std::vector<std::uint16_t> count_;  // particles per segment front (kept all zero)
+  mutable std::vector<std::uint16_t> count_;  // particles per segment front, by dense index (kept zero)
 };
 
 }  // namespace tilt::reductions
