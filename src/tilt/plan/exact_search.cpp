@@ -707,7 +707,8 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     }
   }
   if (options.greedy_incumbent && A.has_pairs) {
-    auto g = greedy_letters(A, s.data(), words, clock, limits.max_seconds > 0 ? limits.max_seconds / 4 : 0);
+    // Until the overall deadline (absolute on `clock`): the tables may have used time.
+    auto g = greedy_letters(A, s.data(), words, clock, limits.max_seconds);
     if (g && g->size() < best_len) {
       r.plan = letters_to_plan(*g);
       r.has_plan = true;
@@ -748,14 +749,15 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     ++open_entries;
   };
   // Phases: A* with the triple bound first; when it has not finished within about the
-  // time the quadruple table takes to build (measured: ~200 ns per quadruple vs a few
-  // microseconds per node), build that table and restart with the stronger bound.
+  // time the quadruple table takes to build (measured: ~250 ns per quadruple vs ~8 us
+  // per node, i.e. C(n,4)/30 nodes, at least 200,000), build that table and restart
+  // with the stronger bound.
   std::uint64_t phase_budget = 0, phase_nodes = 0;
   if (options.quadruples && A.has_triples && !A.has_quads && A.n >= 4) {
     const auto n = static_cast<std::uint64_t>(A.n);
     const std::uint64_t quads = n * (n - 1) * (n - 2) * (n - 3) / 24;
     if (quads <= 80'000'000)
-      phase_budget = options.quadruples_after ? *options.quadruples_after : std::max<std::uint64_t>(20'000, quads / 10);
+      phase_budget = options.quadruples_after ? *options.quadruples_after : std::max<std::uint64_t>(200'000, quads / 30);
   }
   auto init_search = [&](std::uint32_t h_root, const std::int32_t* w_root) {
     store = detail::ConfigStore(words);
