@@ -22,7 +22,7 @@ struct SimulateOptions {
   bool no_check = false;
 };
 
-// Reference replays above this many particle-steps are skipped unless --check.
+// Reference replays estimated above this many elementary steps are skipped unless --check.
 constexpr double auto_check_budget = 2e8;
 
 int simulate(const SimulateOptions& o) {
@@ -38,8 +38,11 @@ int simulate(const SimulateOptions& o) {
   config.for_each([&](std::size_t i) { cells.push_back(static_cast<std::int32_t>(i)); });
   // Grid index order is z, y, x order, as SPEC.md asks for `final`.
 
+  // The reference simulator's cost: every unit step visits every particle, and with large
+  // particles compares it with every other one (it is written to be obviously right).
   const double span = model.maximal() ? std::max({w.width(), w.height(), w.layers()}) : 1.0;
-  const double cost = static_cast<double>(w.particles().size()) * static_cast<double>(std::max<std::size_t>(plan.size(), 1)) * span;
+  const auto m = static_cast<double>(w.particles().size());
+  const double cost = (model.large() ? m * m : m) * static_cast<double>(std::max<std::size_t>(plan.size(), 1)) * span;
   const bool cross_check = !o.no_check && (o.check || cost <= auto_check_budget);
   if (cross_check) {
     const auto v = checkers::validate(w, model, plan, Goal{});

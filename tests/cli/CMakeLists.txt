@@ -18,5 +18,7 @@ endif()
 
 # One line per command's test program:
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_io_test.cpp)
-  tilt_add_cli_test(test_cli_io SOURCES cli_io_test.cpp bad_input_test.cpp)
+  tilt_add_cli_test(test_cli_io SOURCES cli_io_test.cpp bad_input_test.cpp shared_worlds_test.cpp)
 endif()
+tilt_add_cli_test(test_cli_smt SOURCES ${PROJECT_SOURCE_DIR}/tests/smt/smt_cli_test.cpp)  # smt (source kept with tests/smt)
+tilt_add_cli_test(test_cli_analysis SOURCES ${PROJECT_SOURCE_DIR}/tests/analysis/analyze_cli_test.cpp)  # analyze, info holes, convert WKT (source kept with tests/analysis)

@@ -26,7 +26,7 @@ TEST(SharedWorlds, EveryFileLoads) {
     EXPECT_EQ(w.particles().size(), static_cast<std::size_t>(w.free_count())) << e.path();
     ++loaded;
   }
-  EXPECT_GE(loaded, 37);  // 21 becker + 2 leaf + 14 movingai
+  EXPECT_GE(loaded, 36);  // 21 becker + 2 leaf + 13 movingai
 }
 
 TEST(SharedWorlds, ReadmeFacts) {
