@@ -245,7 +245,7 @@ void optimal_vs_greedy(Context& cx) {
   std::vector<double> xs_idx, paper_opt, our_opt, bfs_x, bfs_paper, bfs_ours, ex_x, ex_nodes;
   std::map<plan::PairStrategy, std::vector<double>> greedy_len;
   std::vector<std::pair<double, std::string>> ticks;
-  std::vector<double> ratio_best, ratio_mean, ratio_per[5];
+  std::vector<double> ratio_best, ratio_mean, ratio_per[5], ratio17_best, ratio17_mean, ratio17_per[5];
   int shown = 0;
   bool any_standin = false;
   // Order the maps by free cells, as the paper's figure does.
@@ -306,6 +306,8 @@ void optimal_vs_greedy(Context& cx) {
         lens.push_back(static_cast<double>(gc.length));
         greedy_len[s].push_back(static_cast<double>(gc.length));
         if (optimum && *optimum > 0) ratio_per[si].push_back(static_cast<double>(gc.length) / *optimum);
+        if (optimum && *optimum > 0 && pm.optimal && !nw.stand_in)
+          ratio17_per[si].push_back(static_cast<double>(gc.length) / *optimum);
       } else {
         row.push_back("limit");
         greedy_len[s].push_back(std::nan(""));
@@ -319,6 +321,10 @@ void optimal_vs_greedy(Context& cx) {
       mean /= static_cast<double>(lens.size());
       ratio_best.push_back(best / *optimum);
       ratio_mean.push_back(mean / *optimum);
+      if (pm.optimal && !nw.stand_in) {
+        ratio17_best.push_back(best / *optimum);
+        ratio17_mean.push_back(mean / *optimum);
+      }
       row.push_back(fmt_double(best / *optimum));
       row.push_back(fmt_double(mean / *optimum));
     } else {
@@ -328,7 +334,7 @@ void optimal_vs_greedy(Context& cx) {
     t.rows.push_back(row);
     ++shown;
     xs_idx.push_back(shown);
-    ticks.push_back({static_cast<double>(shown), nw.name.substr(6, 5)});
+    ticks.push_back({static_cast<double>(shown), nw.name.substr(7, 5)});
     paper_opt.push_back(pm.optimal && !nw.stand_in ? *pm.optimal : std::nan(""));
     our_opt.push_back(optimum ? static_cast<double>(*optimum) : std::nan(""));
 
@@ -356,13 +362,17 @@ void optimal_vs_greedy(Context& cx) {
                      std::to_string(cx.opt->seed) + ").";
   t.write(cx.out, "optimal_vs_greedy", cap1);
   Table ratios;
-  ratios.header = {"greedy rule", "mean ratio greedy / optimal", "maps"};
+  ratios.header = {"greedy rule", "mean ratio greedy / optimal (all maps with an optimum)", "maps",
+                   "mean ratio on the paper's 17 maps", "maps"};
   const char* names[5] = {"closest", "furthest", "connect to first", "random", "first to last"};
   for (int k = 0; k < 5; ++k)
-    ratios.rows.push_back({names[k], fmt_double(mean_of(ratio_per[k])), std::to_string(ratio_per[k].size())});
-  ratios.rows.push_back({"best of the five, per map", fmt_double(mean_of(ratio_best)), std::to_string(ratio_best.size())});
-  ratios.rows.push_back({"mean of the five, per map", fmt_double(mean_of(ratio_mean)), std::to_string(ratio_mean.size())});
-  ratios.rows.push_back({"paper (Fig. OptimalVsGreedy, 17 maps)", fmt_double(paper_greedy_ratio), "17"});
+    ratios.rows.push_back({names[k], fmt_double(mean_of(ratio_per[k])), std::to_string(ratio_per[k].size()),
+                           fmt_double(mean_of(ratio17_per[k])), std::to_string(ratio17_per[k].size())});
+  ratios.rows.push_back({"best of the five, per map", fmt_double(mean_of(ratio_best)), std::to_string(ratio_best.size()),
+                         fmt_double(mean_of(ratio17_best)), std::to_string(ratio17_best.size())});
+  ratios.rows.push_back({"mean of the five, per map", fmt_double(mean_of(ratio_mean)), std::to_string(ratio_mean.size()),
+                         fmt_double(mean_of(ratio17_mean)), std::to_string(ratio17_mean.size())});
+  ratios.rows.push_back({"paper (Fig. OptimalVsGreedy)", "", "", fmt_double(paper_greedy_ratio), "17"});
   ratios.write(cx.out, "greedy_ratio", "Greedy / optimal, averaged over the maps with a proven optimum.");
   nodes.write(cx.out, "bfs_nodes",
               "Nodes expanded by Alg. 1 (the paper's BFS, literal) and by tiltlab's exact solver. Alg. 1 node "
@@ -373,11 +383,13 @@ void optimal_vs_greedy(Context& cx) {
   p.set_y_label("commands to collect");
   p.set_x_label("map (ordered by free cells)");
   p.set_x_tick_labels(ticks);
-  p.add_series("paper optimal", xs_idx, paper_opt, render::SeriesStyle::Scatter).marker = render::Marker::Diamond;
-  p.add_series("tiltlab optimal", xs_idx, our_opt, render::SeriesStyle::LineMarkers);
+  p.add_series("tiltlab optimal", xs_idx, our_opt, render::SeriesStyle::LineMarkers).line_width = 2.2;
   for (auto s : plan::all_pair_strategies)
     p.add_series("greedy: " + std::string(plan::to_string(s)), xs_idx, greedy_len[s], render::SeriesStyle::LineMarkers)
         .line_width = 1.0;
+  auto& po = p.add_series("paper optimal", xs_idx, paper_opt, render::SeriesStyle::Scatter);  // drawn on top
+  po.marker = render::Marker::Cross;
+  po.color = render::rgb_hex(0x000000);
   cx.save_plot(p, "optimal_vs_greedy");
 
   render::Plot q(680, 440);
@@ -387,9 +399,11 @@ void optimal_vs_greedy(Context& cx) {
   q.set_log_y();
   std::vector<double> px;
   for (auto oi : order) px.push_back(maps[oi].second.world.free_count());
-  q.add_series("paper Alg. 1 (MATLAB)", px, bfs_paper, render::SeriesStyle::Scatter).marker = render::Marker::Diamond;
-  q.add_series("tiltlab Alg. 1", bfs_x, bfs_ours, render::SeriesStyle::Scatter);
+  q.add_series("tiltlab Alg. 1", bfs_x, bfs_ours, render::SeriesStyle::Scatter).marker = render::Marker::Square;
   q.add_series("tiltlab exact solver", ex_x, ex_nodes, render::SeriesStyle::Scatter).marker = render::Marker::Triangle;
+  auto& pb = q.add_series("paper Alg. 1 (MATLAB)", px, bfs_paper, render::SeriesStyle::Scatter);  // drawn on top
+  pb.marker = render::Marker::Cross;
+  pb.color = render::rgb_hex(0x000000);
   q.set_legend(render::LegendPosition::TopLeft);
   cx.save_plot(q, "nodes_vs_free_cells");
 
@@ -401,6 +415,8 @@ void optimal_vs_greedy(Context& cx) {
   j["maps"] = shown;
   j["mean_ratio_best_greedy"] = mean_of(ratio_best);
   j["mean_ratio_mean_greedy"] = mean_of(ratio_mean);
+  j["paper_maps_mean_ratio_best_greedy"] = mean_of(ratio17_best);
+  j["paper_maps_mean_ratio_mean_greedy"] = mean_of(ratio17_mean);
   for (int k = 0; k < 5; ++k) j["mean_ratio"][names[k]] = mean_of(ratio_per[k]);
   j["paper_ratio"] = paper_greedy_ratio;
   cx.json["optimal_vs_greedy"] = j;

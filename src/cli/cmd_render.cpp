@@ -118,7 +118,8 @@ int render_cmd(const RenderOptions& o) {
     render::draw_frames(o.output, w, model, frames, pic);
     frame_count = frames.size();
     unique_final = frames.back().unique();
-    const double cost = static_cast<double>(w.particles().size()) * static_cast<double>(std::max<std::size_t>(plan.size(), 1)) *
+    const double cost = static_cast<double>(w.particles().size()) * (model.large() ? static_cast<double>(w.particles().size()) : 1.0) *
+                        static_cast<double>(std::max<std::size_t>(plan.size(), 1)) *
                         (model.maximal() ? std::max({w.width(), w.height(), w.layers()}) : 1);
     if (cost <= validate_budget) validation = checkers::validate(w, model, plan, Goal{});
   }

@@ -38,7 +38,8 @@ int replay_cmd(const ReplayCmdOptions& o) {
   const render::ReplayTrace trace = render::replay_trace(w, model, plan, 0);
   render::write_replay(o.output, w, model, plan, r);
   std::optional<checkers::Validation> v;
-  const double cost = static_cast<double>(w.particles().size()) * static_cast<double>(std::max<std::size_t>(plan.size(), 1)) *
+  const double cost = static_cast<double>(w.particles().size()) * (model.large() ? static_cast<double>(w.particles().size()) : 1.0) *
+                        static_cast<double>(std::max<std::size_t>(plan.size(), 1)) *
                       (model.maximal() ? std::max({w.width(), w.height(), w.layers()}) : 1);
   if (cost <= validate_budget) v = checkers::validate(w, model, plan, Goal{});
   if (o.json) {

@@ -199,7 +199,7 @@ void Plot::save(const std::string& path) const {
   double y_label_w = 0;
   for (double v : yt) y_label_w = std::max(y_label_w, text_width(cr, tick_label(v, ay.log), tick_size));
   double left = 10 + (y_label_.empty() ? 0 : label_size + 8) + y_label_w + 8;
-  double right = width_ - 16;
+  double right = width_ - 24;  // room for the last x tick label
   double top = title_.empty() ? 14 : 14 + title_size + 12;
   double x_tick_rot = 0;
   double x_tick_h = tick_size + 6;
