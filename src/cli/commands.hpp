@@ -28,5 +28,7 @@ void add_generate(CLI::App& app, Runner& run);
 void add_check(CLI::App& app, Runner& run);
 /// `tiltlab collect`: collection planners (cmd_collect.cpp).
 void add_collect(CLI::App& app, Runner& run);
+/// `tiltlab reduce`: 3SAT -> full-tilt gadget worlds and their verification (cmd_reduce.cpp).
+void add_reduce(CLI::App& app, Runner& run);
 
 }  // namespace tilt::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   tilt::cli::add_generate(app, run);
   tilt::cli::add_check(app, run);
   tilt::cli::add_collect(app, run);
+  tilt::cli::add_reduce(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

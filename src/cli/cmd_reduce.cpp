@@ -1,0 +1,229 @@
+// `tiltlab reduce FORMULA.cnf -o WORLD.tilt [--assignment "1 -2 3"] [--plan-out FILE]
+// [--render FILE] [--json]`: the 3SAT -> full-tilt reduction (reductions/sat_to_tilt.hpp,
+// docs/reductions.md). Writes the gadget world (designated particle as `; deliver X,Y`,
+// the target as a T cell); with --assignment builds the forward certificate, replays it
+// with the independent validator and writes it. `--verify` decides the formula with Z3
+// (tilt::smt::solve_cnf) and the world by the reduction's own exhaustive search, and
+// reports whether they agree: exit 10 satisfiable, 20 unsatisfiable, 30 when the search
+// (or Z3) hit a limit, 2 if they disagree (a bug).
+#include <fstream>
+#include <iostream>
+
+#include "checkers/plan_validator.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "reductions/certificates.hpp"
+#include "reductions/dimacs.hpp"
+#include "reductions/sat_to_tilt.hpp"
+#include "reductions/world_search.hpp"
+#include "tilt/core/input_error.hpp"
+#include "tilt/io/world_io.hpp"
+#include "tilt/render/world_picture.hpp"
+#include "tilt/smt/cnf_solver.hpp"
+
+namespace tilt::cli {
+namespace {
+
+using namespace tilt::reductions;
+
+struct ReduceOptions {
+  std::string path;
+  std::string out;
+  std::string assignment;
+  bool has_assignment = false;
+  std::string plan_out;
+  std::string render;
+  bool verify = false;
+  bool json = false;
+  Limits limits{0, 2048, 0, 0};
+};
+
+const Model kModel{MoveKind::Maximal, ParticleSize::Large, false};
+const Goal kDeliver{GoalKind::Deliver, {}, {}};
+
+nlohmann::json size_json(const Reduction& r, const std::string& formula) {
+  const auto s = size_of(r);
+  nlohmann::json j;
+  j["formula"] = formula;
+  j["variables"] = r.formula.variables;
+  j["clauses"] = r.formula.clauses.size();
+  j["occurrences"] = s.occurrences;
+  j["occurring_variables"] = s.occurring_variables;
+  j["max_clause_width"] = max_width(r.formula);
+  j["width"] = s.width;
+  j["height"] = s.height;
+  j["cells"] = s.cells;
+  j["particles"] = s.particles;
+  j["designated"] = cell_json(r.world, r.designated);
+  j["target"] = cell_json(r.world, r.target);
+  j["gates"] = r.ranks;
+  return j;
+}
+
+std::string cell_text(const World& w, std::int32_t i) {
+  const Cell c = w.cell(i);
+  return std::to_string(c.x) + "," + std::to_string(c.y);
+}
+
+void write_plan(const std::string& path, const Plan& plan) {
+  std::ofstream out(path);
+  if (!out) throw InputError("--plan-out", 0, 0, "cannot write '" + path + "'");
+  out << to_string(plan) << "\n";
+}
+
+int run_reduce(const ReduceOptions& o) {
+  if (!o.verify && o.out.empty()) throw InputError("-o", 0, 0, "reduce needs -o WORLD.tilt (or --verify)");
+  if (o.verify && o.has_assignment) throw InputError("--assignment", 0, 0, "--assignment does not combine with --verify");
+  if (!o.plan_out.empty() && !o.has_assignment)
+    throw InputError("--plan-out", 0, 0, "--plan-out needs --assignment (the plan is the certificate of an assignment)");
+  const Cnf f = read_dimacs(o.path);
+  Assignment a;
+  if (o.has_assignment) a = parse_assignment(o.assignment, f.variables);
+  const Reduction r = reduce(f);
+  nlohmann::json j = size_json(r, o.path);
+  if (!o.out.empty()) {
+    io::write_world(r.world, o.out, io::Format::Tilt);
+    j["world"] = o.out;
+  }
+  if (!o.render.empty()) {
+    render::PictureOptions po;
+    po.title = "3SAT gadget world of " + o.path;
+    render::CellSet d{"designated particle", {r.designated}, std::nullopt, true};
+    po.highlights.push_back(d);
+    render::draw_world(o.render, r.world, kModel, po);
+    j["render"] = o.render;
+  }
+
+  if (!o.verify) {
+    std::string plan_note;
+    if (o.has_assignment) {
+      j["assignment"] = to_string(a);
+      const bool sat = satisfies(f, a);
+      j["satisfied"] = sat;
+      if (sat) {
+        const auto fp = forward_plan(r, a);
+        if (!fp.ok) throw std::runtime_error("no forward plan for a satisfying assignment: " + fp.reason);
+        const auto v = checkers::validate(r.world, kModel, fp.plan, kDeliver);
+        if (!v.ok) throw std::runtime_error("the forward plan fails validation (" + v.reason + "); please report");
+        j["plan_length"] = fp.plan.size();
+        j["verified"] = true;
+        if (!o.plan_out.empty()) {
+          write_plan(o.plan_out, fp.plan);
+          j["plan_out"] = o.plan_out;
+        } else {
+          j["plan"] = to_string(fp.plan);
+        }
+        plan_note = "plan: " + (o.plan_out.empty() ? to_string(fp.plan) : o.plan_out) + " (" +
+                    std::to_string(fp.plan.size()) + " commands)\nverified: true\n";
+      } else {
+        for (std::size_t c = 0; c < f.clauses.size(); ++c) {
+          Cnf one{f.variables, {f.clauses[c]}};
+          if (!satisfies(one, a)) {
+            j["unsatisfied_clause"] = c + 1;
+            plan_note = "no plan: clause " + std::to_string(c + 1) + " is not satisfied by the assignment\n";
+            break;
+          }
+        }
+        j["plan"] = nullptr;
+      }
+    }
+    if (o.json) {
+      print_json(j);
+    } else {
+      std::cout << "formula: " << o.path << " (" << f.variables << " variables, " << f.clauses.size() << " clauses, "
+                << j["occurrences"].get<std::int64_t>() << " literal occurrences)\n"
+                << "world: " << o.out << " (" << r.world.width() << " x " << r.world.height() << ", "
+                << r.world.free_count() << " free cells, " << r.world.particles().size() << " particles)\n"
+                << "designated: " << cell_text(r.world, r.designated) << "  target: " << cell_text(r.world, r.target) << "\n";
+      if (o.has_assignment) std::cout << "assignment: " << to_string(a) << "\nsatisfied: " << (satisfies(f, a) ? "true" : "false") << "\n";
+      std::cout << plan_note;
+    }
+    return exit_ok;
+  }
+
+  // --verify: Z3 on the formula, exhaustive search on the world.
+  const auto z3 = smt::solve_cnf(f.variables, f.clauses, o.limits.max_seconds);
+  const auto search = search_delivery(r.world, o.limits);
+  const std::string formula_result = z3.result == smt::CnfAnswer::Result::Sat     ? "sat"
+                                     : z3.result == smt::CnfAnswer::Result::Unsat ? "unsat"
+                                                                                  : "unknown";
+  const bool delivered = search.status == DeliverySearch::Status::Delivered;
+  const bool decided = search.status != DeliverySearch::Status::LimitReached && z3.result != smt::CnfAnswer::Result::Unknown;
+  const bool agree = decided && (delivered == (z3.result == smt::CnfAnswer::Result::Sat));
+  j["formula_result"] = formula_result;
+  j["world_result"] = to_string(search.status);
+  j["configurations"] = search.configurations;
+  j["expanded"] = search.expanded;
+  j["seconds"] = search.seconds;
+  j["memory_mb"] = search.memory_mb;
+  if (!search.limit.empty()) j["limit"] = search.limit;
+  j["agree"] = decided ? nlohmann::json(agree) : nlohmann::json(nullptr);
+  bool verified = false;
+  if (delivered) {
+    const auto v = checkers::validate(r.world, kModel, search.plan, kDeliver);
+    verified = v.ok;
+    if (!v.ok) throw std::runtime_error("the search's plan fails validation (" + v.reason + "); please report");
+    const auto decoded = decode_plan(r, search.plan);
+    j["plan"] = to_string(search.plan);
+    j["plan_length"] = search.plan.size();
+    j["decoded_assignment"] = to_string(decoded);
+    j["decoded_satisfies"] = satisfies(f, decoded);
+    if (!satisfies(f, decoded)) throw std::runtime_error("a delivering plan decodes to a non-model; please report");
+  }
+  j["verified"] = verified;
+  if (z3.result == smt::CnfAnswer::Result::Sat) {
+    Assignment model(static_cast<std::size_t>(f.variables) + 1, false);
+    for (std::size_t v = 1; v < model.size() && v < z3.model.size(); ++v) model[v] = z3.model[v];
+    const auto fp = forward_plan(r, model);
+    const bool fwd = fp.ok && checkers::validate(r.world, kModel, fp.plan, kDeliver).ok;
+    j["forward_plan_length"] = fp.ok ? nlohmann::json(fp.plan.size()) : nlohmann::json(nullptr);
+    j["forward_verified"] = fwd;
+    if (!fwd) throw std::runtime_error("Z3's model gives no validated forward plan; please report");
+  }
+  const std::string verdict = !decided ? "unknown" : !agree ? "disagree" : delivered ? "satisfiable" : "unsatisfiable";
+  j["verdict"] = verdict;
+  if (o.json) {
+    print_json(j);
+  } else {
+    std::cout << "formula: " << o.path << " (" << f.variables << " variables, " << f.clauses.size() << " clauses)\n"
+              << "world: " << r.world.width() << " x " << r.world.height() << ", " << r.world.free_count()
+              << " free cells, " << r.world.particles().size() << " particles\n"
+              << "z3 on the formula: " << formula_result << "\n"
+              << "exhaustive search of the world: " << to_string(search.status) << " (" << search.configurations
+              << " configurations, " << search.seconds << " s" << (search.limit.empty() ? "" : ", limit: " + search.limit)
+              << ")\n";
+    if (delivered)
+      std::cout << "plan: " << to_string(search.plan) << " (" << search.plan.size() << ")\nverified: true\n"
+                << "decoded assignment: " << j["decoded_assignment"].get<std::string>() << " (satisfies the formula)\n";
+    std::cout << "verdict: " << verdict << "\n";
+  }
+  if (!decided) return exit_unknown;
+  if (!agree) {
+    std::cerr << "tiltlab: internal error: Z3 says " << formula_result << " but the world is " << to_string(search.status)
+              << "; please report\n";
+    return exit_internal;
+  }
+  return delivered ? exit_yes : exit_no;
+}
+
+}  // namespace
+
+void add_reduce(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<ReduceOptions>();
+  auto* cmd = app.add_subcommand(
+      "reduce",
+      "3SAT -> full tilt: a world where one designated particle can reach the target iff the formula is satisfiable");
+  cmd->add_option("FORMULA", o->path, "DIMACS CNF file (any clause width)")->required();
+  cmd->add_option("-o,--output", o->out, "Write the gadget world here (.tilt; '; deliver X,Y' names the designated particle)");
+  cmd->add_option("--assignment", o->assignment, "DIMACS literals, e.g. \"1 -2 3\" (unmentioned variables are false): build its delivering plan")
+      ->each([o](const std::string&) { o->has_assignment = true; });
+  cmd->add_option("--plan-out", o->plan_out, "With --assignment: write the delivering plan (move letters) to this file");
+  cmd->add_option("--render", o->render, "Draw the world (.svg, .png or .pdf by extension)");
+  cmd->add_flag("--verify", o->verify,
+                "Decide the formula with Z3 and the world by exhaustive search; exit 10 sat, 20 unsat, 30 limit, 2 disagree");
+  add_limit_options(cmd, o->limits);
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->callback([o, &run] { run = [o] { return run_reduce(*o); }; });
+}
+
+}  // namespace tilt::cli
