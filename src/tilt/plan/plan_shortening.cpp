@@ -1,5 +1,7 @@
 #include "tilt/plan/plan_shortening.hpp"
 
+#include <algorithm>
+
 #include "tilt/plan/merge_words.hpp"
 
 namespace tilt::plan {
@@ -33,6 +35,76 @@ bool replace_two_cell_tail(const Engine& engine, const analysis::PairGraph& pg, 
   return false;
 }
 
+// Small particles: configurations as sorted cell lists (sparse; most of a plan runs with
+// few occupied cells, where this is far cheaper than whole-grid bitsets).
+using Cells = std::vector<std::int32_t>;
+
+Cells to_cells(const Bitset& b) {
+  Cells out;
+  b.for_each([&](std::size_t i) { out.push_back(static_cast<std::int32_t>(i)); });
+  return out;
+}
+
+void step_cells(const Engine& engine, Cells& c, Direction d) {
+  for (auto& x : c) x = small_step(engine, x, d);
+  std::sort(c.begin(), c.end());
+  c.erase(std::unique(c.begin(), c.end()), c.end());
+}
+
+Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const ShortenOptions& options,
+                   const Deadline& deadline) {
+  std::vector<Cells> prefix;
+  const auto rebuild_from = [&](std::size_t i) {
+    prefix.resize(plan.size() + 1);
+    if (i == 0) prefix[0] = to_cells(start);
+    for (std::size_t j = i; j < plan.size(); ++j) {
+      prefix[j + 1] = prefix[j];
+      step_cells(engine, prefix[j + 1], plan[j]);
+    }
+  };
+  rebuild_from(0);
+  Cells t;
+  for (std::size_t pass = 0; pass < options.max_passes; ++pass) {
+    bool improved = false;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      if ((i & 63) == 0 && deadline.expired()) return plan;
+      for (std::size_t len = std::min(options.max_segment, plan.size() - i); len >= 1; --len) {
+        // Try plan' = plan[0, i) + plan[i + len, L): proved when the shortened run's
+        // configuration is a subset of the original one at the same suffix.
+        bool ok = false;
+        t = prefix[i];
+        std::size_t j = i + len;
+        for (std::size_t steps = 0;; ++steps) {
+          if (std::includes(prefix[j].begin(), prefix[j].end(), t.begin(), t.end())) {
+            ok = true;
+            break;
+          }
+          if (j == plan.size()) {
+            ok = t.size() <= 1;
+            break;
+          }
+          if (steps >= options.window) break;
+          step_cells(engine, t, plan[j++]);
+        }
+        if (ok) {
+          plan.erase(plan.begin() + static_cast<std::ptrdiff_t>(i), plan.begin() + static_cast<std::ptrdiff_t>(i + len));
+          rebuild_from(i);
+          improved = true;
+          len = std::min(options.max_segment, plan.size() - i) + 1;  // retry at i
+          if (len == 1) break;
+        }
+      }
+    }
+    if (options.pairs && options.pairs->move() == engine.model().move &&
+        replace_two_cell_tail(engine, *options.pairs, start, plan)) {
+      rebuild_from(0);
+      improved = true;
+    }
+    if (!improved) break;
+  }
+  return plan;
+}
+
 }  // namespace
 
 Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& input, const Limits& limits,
@@ -43,9 +115,10 @@ Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& input, 
   const bool small = !engine.model().large();
   if (small && options.pairs && options.pairs->move() == engine.model().move)
     replace_two_cell_tail(engine, *options.pairs, start, plan);
+  if (small && start.any()) return shorten_small(engine, start, std::move(plan), options, deadline);
 
-  // Prefix configurations S_0 .. S_L (S_i before command i). Very long plans with large
-  // worlds would need too much memory: then only the tail replacement is done.
+  // Large particles: prefix configurations S_0 .. S_L as bitsets; each deletion is checked
+  // by simulating to the end. Very long plans would need too much memory: left as they are.
   const std::size_t words = start.word_count();
   if (static_cast<double>(plan.size() + 1) * static_cast<double>(words) * 8.0 > 512.0 * (1 << 20)) return plan;
   std::vector<Bitset> prefix;
@@ -58,33 +131,12 @@ Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& input, 
     }
   };
   rebuild_from(0);
-
   for (std::size_t pass = 0; pass < options.max_passes; ++pass) {
     bool improved = false;
     for (std::size_t i = 0; i < plan.size(); ++i) {
       if (deadline.expired()) return plan;
       for (std::size_t len = std::min(options.max_segment, plan.size() - i); len >= 1; --len) {
-        // Try plan' = plan[0, i) + plan[i + len, L).
-        bool ok = false;
-        if (small) {
-          Bitset t = prefix[i];
-          std::size_t j = i + len;
-          for (std::size_t steps = 0;; ++steps) {
-            if (t.subset_of(prefix[j]) && t.any()) {
-              ok = true;
-              break;
-            }
-            if (j == plan.size()) {
-              ok = engine.collected(t);
-              break;
-            }
-            if (steps >= options.window) break;
-            engine.apply(t, plan[j++]);
-          }
-        } else {
-          ok = collects(engine, prefix[i], plan, i + len);
-        }
-        if (ok) {
+        if (collects(engine, prefix[i], plan, i + len)) {
           plan.erase(plan.begin() + static_cast<std::ptrdiff_t>(i), plan.begin() + static_cast<std::ptrdiff_t>(i + len));
           rebuild_from(i);
           improved = true;
@@ -92,11 +144,6 @@ Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& input, 
           if (len == 1) break;
         }
       }
-    }
-    if (small && options.pairs && options.pairs->move() == engine.model().move &&
-        replace_two_cell_tail(engine, *options.pairs, start, plan)) {
-      rebuild_from(0);
-      improved = true;
     }
     if (!improved) break;
   }
