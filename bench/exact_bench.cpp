@@ -130,12 +130,17 @@ void paper_solved_maps(benchmark::internal::Benchmark* b) {
   for (const auto& [id, v] : paper)
     if (v.first > 0) b->Arg(id);
 }
+// The maps without a published optimum (the paper's BFS gave up on 04), for BM_PaperBfsOpen.
+void paper_open_maps(benchmark::internal::Benchmark* b) {
+  for (int id : {4, 11, 12, 13}) b->Arg(id);
+}
 void polyominoes(benchmark::internal::Benchmark* b) {
   for (int cells : {100, 150, 200, 300})
     for (int seed = 1; seed <= 5; ++seed) b->Args({cells, seed});
 }
 
 BENCHMARK(BM_PaperBfs)->Apply(paper_solved_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperBfs)->Name("BM_PaperBfsOpen")->Apply(paper_open_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact)->Apply(paper_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactPolyomino)->Apply(polyominoes)->Iterations(1)->Unit(benchmark::kMillisecond);
 

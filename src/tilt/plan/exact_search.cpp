@@ -133,7 +133,10 @@ Automaton build_automaton(const Engine& engine, std::uint64_t memory_limit) {
   }
   // Pair distances by one backward BFS from the merged pairs, when the table fits.
   const std::uint64_t table = static_cast<std::uint64_t>(n) * n * 2 + static_cast<std::uint64_t>(n) * n * 4;
-  if (n >= 2 && (memory_limit == 0 || A.memory_bytes() + table <= memory_limit) && n <= 20000) {
+  // Without a memory limit the table is still capped (n <= 9000: the 8,493-cell leaf's
+  // table and BFS queue take ~0.4 GiB); with one it must fit the limit.
+  const bool fits = memory_limit ? A.memory_bytes() + table <= memory_limit && n <= 40000 : n <= 9000;
+  if (n >= 2 && fits) {
     A.pair.assign(n * n, inf16);
     for (std::size_t i = 0; i < n; ++i) A.pair[i * n + i] = 0;
     std::vector<std::uint32_t> queue;  // pairs i * n + j, i < j
