@@ -46,29 +46,15 @@ struct CollectCliOptions {
 constexpr std::int32_t auto_exact_cells = 120;
 // Seconds auto gives the exact solver when the user set no time limit.
 constexpr double auto_exact_seconds = 60;
-// Default widths: greedy (fast) and beam (thorough), see docs/algorithms.md.
-constexpr std::size_t greedy_width = 12;
-constexpr std::size_t beam_width = 2000;
-
 // The fast heuristic for small particles: the narrow backward beam, post-optimised.
 plan::PlanResult run_greedy_backward(const Engine& engine, const Bitset& start, const Limits& limits,
                                      std::size_t width, std::optional<std::int32_t> cell) {
   plan::BeamOptions bo;
-  bo.width = width ? width : greedy_width;
+  bo.width = width ? width : plan::greedy_beam_width;
   bo.cell = cell;
-  const Deadline clock(0);
-  auto r = plan::beam_collect(engine, start, limits, bo);
+  auto r = plan::beam_collect_shortened(engine, start, limits, bo);
   r.algorithm = "greedy";
   r.strategy = "backward";
-  if (r.has_plan && !cell) {
-    Limits rest = limits;
-    if (limits.max_seconds > 0) rest.max_seconds = std::max(0.01, limits.max_seconds - clock.elapsed());
-    plan::ShortenOptions so;
-    so.window = 48;
-    so.max_passes = 2;
-    r.plan = plan::shorten_plan(engine, start, r.plan, rest, so);
-  }
-  r.seconds = clock.elapsed();
   return r;
 }
 
@@ -155,16 +141,10 @@ int run_collect(const CollectCliOptions& o) {
     if (small) {
       if (algo == "beam") {
         plan::BeamOptions bo;
-        bo.width = o.width ? o.width : beam_width;
+        bo.width = o.width ? o.width : plan::thorough_beam_width;
         bo.cell = cell;
-        const Deadline clock(0);
-        r = plan::beam_collect(engine, start, limits, bo);
-        if (r.has_plan && !cell) {
-          Limits rest = limits;
-          if (limits.max_seconds > 0) rest.max_seconds = std::max(0.01, limits.max_seconds - clock.elapsed());
-          r.plan = plan::shorten_plan(engine, start, r.plan, rest);
-        }
-        r.seconds = clock.elapsed();
+        r = plan::beam_collect_shortened(engine, start, limits, bo);
+        r.algorithm = "beam";
       } else if (o.strategy == "eppstein" || o.strategy == "rate") {
         if (cell) throw InputError("--cell", 0, 0, "--cell is not supported by the pair-graph greedy; use --strategy backward");
         r = run_pair_greedy(w, engine, start, limits, o.strategy == "eppstein" ? plan::GreedyRule::Eppstein : plan::GreedyRule::Rate);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tilt/plan/fast_popcount.hpp"
+#include "tilt/plan/plan_shortening.hpp"
 
 namespace tilt::plan {
 namespace {
@@ -300,6 +301,27 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
         result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + levels.size() * width * sizeof(Link)) >> 20);
   }
   return finish(Status::LimitReached, "depth limit reached");
+}
+
+PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, const Limits& limits,
+                                  const BeamOptions& options) {
+  const Deadline clock(0);
+  auto r = beam_collect(engine, start, limits, options);
+  if (options.width <= greedy_beam_width) {
+    r.algorithm = "greedy";
+    r.strategy = "backward";
+  }
+  if (r.has_plan && !options.cell) {
+    Limits rest = limits;
+    if (limits.max_seconds > 0) rest.max_seconds = std::max(0.01, limits.max_seconds - clock.elapsed());
+    const auto before = r.plan.size();
+    r.plan = shorten_plan(engine, start, r.plan, rest);
+    if (r.plan.size() < before)
+      r.note = (r.note.empty() ? "" : r.note + "; ") + "post-optimisation " + std::to_string(before) + " -> " +
+               std::to_string(r.plan.size());
+  }
+  r.seconds = clock.elapsed();
+  return r;
 }
 
 }  // namespace tilt::plan

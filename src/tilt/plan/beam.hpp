@@ -41,4 +41,15 @@ struct BeamOptions {
 PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits,
                         const BeamOptions& options = {});
 
+/// Default width of the fast heuristic (`tiltlab collect --algorithm greedy`).
+inline constexpr std::size_t greedy_beam_width = 12;
+/// Default width of the thorough heuristic (`tiltlab collect --algorithm beam`).
+inline constexpr std::size_t thorough_beam_width = 2000;
+
+/// beam_collect followed by shorten_plan (skipped when options.cell is set); the time
+/// limit covers both. algorithm "greedy" (strategy "backward") when `width` is at most
+/// greedy_beam_width, else "beam".
+PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, const Limits& limits,
+                                  const BeamOptions& options);
+
 }  // namespace tilt::plan
