@@ -263,23 +263,33 @@ void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
     }
   const auto L = static_cast<std::size_t>(A.levels);
   const std::uint64_t third_bytes = n * (n - 1) / 2 * L * A.words * 8;
+  // Without a memory limit the bitsets are capped at 1 GiB (n ~ 350).
   if ((memory_limit && A.memory_bytes() + third_bytes + n * L * A.words * 8 > memory_limit) ||
-      third_bytes > (std::uint64_t{3} << 30)) {
+      third_bytes > (memory_limit ? std::uint64_t{3} << 30 : std::uint64_t{1} << 30)) {
     std::vector<std::uint8_t>().swap(A.pmax);
     A.levels = 0;
     return;
   }
   A.third.assign(n * (n - 1) / 2 * L * A.words, 0);
-  for (std::int32_t j = 1; j < A.n; ++j)
+  for (std::int32_t j = 1; j < A.n; ++j) {
+    if (seconds > 0 && clock.elapsed() > seconds) {  // unfinished: fall back to the scans
+      std::vector<std::uint64_t>().swap(A.third);
+      std::vector<std::uint8_t>().swap(A.pmax);
+      A.levels = 0;
+      return;
+    }
     for (std::int32_t i = 0; i < j; ++i) {
+      // Row t = cells c with D3(i, j, c) > t: mark c in row D3 - 1, then suffix unions.
       std::uint64_t* base = A.third.data() + (A.b2[static_cast<std::size_t>(j)] + static_cast<std::size_t>(i)) * L * A.words;
       for (std::int32_t c = 0; c < A.n; ++c) {
         if (c == i || c == j) continue;
         const std::uint32_t v = A.t3(i, j, c);
-        for (std::uint32_t t = 0; t < v; ++t)
-          base[t * A.words + (static_cast<std::size_t>(c) >> 6)] |= std::uint64_t{1} << (c & 63);
+        if (v > 0) base[(v - 1) * A.words + (static_cast<std::size_t>(c) >> 6)] |= std::uint64_t{1} << (c & 63);
       }
+      for (std::size_t t = L - 1; t-- > 0;)
+        for (std::size_t w = 0; w < A.words; ++w) base[t * A.words + w] |= base[(t + 1) * A.words + w];
     }
+  }
   A.far.assign(n * static_cast<std::size_t>(A.levels) * A.words, 0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
@@ -518,26 +528,45 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
     return quad_bound(A, cells, h, wk >= 0 ? static_cast<std::int32_t>(wi) : -1, static_cast<std::int32_t>(wj), wk,
                       witness_in, witness_out);
   }
+  std::int32_t wa = -1, wb = -1;
+  std::uint32_t hp = 0;
   for (std::size_t i = 0; i + 1 < m; ++i) {
     const std::uint16_t* row = A.pair.data() + static_cast<std::size_t>(cells[i]) * A.n;
     for (std::size_t j = i + 1; j < m; ++j) {
       const std::uint32_t v = row[cells[j]];
-      if (v > h) {
+      if (v > hp) {
         if (v == inf16) return inf16;
-        h = v;
+        hp = v;
+        wa = cells[i];
+        wb = cells[j];
       }
     }
   }
+  h = std::max(h, hp);
   if (!A.has_triples) return h;
-  for (std::size_t i = 0; i + 2 < m; ++i)
-    for (std::size_t j = i + 1; j + 1 < m; ++j)
-      for (std::size_t k = j + 1; k < m; ++k) {
-        const std::uint32_t v = A.t3(cells[i], cells[j], cells[k]);
-        if (v > h) {
-          if (v >= dead) return inf16;
-          h = v;
+  // Without the bitsets: every triple of a small configuration, else the worst pair with
+  // every third particle.
+  if (m <= 14) {
+    for (std::size_t i = 0; i + 2 < m; ++i)
+      for (std::size_t j = i + 1; j + 1 < m; ++j)
+        for (std::size_t k = j + 1; k < m; ++k) {
+          const std::uint32_t v = A.t3(cells[i], cells[j], cells[k]);
+          if (v > h) {
+            if (v >= dead) return inf16;
+            h = v;
+          }
         }
+    return h;
+  }
+  if (wa >= 0)
+    for (auto c : cells) {
+      if (c == wa || c == wb) continue;
+      const std::uint32_t v = A.t3(wa, wb, c);
+      if (v > h) {
+        if (v >= dead) return inf16;
+        h = v;
       }
+    }
   return h;
 }
 
