@@ -239,6 +239,8 @@ void optimal_vs_greedy(Context& cx) {
   t.header = {"map", "free cells", "paper optimal", "tiltlab optimal", "proof", "Alg. 1 BFS length", "closest",
               "furthest", "connect to first", "random", "first to last", "best greedy / optimal",
               "mean greedy / optimal"};
+  Table plans;
+  plans.header = {"map", "algorithm", "length", "optimal plan"};
   Table nodes;
   nodes.header = {"map", "free cells", "paper BFS nodes", "tiltlab Alg. 1 nodes", "tiltlab Alg. 1 generated",
                   "tiltlab Alg. 1 seconds", "paper seconds (MATLAB)", "exact solver nodes", "exact solver seconds"};
@@ -287,6 +289,19 @@ void optimal_vs_greedy(Context& cx) {
         throw std::runtime_error("Alg. 1 and the exact solver disagree on the optimum of " + nw.name);
       optimum = ex_c.length;
       proof = proof.empty() ? "exact solver" : "Alg. 1 + exact solver";
+    }
+    const plan::PlanResult& best = (ex.status == plan::Status::Found && ex.optimal) ? ex : bfs;
+    if (optimum) {
+      plans.rows.push_back({nw.name, best.algorithm, std::to_string(best.plan.size()), to_string(best.plan)});
+      if (pm.map == 7 && !nw.stand_in) {  // the paper's Fig. "CollectionSolution1": map 07, 27 cells, 17 moves
+        render::PictureOptions po;
+        po.cell_size = 14;
+        po.columns = 6;
+        po.title = "An optimal collection of " + nw.name + " (" + std::to_string(w.free_count()) + " free cells, " +
+                   std::to_string(best.plan.size()) + " commands " + to_string(best.plan) + ")";
+        render::draw_frames((cx.out / "map07_optimal_frames.png").string(), w, Model{},
+                            render::replay_frames(e, best.plan, render::frame_steps(best.plan.size(), 1)), po);
+      }
     }
     std::vector<std::string> row = {nw.name, std::to_string(w.free_count()), nw.stand_in ? "" : opt_str(pm.optimal),
                                     optimum ? std::to_string(*optimum) : "(limit: >= " + std::to_string(std::max(bfs.lower_bound, ex.lower_bound)) + ")",
@@ -361,6 +376,7 @@ void optimal_vs_greedy(Context& cx) {
                      "Greedy = Alg. 2 CollectAB with the paper's five pair rules (random: seed " +
                      std::to_string(cx.opt->seed) + ").";
   t.write(cx.out, "optimal_vs_greedy", cap1);
+  plans.write(cx.out, "optimal_plans", "One optimal plan per map (validated).");
   Table ratios;
   ratios.header = {"greedy rule", "mean ratio greedy / optimal (all maps with an optimum)", "maps",
                    "mean ratio on the paper's 17 maps", "maps"};
@@ -409,6 +425,7 @@ void optimal_vs_greedy(Context& cx) {
 
   cx.summary << "## Optimal against greedy on the paper's maps\n\n" << t.markdown(cap1) << "\n"
              << ratios.markdown("Greedy / optimal:") << "\n![optimal vs greedy](optimal_vs_greedy.svg)\n\n"
+             << "![map 07](map07_optimal_frames.png)\n\n"
              << "## Nodes expanded against free cells\n\n" << nodes.markdown("") << "\n![nodes](nodes_vs_free_cells.svg)\n\n";
   if (any_standin) cx.summary << "_Some maps were generated stand-ins (../shared absent): paper numbers do not apply to them._\n\n";
   nlohmann::json j;
