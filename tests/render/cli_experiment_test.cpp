@@ -6,20 +6,14 @@
 
 #include "cli/run_program.hpp"
 #include "image_check.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using tilt::test::first_line;
 using tilt::test::run_tiltlab;
 
 namespace {
-fs::path dir() {
-  static fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("tilt_cli_experiment_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
+fs::path dir() { return tilt::render::test::scratch_dir("tilt_cli_experiment"); }
 }  // namespace
 
 // The quick experiment writes every table and figure, and its headline numbers are sane:

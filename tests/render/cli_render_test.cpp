@@ -8,6 +8,7 @@
 
 #include "cli/run_program.hpp"
 #include "image_check.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using tilt::render::test::Image;
@@ -15,14 +16,7 @@ using tilt::test::first_line;
 using tilt::test::run_tiltlab;
 
 namespace {
-fs::path dir() {
-  static fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("tilt_cli_render_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
+fs::path dir() { return tilt::render::test::scratch_dir("tilt_cli_render"); }
 fs::path write(const std::string& name, const std::string& text) {
   fs::path p = dir() / name;
   std::ofstream(p) << text;

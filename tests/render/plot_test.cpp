@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "image_check.hpp"
+#include "temp_dir.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/render/plot.hpp"
 
@@ -13,11 +14,7 @@ using namespace tilt::render;
 using tilt::render::test::Image;
 
 namespace {
-fs::path temp_file(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("tilt_render_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path temp_file(const std::string& name) { return tilt::render::test::scratch_dir("tilt_render_test") / name; }
 // Number of pixels close to colour c.
 int count_color(const Image& img, const Rgb& c, int tol = 40) {
   int n = 0;

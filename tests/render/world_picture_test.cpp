@@ -9,6 +9,7 @@
 #include "ascii_world.hpp"
 #include "checkers/reference_simulator.hpp"
 #include "image_check.hpp"
+#include "temp_dir.hpp"
 #include "support/test_support.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/render/frames.hpp"
@@ -21,11 +22,7 @@ using tilt::render::test::ascii_world;
 using tilt::render::test::Image;
 
 namespace {
-fs::path temp_file(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("tilt_render_wp_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path temp_file(const std::string& name) { return tilt::render::test::scratch_dir("tilt_render_wp") / name; }
 const std::vector<Model> all_models = {
     {MoveKind::Discrete, ParticleSize::Small, false}, {MoveKind::Maximal, ParticleSize::Small, false},
     {MoveKind::Discrete, ParticleSize::Large, false}, {MoveKind::Maximal, ParticleSize::Large, false},
