@@ -23,3 +23,4 @@ endif()
 tilt_add_cli_test(test_cli_smt SOURCES ${PROJECT_SOURCE_DIR}/tests/smt/smt_cli_test.cpp)  # smt (source kept with tests/smt)
 tilt_add_cli_test(test_cli_analysis SOURCES ${PROJECT_SOURCE_DIR}/tests/analysis/analyze_cli_test.cpp)  # analyze, info holes, convert WKT (source kept with tests/analysis)
 tilt_add_cli_test(test_cli_reduce SOURCES ${PROJECT_SOURCE_DIR}/tests/reductions/reduce_cli_test.cpp)  # reduce (source kept with tests/reductions)
+tilt_add_cli_test(test_cli_collect SOURCES collect_cli_test.cpp)  # collect
