@@ -40,6 +40,18 @@ const cases = [
     args: ["--particles", "large"],
   },
   {
+    name: "large-maximal-sticky",
+    world: ["#########", "#o.o..o.#", "#.o##...#", "#o..o.o.#", "#..o...T#", "#########"].join("\n") + "\n",
+    plan: "rdlurdrdlldrurd",
+    args: ["--particles", "large", "--model", "maximal"],
+  },
+  {
+    name: "large-discrete-no-sticky",
+    world: ["########", "#oo.o..#", "#.o##.o#", "#o..o..#", "#......#", "########"].join("\n") + "\n",
+    plan: "rrdlldrruulddr",
+    args: ["--particles", "large", "--no-sticky"],
+  },
+  {
     name: "small-maximal",
     world: ["##########", "#........#", "#..##....#", "#......#.#", "#.#......#", "##########"].join("\n") + "\n",
     plan: "ldrulurdlurdldru",
@@ -139,6 +151,44 @@ try {
     console.log(`ok [${c.name}] ${c.plan.length} steps, final unique ${shownUnique} (simulate ${sim.unique}), ` +
                 `screenshot ${stats.width}x${stats.height} with ${stats.dark} dark pixels`);
     await page.close();
+  }
+
+  // Differential: seeded random worlds and plans under every model; the page's simulator
+  // must agree with tiltlab's trace at every step (verification only, no playing).
+  {
+    let seed = 12345;
+    const rand = () => { seed = (Math.imul(seed, 1103515245) + 12345) >>> 0; return seed / 4294967296; };
+    const models = [[], ["--model", "maximal"], ["--particles", "large"], ["--particles", "large", "--model", "maximal"],
+                    ["--particles", "large", "--no-sticky"], ["--particles", "large", "--model", "maximal", "--no-sticky"]];
+    let checked = 0;
+    for (let k = 0; k < 18; k++) {
+      const w = 4 + Math.floor(rand() * 7), h = 3 + Math.floor(rand() * 6);
+      const rows = [];
+      for (let y = 0; y < h; y++) {
+        let row = "";
+        for (let x = 0; x < w; x++) {
+          const r = rand();
+          row += r < 0.25 ? "#" : r < 0.55 ? "o" : r < 0.62 ? "T" : ".";
+        }
+        rows.push(row);
+      }
+      if (!rows.join("").includes("o")) rows[0] = "o" + rows[0].slice(1);
+      let plan = "";
+      for (let i = 0; i < 25; i++) plan += "udlr"[Math.floor(rand() * 4)];
+      const c = { name: `random-${k}` };
+      const worldFile = path.join(work, c.name + ".tilt"), pageFile = path.join(work, c.name + ".html");
+      fs.writeFileSync(worldFile, rows.join("\n") + "\n");
+      const args = models[k % models.length];
+      execFileSync(tiltlab, ["replay", worldFile, "--plan", plan, "-o", pageFile, ...args]);
+      const page = await browser.newPage();
+      await page.goto(pathToFileURL(pageFile).href);
+      await page.waitForSelector("body[data-check]", { timeout: 30000 });
+      if ((await page.getAttribute("body", "data-check")) !== "ok")
+        fail(c, `${args.join(" ")}: ${await page.textContent("#check")} (world ${worldFile}, plan ${plan})`);
+      else checked++;
+      await page.close();
+    }
+    console.log(`ok [random] ${checked}/18 random worlds: the page's simulator matches tiltlab at every step`);
   }
 
   // The check is not vacuous: a page whose embedded trace was altered at step 1 must say so.
