@@ -2,11 +2,12 @@
 // Greedy pair merging for small particles (Eppstein 1990, "Reset sequences for monotonic
 // automata"): while more than one cell is occupied, pick an occupied pair and apply a
 // shortest merge word of it (read off the pair graph) to the whole configuration.
-// Eppstein's rule picks the pair with the smallest merge distance. The default rule here
-// ("rate") looks at the `candidates` occupied pairs with the smallest merge distances and
-// applies the prefix of their merge words that removes the most occupied cells per
-// command — on grid worlds this roughly halves Eppstein's plans at similar cost. Both
-// rules always make progress (a full merge word removes at least one cell), so every
+// Eppstein's rule picks the pair with the smallest merge distance. The "rate" rule looks at
+// the `candidates` occupied pairs with the smallest merge distances and applies the prefix
+// of their merge words that removes the most occupied cells per command. Measured on the
+// 8,493-cell leaf (docs/benchmarks.md): Eppstein 1,819 moves, rate 1,580 (8 candidates) to
+// 1,820 (48) — a small and erratic gain; the backward beam (beam.hpp) is far better there.
+// Both rules always make progress (a full merge word removes at least one cell), so every
 // plan they return collects; the result is then post-optimised (plan_shortening.hpp).
 #include <cstddef>
 #include <string_view>
@@ -28,7 +29,7 @@ enum class GreedyRule {
 /// Options of greedy_collect().
 struct GreedyOptions {
   GreedyRule rule = GreedyRule::Rate;
-  std::size_t candidates = 48;  ///< Rate: how many closest pairs are tried per step
+  std::size_t candidates = 8;  ///< Rate: how many closest pairs are tried per step
   bool shorten = true;          ///< post-optimise the plan (plan_shortening.hpp)
 };
 
