@@ -71,7 +71,6 @@ Cnf parse_dimacs(std::string_view text, const std::string& name) {
   std::int64_t declared = 0;
   int header_line = 0, header_col = 0;  // position of the clause count in the header
   std::vector<int> clause;
-  int clause_line = 0, clause_col = 0;  // where the open clause started
   int line_no = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
@@ -123,15 +122,9 @@ Cnf parse_dimacs(std::string_view text, const std::string& name) {
         throw InputError(name, t.line, t.col,
                          "literal " + std::string(t.text) + " is out of range (the header declares " +
                              std::to_string(f.variables) + " variables)");
-      if (clause.empty()) {
-        clause_line = t.line;
-        clause_col = t.col;
-      }
       clause.push_back(static_cast<int>(lit));
     }
   }
-  (void)clause_line;
-  (void)clause_col;
   if (!have_header) throw InputError(name, line_no > 0 ? 1 : 0, 1, "no 'p cnf VARIABLES CLAUSES' header");
   if (!clause.empty()) f.clauses.push_back(std::move(clause));  // missing final 0
   if (static_cast<std::int64_t>(f.clauses.size()) != declared)
