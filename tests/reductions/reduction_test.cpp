@@ -188,25 +188,31 @@ TEST(Reduction, SizeMatchesTheDocumentedFormulas) {
   }
 }
 
-TEST(Reduction, SatlibForwardCertificatesDeliver) {
+// The forward certificate of a model (from the test's own DPLL) delivers, by the validator.
+void check_satlib_forward(const char* name) {
   const auto dir = test::shared_path("cnf");
   if (!dir) GTEST_SKIP() << "../shared/cnf not present";
-  for (const char* name : {"uf20-01.cnf", "uf20-02.cnf", "anomaly.cnf"}) {
-    SCOPED_TRACE(name);
-    const auto f = read_dimacs((*dir / name).string());
-    std::vector<int> val(static_cast<std::size_t>(f.variables) + 1, 0);
-    ASSERT_TRUE(dpll(f, val));
-    Assignment a(val.size(), false);
-    for (std::size_t v = 1; v < val.size(); ++v) a[v] = val[v] > 0;
-    ASSERT_TRUE(satisfies(f, a));
-    const auto r = reduce(f);
-    const auto fp = forward_plan(r, a);
-    ASSERT_TRUE(fp.ok) << fp.reason;
-    const auto v = checkers::validate(r.world, kModel, fp.plan, kDeliver);
-    EXPECT_TRUE(v.ok) << v.reason;
-    EXPECT_TRUE(satisfies(f, decode_plan(r, fp.plan)));
-  }
+  SCOPED_TRACE(name);
+  const auto f = read_dimacs((*dir / name).string());
+  std::vector<int> val(static_cast<std::size_t>(f.variables) + 1, 0);
+  ASSERT_TRUE(dpll(f, val));
+  Assignment a(val.size(), false);
+  for (std::size_t v = 1; v < val.size(); ++v) a[v] = val[v] > 0;
+  ASSERT_TRUE(satisfies(f, a));
+  const auto r = reduce(f);
+  const auto fp = forward_plan(r, a);
+  ASSERT_TRUE(fp.ok) << fp.reason;
+  const auto v = checkers::validate(r.world, kModel, fp.plan, kDeliver);
+  EXPECT_TRUE(v.ok) << v.reason;
+  EXPECT_TRUE(satisfies(f, decode_plan(r, fp.plan)));
 }
+
+TEST(Reduction, SatlibForwardCertificateUf20_01) { check_satlib_forward("uf20-01.cnf"); }
+TEST(Reduction, SatlibForwardCertificateUf20_02) { check_satlib_forward("uf20-02.cnf"); }
+#ifdef TILT_REDUCTIONS_LONG
+// anomaly (48 variables, 261 clauses) is the slow one for the validator: label `long`.
+TEST(ReductionLong, SatlibForwardCertificateAnomaly) { check_satlib_forward("anomaly.cnf"); }
+#endif
 
 TEST(WorldSearch, LimitsAreReported) {
   std::mt19937_64 rng(7);
