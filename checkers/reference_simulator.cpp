@@ -1,6 +1,7 @@
 #include "checkers/reference_simulator.hpp"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace tilt::checkers {
@@ -31,19 +32,21 @@ bool ReferenceSimulator::unit_step(Direction d) {
   for (std::size_t k = 0; k < particles_.size(); ++k)
     moves[k] = !particles_[k].delivered && free_at(ahead(particles_[k].cell));
   if (model_.large()) {
-    // A particle stays if the cell ahead holds a particle that stays; repeat to a fixpoint.
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (std::size_t k = 0; k < particles_.size(); ++k) {
-        if (!moves[k]) continue;
-        const Cell next = ahead(particles_[k].cell);
-        for (std::size_t o = 0; o < particles_.size(); ++o) {
-          if (o == k || particles_[o].delivered || !(particles_[o].cell == next) || moves[o]) continue;
-          moves[k] = false;
-          changed = true;
-          break;
-        }
+    // A particle stays if the cell ahead is blocked or holds a particle that stays: spread
+    // "stays" backwards from the particles that cannot move, one cell at a time.
+    std::map<Cell, std::size_t> at;
+    for (std::size_t k = 0; k < particles_.size(); ++k)
+      if (!particles_[k].delivered) at[particles_[k].cell] = k;
+    std::vector<std::size_t> stayers;
+    for (std::size_t k = 0; k < particles_.size(); ++k)
+      if (!particles_[k].delivered && !moves[k]) stayers.push_back(k);
+    while (!stayers.empty()) {
+      const Cell c = particles_[stayers.back()].cell;
+      stayers.pop_back();
+      const auto behind = at.find(Cell{c.x - step[0], c.y - step[1], c.z - step[2]});
+      if (behind != at.end() && moves[behind->second]) {
+        moves[behind->second] = false;
+        stayers.push_back(behind->second);
       }
     }
   }

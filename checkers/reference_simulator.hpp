@@ -3,7 +3,8 @@
 // with nothing but cell lookups — written to be obviously right, never fast. It shares no
 // code with the fast engine (tilt/core/engine) beyond the World's cell kinds.
 // Maximal moves are unit steps repeated until nothing moves; large particles move only
-// when the cell ahead is free and not held by a particle that stays.
+// when the cell ahead is free and not held by a particle that stays (spread backwards
+// from the particles that cannot move).
 #include <cstdint>
 #include <vector>
 
