@@ -3,6 +3,7 @@
 # (default 60) on a seed corpus made from tests/data and instances/. Prints one summary
 # line per target: executions, and whether it found a crash (artifacts in build-fuzz/findings).
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+# FUZZ_RUNS=N stops each target after N executions (SECONDS stays the cap).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -27,16 +28,18 @@ for t in "${targets[@]}"; do
     fuzz_image) find tests/data -regex '.*\.\(pbm\|pgm\|png\)' -size -64k -exec cp -n {} "$corpus"/ \; ;;
     fuzz_cnf) find tests/data instances -name '*.cnf' -size -64k -exec cp -n {} "$corpus"/ \; ;;
     fuzz_wkt) find tests/data instances -name '*.wkt' -size -64k -exec cp -n {} "$corpus"/ \; ;;
+    fuzz_plan) find tests/data instances -name '*.plan' -size -64k -exec cp -n {} "$corpus"/ \; ;;
   esac
   log=build-fuzz/$t.log
   set +e
-  "build-fuzz/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  "build-fuzz/fuzz/$t" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
     -artifact_prefix=build-fuzz/findings/$t- "$corpus" >"$log" 2>&1
   rc=$?
   set -e
   runs=$(grep -Eo 'Done [0-9]+ runs' "$log" | grep -Eo '[0-9]+' | tail -1)
   if ((rc == 0)); then
-    echo "$t: ${runs:-?} executions in ${seconds}s, no crash"
+    secs=$(grep -Eo 'Done [0-9]+ runs in [0-9]+ second' "$log" | grep -Eo '[0-9]+ second' | grep -Eo '[0-9]+' | tail -1)
+    echo "$t: ${runs:-?} executions in ${secs:-$seconds}s, no crash"
   else
     echo "$t: FINDING (exit $rc) — see $log and build-fuzz/findings/"
   fi

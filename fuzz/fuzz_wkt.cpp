@@ -1,0 +1,18 @@
+// Fuzzes the WKT reader and rasteriser (CGAL's WKT reader underneath) at three cell sizes
+// chosen by the first byte: accept or throw InputError; an accepted world has every free
+// cell holding a particle (the documented rule).
+#include "fuzz_common.hpp"
+#include "tilt/geometry/wkt.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace tilt;
+  if (size == 0) return 0;
+  static const double sizes[] = {1.0, 0.5, 0.25, 2.0};
+  const double cell = sizes[data[0] & 3];
+  std::optional<World> w;
+  geometry::WktInfo info;
+  if (!fuzz::accepts([&] { w.emplace(geometry::rasterize_wkt(fuzz::as_text(data + 1, size - 1), "fuzz.wkt", cell, &info)); }))
+    return 0;
+  fuzz::check(w->particles().size() == w->free_cells().size(), "WKT world: a free cell without a particle");
+  return 0;
+}

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Builds the project with AddressSanitizer + UndefinedBehaviorSanitizer (TILT_SANITIZE=ON,
+# benchmarks off) in build-asan/ and runs CTest there. Any sanitizer report aborts the test
+# that triggered it (-fno-sanitize-recover, halt_on_error), so "all tests passed" means zero
+# reports.
+# Usage: scripts/sanitize.sh [fast|full] [JOBS]
+#   fast (default): the library test programs of the parsers, engine, checkers, geometry,
+#         reductions and tests/limits (the parts that take external input or manage memory):
+#         test_core test_io test_bounds test_geometry test_reductions test_limits.
+#   full: the whole default suite (-LE long), including the CLI process tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-fast}
+jobs=${2:-$(nproc)}
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTILT_SANITIZE=ON \
+  -DTILT_BUILD_BENCH=OFF >/dev/null
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+fast_targets=(test_core test_io test_bounds test_geometry test_reductions test_limits)
+if [[ $mode == fast ]]; then
+  present=()
+  for t in "${fast_targets[@]}"; do
+    cmake --build build-asan --target help | grep -q "^$t:" && present+=("$t")
+  done
+  cmake --build build-asan --target "${present[@]}" -j "$jobs"
+  regex=$(IFS='|'; echo "${present[*]}")
+  # gtest_discover_tests names tests Suite.Case; select them by executable via -R on the
+  # suite names each program registers (listed from the programs themselves).
+  names=()
+  for t in "${present[@]}"; do
+    exe=$(find build-asan/tests -name "$t" -type f -executable | head -1)
+    while IFS= read -r s; do names+=("^${s}\\."); done < <("$exe" --gtest_list_tests | grep -E '^[^ ]' | sed 's/\.$//')
+  done
+  cd build-asan
+  ctest --output-on-failure -j "$jobs" -LE long -R "$(IFS='|'; echo "${names[*]}")"
+else
+  cmake --build build-asan -j "$jobs"
+  cd build-asan
+  ctest --output-on-failure -j "$jobs" -LE long
+fi
