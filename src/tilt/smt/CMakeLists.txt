@@ -7,4 +7,4 @@ add_library(tilt_smt
   bounded_planner.cpp
 )
 target_include_directories(tilt_smt PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tilt_smt PUBLIC tilt_core PRIVATE PkgConfig::Z3)
+target_link_libraries(tilt_smt PUBLIC tilt_core PRIVATE PkgConfig::Z3 Threads::Threads)

@@ -10,6 +10,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <sstream>
 #include <stdexcept>
 
@@ -163,7 +166,38 @@ SmtAnswer solve_bounded(const World& world, const SmtOptions& o) {
       }
       z3::expr_vector assumptions(ctx);
       if (g != lit_true) assumptions.push_back(z3lit(g));
-      r = solver.check(assumptions);
+      if (o.max_seconds > 0) {
+        // Z3's own timeout is not always honoured promptly (preprocessing of a large
+        // increment); a watchdog interrupts the context at the deadline as well.
+        const double deadline = t_begin + o.max_seconds;
+        std::mutex mu;
+        std::condition_variable cv;
+        bool done = false;
+        std::thread watchdog([&] {
+          std::unique_lock<std::mutex> lock(mu);
+          while (!done) {
+            const double left = deadline - now_seconds();
+            if (left <= 0) {
+              ctx.interrupt();
+              return;
+            }
+            cv.wait_for(lock, std::chrono::duration<double>(std::min(left, 0.05)));
+          }
+        });
+        try {
+          r = solver.check(assumptions);
+        } catch (const z3::exception&) {
+          r = z3::unknown;  // interrupted
+        }
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          done = true;
+        }
+        cv.notify_all();
+        watchdog.join();
+      } else {
+        r = solver.check(assumptions);
+      }
     }
     HorizonRecord rec;
     rec.horizon = k;
