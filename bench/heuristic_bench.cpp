@@ -197,7 +197,7 @@ void movingai_maps(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_LeafCollectAb)->Apply(leaf_strategies)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LeafGreedy)->Arg(12)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LeafBeam)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LeafBeam)->Arg(2000)->Arg(3000)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LeafEppstein)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Becker)->Apply(becker_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MovingAi)->Apply(movingai_maps)->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -277,7 +277,7 @@ void add_collect(CLI::App& app, Runner& run) {
                   "collect_ab: closest, furthest, connect_to_first (default), random, first_to_last; "
                   "greedy: backward (default), eppstein, rate");
   cmd->add_option("--seed", o->seed, "Seed of the random pair choice")->capture_default_str();
-  cmd->add_option("--width", o->width, "Beam width (greedy backward: 12, beam: 2000)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--width", o->width, "Beam width (greedy backward: 12, beam: 3000)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--cell", o->cell, "Small particles: collect on this cell X,Y");
   cmd->add_option("--max-horizon", o->max_horizon, "Give up on plans longer than this (0 = no limit)")->capture_default_str();
   add_model_options(cmd, o->model);

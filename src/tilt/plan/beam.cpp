@@ -315,7 +315,12 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     Limits rest = limits;
     if (limits.max_seconds > 0) rest.max_seconds = std::max(0.01, limits.max_seconds - clock.elapsed());
     const auto before = r.plan.size();
-    r.plan = shorten_plan(engine, start, r.plan, rest);
+    ShortenOptions so;
+    if (options.width <= greedy_beam_width) {  // the fast heuristic: a lighter post-optimisation
+      so.window = 48;
+      so.max_passes = 2;
+    }
+    r.plan = shorten_plan(engine, start, r.plan, rest, so);
     if (r.plan.size() < before)
       r.note = (r.note.empty() ? "" : r.note + "; ") + "post-optimisation " + std::to_string(before) + " -> " +
                std::to_string(r.plan.size());

@@ -9,8 +9,8 @@
 // Why backwards: forward, the cardinality of a configuration is a poor guide once few
 // particles are left far apart (long plateaus); backwards, the preimage of a cell grows
 // steadily as the basin it drains, and its size is an informative, cheap (bit-parallel)
-// score. On the 8,493-cell leaf this finds plans of about 950 moves with width 100 and
-// far shorter ones with wider beams (docs/algorithms.md). Both directions need no pair
+// score. On the 8,493-cell leaf it finds plans of 836 moves with width 100, 764 with
+// 1,000 and 731 with 3,000 (docs/benchmarks.md). Both directions need no pair
 // graph. A plan found here is always re-checked forwards with the Engine.
 #include <cstddef>
 #include <optional>
@@ -44,10 +44,10 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
 /// Default width of the fast heuristic (`tiltlab collect --algorithm greedy`).
 inline constexpr std::size_t greedy_beam_width = 12;
 /// Default width of the thorough heuristic (`tiltlab collect --algorithm beam`).
-inline constexpr std::size_t thorough_beam_width = 2000;
+inline constexpr std::size_t thorough_beam_width = 3000;
 
-/// beam_collect followed by shorten_plan (skipped when options.cell is set); the time
-/// limit covers both. algorithm "greedy" (strategy "backward") when `width` is at most
+/// beam_collect followed by shorten_plan (skipped when options.cell is set; a lighter
+/// pass — window 48, 2 passes — for widths up to greedy_beam_width); the time limit covers both. algorithm "greedy" (strategy "backward") when `width` is at most
 /// greedy_beam_width, else "beam".
 PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, const Limits& limits,
                                   const BeamOptions& options);
