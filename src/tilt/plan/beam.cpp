@@ -143,8 +143,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   if (engine.model().large()) return finish(Status::LimitReached, "backward beam search is for small particles only");
   const std::size_t need = start.count();
   result.lower_bound = need > 1 ? 1 : 0;
-  if (need == 0) return finish(Status::LimitReached, "no particles");
-  if (need == 1 && (!options.cell || start.test(static_cast<std::size_t>(*options.cell)))) {
+  if (need == 0 || (need == 1 && (!options.cell || start.test(static_cast<std::size_t>(*options.cell))))) {
     result.has_plan = true;
     return finish(Status::Found, "");
   }
