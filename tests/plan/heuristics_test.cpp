@@ -254,6 +254,36 @@ TEST(Heuristics, LimitsStopWithoutAPlan) {
   if (!c.has_plan) EXPECT_EQ(c.status, plan::Status::LimitReached);
 }
 
+TEST(Heuristics, ThreeDimensionalWorlds) {
+  // 3D: six commands; CollectAB, the backward beam and shortening must all stay valid.
+  std::size_t plans = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    test::RandomWorldOptions o;
+    o.max_width = 4;
+    o.max_height = 4;
+    o.max_layers = 3;
+    o.connected = true;
+    const World w = test::random_world(rng, o);
+    const Engine e(w, small_discrete);
+    const auto best = optimum(e);
+    const auto ab = plan::collect_ab(e, e.start(), plan::PairStrategy::Closest, seed, Limits{});
+    ASSERT_EQ(ab.status, plan::Status::Found) << ab.note;
+    expect_collects(w, small_discrete, ab.plan, "collect_ab 3D");
+    plan::BeamOptions bo;
+    bo.width = 16;
+    const auto r = plan::beam_collect_shortened(e, e.start(), Limits{}, bo);
+    if (r.has_plan) {
+      ++plans;
+      expect_collects(w, small_discrete, r.plan, "beam 3D");
+      ASSERT_TRUE(best);
+      EXPECT_GE(r.plan.size(), *best);
+    }
+  }
+  EXPECT_GT(plans, 50u);
+}
+
 TEST(PlanShortening, RandomCollectingPlansStayCollecting) {
   // A collecting plan with random junk inserted: shortening never breaks it.
   for (std::uint64_t seed = 1; seed <= 120; ++seed) {
