@@ -11,7 +11,7 @@ add_executable(tiltlab
 )
 target_include_directories(tiltlab PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tiltlab PRIVATE
-  tilt_core tilt_io tilt_checkers tilt_analysis
+  tilt_core tilt_io tilt_checkers tilt_analysis tilt_geometry
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_sources(tiltlab PRIVATE cmd_smt.cpp)  # smt
 target_link_libraries(tiltlab PRIVATE tilt_smt)  # smt

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/geometry/wkt.hpp"
 #include "tilt/io/world_io.hpp"
 
 namespace tilt::cli {
@@ -12,6 +13,7 @@ namespace {
 
 struct ConvertOptions {
   std::string in, out, format, move = "discrete";
+  double cell_size = 0;  // WKT input: rasterisation cell size (tilt/geometry/wkt.hpp)
   WorldOptions world;
   bool json = false;
 };
@@ -21,7 +23,9 @@ int convert(const ConvertOptions& o) {
   if (!o.format.empty()) f = io::parse_format(o.format);
   if (!f) f = io::format_from_extension(o.out);
   if (!f) throw InputError(o.out, 0, 0, "cannot tell the output format from the name; give --format tilt|map|pbm|pgm|synchro");
-  const World w = load_world(o.in, o.world);
+  const bool wkt = o.in.size() > 4 && o.in.compare(o.in.size() - 4, 4, ".wkt") == 0;
+  if (wkt && !(o.cell_size > 0)) throw InputError("--cell-size", 0, 0, "WKT input needs --cell-size S (S > 0)");
+  const World w = wkt ? geometry::read_wkt_world(o.in, o.cell_size) : load_world(o.in, o.world);
   const MoveKind move = o.move == "maximal" ? MoveKind::Maximal : MoveKind::Discrete;
   io::write_world(w, o.out, f, move);
   if (o.json) {
@@ -58,6 +62,9 @@ void add_convert(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"discrete", "maximal"}))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->add_option("--cell-size", o->cell_size,
+                  "WKT input (.wkt, POLYGON/MULTIPOLYGON): grid cell size; a cell is free when its square lies inside a polygon")
+      ->check(CLI::PositiveNumber);
   add_world_options(cmd, o->world);
   cmd->callback([o, &run] { run = [o] { return convert(*o); }; });
 }

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "tilt/geometry/free_space.hpp"
 #include "tilt/io/world_summary.hpp"
 
 namespace tilt::cli {
@@ -21,7 +22,7 @@ struct InfoOptions {
 // Text output prints these first, in this order.
 const std::vector<std::string> display_order = {
     "world",      "dimensions",    "width",          "height",         "layers",     "free_cells",
-    "obstacle_cells", "components", "largest_component", "particles", "targets",    "diameter",
+    "obstacle_cells", "components", "holes", "largest_component", "particles", "targets",    "diameter",
     "diameter_exact", "diameter_upper", "designated", "metadata"};
 
 nlohmann::json info_json(const InfoOptions& o, const World& w) {
@@ -36,6 +37,9 @@ nlohmann::json info_json(const InfoOptions& o, const World& w) {
   j["obstacle_cells"] = static_cast<std::int64_t>(w.grid_size()) - w.free_count();
   j["components"] = s.components;
   j["largest_component"] = s.largest_component;
+  // Holes of the free space (CGAL polygons with holes, tilt/geometry); none for 3D worlds.
+  const auto geo = geometry::free_space_geometry(w);
+  j["holes"] = geo ? nlohmann::json(geo->holes) : nlohmann::json(nullptr);
   j["particles"] = w.particles().size();
   j["targets"] = w.targets().size();
   j["diameter"] = s.diameter;

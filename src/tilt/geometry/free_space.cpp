@@ -14,7 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <unordered_map>
 
 namespace tilt::geometry {
 namespace {
@@ -70,7 +70,8 @@ std::optional<FreeSpaceGeometry> free_space_geometry(const World& world) {
     if (world.neighbour(c, Direction::Right) == no_cell) edges.push_back({vid(x + 1, y + 1), vid(x + 1, y), c});
   }
   // Outgoing edges per vertex (at most two: a pinch vertex).
-  std::map<std::int64_t, std::vector<std::size_t>> out;
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> out;
+  out.reserve(edges.size());
   for (std::size_t e = 0; e < edges.size(); ++e) out[edges[e].from].push_back(e);
   std::vector<bool> used(edges.size(), false);
   const auto comp = components(world);
