@@ -1,0 +1,109 @@
+// Limits under load: each search is run as a process on an input far too big for the
+// limit it is given, and must stop by itself (never killed by the test's timeout or a
+// signal) with "limit reached" and its best bounds: with a plan -> exit 0 and optimal
+// false; without one -> exit 30. Peak memory is measured separately by
+// scripts/limits_rss.sh (docs/reliability.md); these tests do not time themselves.
+#include "limits/limits_support.hpp"
+#include "support/test_support.hpp"
+
+namespace tilt::test::limits {
+namespace {
+
+void expect_stopped_by_itself(const ProgramResult& r) {
+  EXPECT_FALSE(r.timed_out) << "killed by the test's timeout";
+  EXPECT_EQ(r.signal, 0) << "ended by signal " << r.signal << "\nstderr: " << r.err;
+}
+
+// Exact search (small particles) on 400 particles with 2 s: the greedy seed is the best plan.
+TEST(Limits, ExactSearchTimeLimitKeepsBestPlan) {
+  const auto r = tiltlab({"collect", poly400(), "--algorithm", "exact", "--max-seconds", "2", "--json"});
+  expect_stopped_by_itself(r);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["status"], "limit_reached");
+  EXPECT_EQ(j["optimal"], false);
+  EXPECT_EQ(j["verified"], true);
+  ASSERT_TRUE(j["length"].is_number());
+  EXPECT_LE(j["lower_bound"].get<int>(), j["length"].get<int>());
+  EXPECT_GE(j["lower_bound"].get<int>(), 1);
+}
+
+// Exact search (large particles, configuration BFS) with a node limit and no plan yet.
+TEST(Limits, ExactLargeNodeLimitWithoutPlanExits30) {
+  const auto r = tiltlab({"collect", large_room(), "--particles", "large", "--algorithm", "exact", "--max-nodes",
+                          "20000", "--json"});
+  expect_stopped_by_itself(r);
+  ASSERT_EQ(r.exit_code, 30) << r.out << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["status"], "limit_reached");
+  EXPECT_TRUE(j["plan"].is_null());
+  EXPECT_EQ(j["optimal"], false);
+  EXPECT_GE(j["lower_bound"].get<int>(), 1);
+  EXPECT_LE(j["nodes_expanded"].get<long>(), 20000 + 1000);  // checked per expansion batch
+}
+
+// Exact search (large particles) under a time limit.
+TEST(Limits, ExactLargeTimeLimitExits30) {
+  const auto r = tiltlab({"collect", large_room(), "--particles", "large", "--algorithm", "exact", "--max-seconds",
+                          "2", "--max-memory-mb", "256", "--json"});
+  expect_stopped_by_itself(r);
+  ASSERT_EQ(r.exit_code, 30) << r.out << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["status"], "limit_reached");
+  EXPECT_LE(j["peak_memory_mb"].get<double>(), 256);
+}
+
+// Configuration search of analyze (large particles) with a node limit and a time limit.
+TEST(Limits, AnalyzeLargeConfigurationSearchStops) {
+  for (std::vector<std::string> lim : {std::vector<std::string>{"--max-nodes", "30000"},
+                                       std::vector<std::string>{"--max-seconds", "2", "--max-memory-mb", "256"}}) {
+    std::vector<std::string> args{"analyze", large_room(), "--particles", "large", "--json"};
+    args.insert(args.end(), lim.begin(), lim.end());
+    const auto r = tiltlab(args);
+    expect_stopped_by_itself(r);
+    ASSERT_EQ(r.exit_code, 30) << lim[0] << ": " << r.out << r.err;
+    const auto j = json_of(r);
+    EXPECT_EQ(j["verdict"], "unknown");
+    EXPECT_EQ(j["reason"], "limit_reached");
+    EXPECT_GT(j["facts"]["configurations"].get<long>(), 0);
+  }
+}
+
+// Pair analysis on maze512-1-0 (131,071 free cells: the pair graph needs 16 GiB) with 256 MiB.
+// Without the shared data: a generated 4,000-cell maze and a 1 MiB limit.
+TEST(Limits, PairAnalysisMemoryLimit) {
+  std::vector<std::string> args{"analyze"};
+  std::string mb = "256";
+  if (const auto maze = shared_path("worlds/movingai/maze512-1-0.map")) {
+    args.push_back(maze->string());
+  } else {
+    const auto p = (scratch() / "maze.tilt").string();
+    ASSERT_EQ(tiltlab({"generate", "maze", "--size", "45", "--seed", "1", "-o", p}).exit_code, 0);
+    args.push_back(p);
+    mb = "1";
+  }
+  args.insert(args.end(), {"--max-memory-mb", mb, "--json"});
+  const auto r = tiltlab(args);
+  expect_stopped_by_itself(r);
+  ASSERT_EQ(r.exit_code, 30) << r.out << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["reason"], "limit_reached");
+  EXPECT_EQ(j["facts"]["pair_graph_built"], false);
+  EXPECT_GT(j["facts"]["pair_graph_bytes_needed"].get<double>(), std::stod(mb) * 1024 * 1024);
+}
+
+// Z3 with a horizon of 5000 on 400 particles and 2 s: answers unknown with the horizons it
+// proved empty.
+TEST(Limits, SmtTimeLimitLargeHorizon) {
+  const auto r = tiltlab({"smt", poly400(), "--max-horizon", "5000", "--max-seconds", "2", "--json"});
+  expect_stopped_by_itself(r);
+  ASSERT_EQ(r.exit_code, 30) << r.out << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["result"], "unknown");
+  EXPECT_TRUE(j["plan"].is_null());
+  EXPECT_GE(j["proven_none_up_to"].get<int>(), 0);
+  EXPECT_LT(j["horizon"].get<int>(), 5000);
+}
+
+}  // namespace
+}  // namespace tilt::test::limits
