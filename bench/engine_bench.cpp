@@ -3,8 +3,10 @@
 // leafBW_8493.map, 8,493 free cells; a generated 160 x 160 random world's largest component
 // when absent), all four motion models, the same random command sequence for both.
 // Small particles start on every free cell (the paper's setting); large particles on a
-// fixed random 30 % of the free cells (a full world of large particles cannot move).
-// Each iteration replays the 64-command sequence from the start; items = commands.
+// fixed random 10 % of the free cells (a full world of large particles cannot move, and
+// the reference simulator compares every pair of large particles in every unit step, so
+// denser swarms make it far slower still). Each iteration replays the same 16-command
+// random sequence from the start; items = commands (CPU time).
 // Results and the exact command: docs/benchmarks.md, section "Engine".
 #include <benchmark/benchmark.h>
 
@@ -19,7 +21,7 @@ namespace {
 
 using namespace tilt;
 
-constexpr std::size_t plan_length = 64;
+constexpr std::size_t plan_length = 16;
 
 World base_world() {
   const std::string leaf = std::string(TILT_SHARED_DIR) + "/worlds/leaf/leafBW_8493.map";
@@ -37,7 +39,7 @@ const World& world_for(ParticleSize size) {
   static const World large = [] {
     World w = base_world();
     std::mt19937_64 rng(7);
-    std::bernoulli_distribution keep(0.3);
+    std::bernoulli_distribution keep(0.1);
     std::vector<std::int32_t> p;
     for (auto i : w.free_cells())
       if (keep(rng)) p.push_back(i);

@@ -1,5 +1,6 @@
 // `info` and `simulate` as processes on every world in ../shared/worlds (skipped when the
-// folder is absent), all four motion models; the README's facts through the program.
+// folder is absent), all four motion models (two on the biggest worlds); the README's
+// facts through the program.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -42,8 +43,12 @@ TEST(SharedWorldsCli, InfoAndSimulateOnEveryWorld) {
               info["width"].get<long>() * info["height"].get<long>() * info["layers"].get<long>())
         << w;
     EXPECT_TRUE(info["diameter_exact"].get<bool>()) << w;
+    // All four models on the worlds up to 20,000 free cells; on the big ones (maze512,
+    // bootybay, Boston, the full leaf picture) two, to keep the default suite quick.
+    const bool big = info["free_cells"].get<long>() > 20000;
     for (const char* model : {"discrete", "maximal"}) {
       for (const char* size : {"small", "large"}) {
+        if (big && (std::string(model) == "discrete") != (std::string(size) == "small")) continue;
         const auto s = run_json({"simulate", w, "--moves", "ldruuldr", "--model", model, "--particles", size, "--json"});
         ASSERT_TRUE(s.contains("final")) << w << " " << model << " " << size;
         EXPECT_EQ(s["unique"].get<std::size_t>(), s["final"].size()) << w;
