@@ -3,7 +3,8 @@
 # (default 60) on a seed corpus made from tests/data and instances/. Prints one summary
 # line per target: executions, and whether it found a crash (artifacts in build-fuzz/findings).
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
-# FUZZ_RUNS=N stops each target after N executions (SECONDS stays the cap).
+# FUZZ_RUNS=N stops each target after N executions (SECONDS stays the cap); FUZZ_MAX_LEN=B
+# caps the input size (default 65536; 4096 runs several times more executions per second).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -32,7 +33,7 @@ for t in "${targets[@]}"; do
   esac
   log=build-fuzz/$t.log
   set +e
-  "build-fuzz/fuzz/$t" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  "build-fuzz/fuzz/$t" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="${FUZZ_MAX_LEN:-65536}" \
     -artifact_prefix=build-fuzz/findings/$t- "$corpus" >"$log" 2>&1
   rc=$?
   set -e

@@ -4,9 +4,10 @@
 # that triggered it (-fno-sanitize-recover, halt_on_error), so "all tests passed" means zero
 # reports.
 # Usage: scripts/sanitize.sh [fast|full] [JOBS]
-#   fast (default): the library test programs of the parsers, engine, checkers, geometry,
-#         reductions and tests/limits (the parts that take external input or manage memory):
-#         test_core test_io test_bounds test_geometry test_reductions test_limits.
+#   fast (default): the library test programs of the engine and reference simulator, the
+#         world readers/writers, the bound checkers and the CNF reader/reduction (the parts
+#         that take external input or index bitsets): test_core test_io test_bounds
+#         test_reductions. Override with FAST_TARGETS="test_a test_b".
 #   full: the whole default suite (-LE long), including the CLI process tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,7 +17,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTILT_SANIT
   -DTILT_BUILD_BENCH=OFF >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-fast_targets=(test_core test_io test_bounds test_geometry test_reductions test_limits)
+read -r -a fast_targets <<<"${FAST_TARGETS:-test_core test_io test_bounds test_reductions}"
 if [[ $mode == fast ]]; then
   present=()
   for t in "${fast_targets[@]}"; do
