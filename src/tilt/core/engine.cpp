@@ -1,6 +1,7 @@
 #include "tilt/core/engine.hpp"
 
 #include <algorithm>
+#include <bit>
 
 namespace tilt {
 namespace {
@@ -32,6 +33,66 @@ void masked_shift(std::uint64_t* w, const std::uint64_t* m, std::size_t n, std::
       w[j] = (w[j] & ~m[j]) | moved;
     }
   }
+}
+
+// Discrete moves of large particles, visiting only occupied cells: each run of consecutive
+// particles along d is resolved once (it moves iff the cell beyond its front is free and
+// empty); a particle that reaches an already resolved one adopts its answer. Cost is
+// proportional to the particles plus n/64 words, not to the free cells.
+std::size_t large_discrete_sparse(const World& world, Bitset& config, Direction d, bool sticky) {
+  const std::size_t nw = config.word_count();
+  thread_local std::vector<std::uint64_t> decided, moves;
+  thread_local std::vector<std::int32_t> run, movers;
+  decided.assign(nw, 0);
+  moves.assign(nw, 0);
+  movers.clear();
+  auto test = [](const std::vector<std::uint64_t>& b, std::size_t i) { return (b[i >> 6] >> (i & 63)) & 1u; };
+  auto set = [](std::vector<std::uint64_t>& b, std::size_t i) { b[i >> 6] |= std::uint64_t{1} << (i & 63); };
+  const std::uint64_t* w = config.words();
+  for (std::size_t wi = 0; wi < nw; ++wi) {
+    std::uint64_t bits = w[wi];
+    while (bits) {
+      const std::size_t c = (wi << 6) + static_cast<std::size_t>(std::countr_zero(bits));
+      bits &= bits - 1;
+      if (test(decided, c)) continue;
+      run.clear();
+      auto cur = static_cast<std::int32_t>(c);
+      bool mv = false;
+      while (true) {
+        run.push_back(cur);
+        const std::int32_t a = world.neighbour(cur, d);
+        if (a == no_cell) break;
+        const auto ua = static_cast<std::size_t>(a);
+        if (!config.test(ua)) {
+          mv = true;
+          break;
+        }
+        if (test(decided, ua)) {
+          mv = test(moves, ua);
+          break;
+        }
+        cur = a;
+      }
+      for (const auto r : run) {
+        set(decided, static_cast<std::size_t>(r));
+        if (mv) {
+          set(moves, static_cast<std::size_t>(r));
+          movers.push_back(r);
+        }
+      }
+    }
+  }
+  for (const auto r : movers) config.reset(static_cast<std::size_t>(r));
+  std::size_t absorbed = 0;
+  const Bitset& target = world.target_mask();
+  for (const auto r : movers) {
+    const auto a = static_cast<std::size_t>(world.neighbour(r, d));
+    if (sticky && target.test(a))
+      ++absorbed;
+    else
+      config.set(a);
+  }
+  return absorbed;
 }
 
 }  // namespace
@@ -104,6 +165,7 @@ void Engine::apply_small_maximal(Bitset& config, Direction d) const {
 }
 
 std::size_t Engine::apply_large(Bitset& config, Direction d) const {
+  if (!model_.maximal()) return large_discrete_sparse(*world_, config, d, model_.sticky);
   const auto k = static_cast<std::size_t>(d);
   const auto& cells = seg_cells_[k];
   const auto& begin = seg_begin_[k];
