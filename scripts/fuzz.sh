@@ -37,9 +37,9 @@ for t in "${targets[@]}"; do
     -artifact_prefix=build-fuzz/findings/$t- "$corpus" >"$log" 2>&1
   rc=$?
   set -e
-  runs=$(grep -Eo 'Done [0-9]+ runs' "$log" | grep -Eo '[0-9]+' | tail -1)
+  runs=$(grep -Eo 'Done [0-9]+ runs' "$log" | grep -Eo '[0-9]+' | tail -1 || true)
   if ((rc == 0)); then
-    secs=$(grep -Eo 'Done [0-9]+ runs in [0-9]+ second' "$log" | grep -Eo '[0-9]+ second' | grep -Eo '[0-9]+' | tail -1)
+    secs=$(grep -Eo 'Done [0-9]+ runs in [0-9]+ second' "$log" | grep -Eo '[0-9]+ second' | grep -Eo '[0-9]+' | tail -1) || true
     echo "$t: ${runs:-?} executions in ${secs:-$seconds}s, no crash"
   else
     echo "$t: FINDING (exit $rc) — see $log and build-fuzz/findings/"

@@ -3,6 +3,6 @@
 if(NOT COMMAND tilt_add_cli_test OR NOT TARGET tiltlab)
   return()
 endif()
-tilt_add_cli_test(test_limits SOURCES limits_test.cpp determinism_test.cpp replay_test.cpp
+tilt_add_cli_test(test_limits SOURCES limits_test.cpp determinism_test.cpp replay_test.cpp allocation_test.cpp
   LIBS tilt_io tilt_checkers)
 target_include_directories(test_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)

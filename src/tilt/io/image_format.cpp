@@ -4,6 +4,7 @@
 // Every free cell holds a particle. Writers: P4 PBM and P5 PGM.
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -193,15 +194,19 @@ World parse_pnm(std::string_view b, const std::string& name, const ReadOptions& 
     if (maxval < 1 || maxval > 65535) s.fail(at, "PGM maxval must be 1..65535, got " + std::to_string(maxval));
   }
   g.maxval = static_cast<double>(maxval);
-  g.v.resize(static_cast<std::size_t>(w * h));
+  // Pixel storage grows with the data actually present (text) or is allocated only after the
+  // byte count is checked (binary): a short file declaring a huge image must not allocate it.
+  const auto pixels = static_cast<std::size_t>(w * h);
   if (kind == '1') {
-    for (auto& px : g.v) px = static_cast<std::uint16_t>(1 - s.bit());  // 1 = black
+    g.v.reserve(std::min(pixels, b.size()));
+    for (std::size_t i = 0; i < pixels; ++i) g.v.push_back(static_cast<std::uint16_t>(1 - s.bit()));  // 1 = black
   } else if (kind == '2') {
-    for (auto& px : g.v) {
+    g.v.reserve(std::min(pixels, b.size()));
+    for (std::size_t i = 0; i < pixels; ++i) {
       const std::size_t at = (s.skip_space_and_comments(), s.pos());
       const auto v = s.number("a pixel value");
       if (v > maxval) s.fail(at, "pixel value " + std::to_string(v) + " above maxval " + std::to_string(maxval));
-      px = static_cast<std::uint16_t>(v);
+      g.v.push_back(static_cast<std::uint16_t>(v));
     }
   } else {
     s.end_of_header();
@@ -212,6 +217,7 @@ World parse_pnm(std::string_view b, const std::string& name, const ReadOptions& 
     if (b.size() - start < need)
       s.fail(b.size(), "truncated image: expected " + std::to_string(need) + " bytes of pixel data, found " +
                            std::to_string(b.size() - start));
+    g.v.resize(pixels);
     const auto* d = reinterpret_cast<const unsigned char*>(b.data() + start);
     for (std::int64_t y = 0; y < h; ++y) {
       const unsigned char* row = d + static_cast<std::size_t>(y) * row_bytes;
