@@ -26,6 +26,15 @@ int main(int argc, char** argv) {
   tilt::cli::add_check(app, run);
   tilt::cli::add_collect(app, run);
   tilt::cli::add_reduce(app, run);
+  // An unknown first word is a misspelt command: say so instead of CLI11's generic line.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const auto* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
+    if (!known) {
+      std::cerr << "tiltlab: unknown command '" << argv[1] << "' (see tiltlab --help)\n";
+      return tilt::cli::exit_bad_input;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
