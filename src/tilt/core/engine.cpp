@@ -177,40 +177,21 @@ std::size_t Engine::apply_large(Bitset& config, Direction d) const {
     const auto* c = cells.data() + begin[s];
     const auto len = static_cast<std::size_t>(begin[s + 1] - begin[s]);
     if (len < 2) continue;  // a lone cell cannot move anything
-    if (model_.maximal()) {
-      // Pack at the far end; behind the frontmost target every particle is absorbed.
-      std::size_t dest = 0;
-      bool absorbing = false;
-      for (std::size_t p = 0; p < len; ++p) {
-        const auto cell = static_cast<std::size_t>(c[p]);
-        if (sticky && target.test(cell)) {
-          absorbing = true;
-          continue;
-        }
-        if (!config.test(cell)) continue;
-        config.reset(cell);
-        if (absorbing) {
-          ++absorbed;
-        } else {
-          config.set(static_cast<std::size_t>(c[dest++]));
-        }
+    // Maximal: pack at the far end; behind the frontmost target every particle is absorbed.
+    std::size_t dest = 0;
+    bool absorbing = false;
+    for (std::size_t p = 0; p < len; ++p) {
+      const auto cell = static_cast<std::size_t>(c[p]);
+      if (sticky && target.test(cell)) {
+        absorbing = true;
+        continue;
       }
-    } else {
-      // Walk from the front: a run moves iff the cell beyond its front is empty.
-      bool moving = false;
-      for (std::size_t p = 0; p < len; ++p) {
-        const auto cell = static_cast<std::size_t>(c[p]);
-        if (!config.test(cell)) {
-          moving = true;
-          continue;
-        }
-        if (!moving) continue;
-        config.reset(cell);
-        const auto ahead = static_cast<std::size_t>(c[p - 1]);
-        if (sticky && target.test(ahead))
-          ++absorbed;
-        else
-          config.set(ahead);
+      if (!config.test(cell)) continue;
+      config.reset(cell);
+      if (absorbing) {
+        ++absorbed;
+      } else {
+        config.set(static_cast<std::size_t>(c[dest++]));
       }
     }
   }

@@ -2,9 +2,10 @@
 // The fast engine: applies global commands to a configuration (a bitset over grid cells).
 // Small particles with discrete moves: one masked shift of the whole bitset (a few word
 // operations per 64 cells). Small + maximal: every occupied cell jumps to its precomputed
-// stop cell. Large particles: one pass over the obstacle-free segments along the command
-// (runs move iff the cell beyond their front is empty; maximal packs each segment at its
-// far end), with sticky targets absorbing particles as they enter.
+// stop cell. Large particles, discrete: each run of particles along the command is resolved
+// once from the occupied cells (it moves iff the cell beyond its front is empty); maximal:
+// one pass over the obstacle-free segments, packing each at its far end. Sticky targets
+// absorb particles as they enter.
 #include <array>
 #include <cstdint>
 #include <vector>
