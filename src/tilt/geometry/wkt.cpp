@@ -64,6 +64,12 @@ World rasterize_wkt(std::string_view text, const std::string& name, double cell_
     ++k;
   }
   const std::string type = line.substr(0, k);
+  // CGAL 5.5's WKT reader reads the first point of an empty ring "()" without checking (a
+  // crash found by fuzz_wkt): reject empty parentheses before handing the text to it.
+  for (auto i = line.find('('); i != std::string::npos; i = line.find('(', i + 1)) {
+    const auto j = line.find_first_not_of(' ', i + 1);
+    if (j == std::string::npos || line[j] == ')') throw fail("an empty polygon or ring '()'");
+  }
   std::vector<PolyI> polys;
   std::istringstream in(line);
   if (type == "POLYGON") {
