@@ -13,6 +13,7 @@
 #include "checkers/plan_validator.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "tilt/core/progress.hpp"
 #include "tilt/analysis/pair_graph.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
@@ -124,6 +125,8 @@ int run_collect(const CollectCliOptions& o) {
     plan::ExactOptions eo;
     eo.cell = cell;
     eo.incumbent = std::move(incumbent);
+    Progress progress("exact");  // drawn only when stderr is a terminal
+    eo.progress = &progress;
     return plan::exact_search(engine, start, l, eo);
   };
   if (algo == "bfs") {

@@ -886,6 +886,9 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         best_plan_into_result();
         return finish(Status::LimitReached, note + "time limit reached");
       }
+      if (options.progress)
+        options.progress->update(r.nodes_expanded, g, fmin,
+                                 best_len == no_bound ? std::nullopt : std::optional<std::uint64_t>(best_len));
     }
     for (int a = 0; a < A.letters; ++a) {
       // Image of the configuration: one table lookup per particle.
@@ -1019,6 +1022,7 @@ PlanResult search_large(const Engine& engine, const Bitset& start, const Limits&
       return finish(Status::LimitReached, "node limit reached", store.memory_bytes());
     if ((r.nodes_expanded & 255) == 0 && clock.expired())
       return finish(Status::LimitReached, "time limit reached", store.memory_bytes());
+    if (options.progress && (r.nodes_expanded & 255) == 0) options.progress->update(r.nodes_expanded, depth);
     for (auto d : dirs) {
       Bitset next = cur;
       engine.apply(next, d);

@@ -10,6 +10,7 @@
 #include "tilt/core/direction.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/limits.hpp"
+#include "tilt/core/progress.hpp"
 #include "tilt/plan/plan_result.hpp"
 
 namespace tilt::plan {
@@ -31,6 +32,8 @@ struct ExactOptions {
   /// search restarts with it; 0 builds it first. Unset: max(200000, C(n,4)/30) (about
   /// when the table's build time is earned back), so easy instances never pay for it.
   std::optional<std::uint64_t> quadruples_after;
+  /// Live progress line (nodes, depth, bounds); may be null.
+  Progress* progress = nullptr;
 };
 
 /// Shortest collecting plan for any model (engine.model()), from any start configuration.
