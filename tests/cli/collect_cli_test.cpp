@@ -16,20 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 using tilt::test::run_tiltlab;
 
-class CliCollect : public ::testing::Test {
+class CliCollect : public tilt::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tiltlab_cli_collect_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const auto p = (dir_ / name).string();
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-  fs::path dir_;
+  CliCollect() : ScratchDirTest("tiltlab_cli_collect_") {}
 };
 
 nlohmann::json json_of(const tilt::test::ProgramResult& r, int code) {

@@ -11,8 +11,12 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace tilt::test {
 
@@ -113,5 +117,25 @@ inline ProgramResult run_tiltlab(const std::vector<std::string>& args, double ti
 
 /// First line of a text (without the newline), for asserting one-line error messages.
 inline std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+/// Fixture with a scratch folder per test (named after the prefix, process and test),
+/// removed at the end; write() puts a file there and returns its path.
+class ScratchDirTest : public ::testing::Test {
+ protected:
+  explicit ScratchDirTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (prefix_ + std::to_string(getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const auto p = (dir_ / name).string();
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  std::string prefix_;
+  std::filesystem::path dir_;
+};
 
 }  // namespace tilt::test
