@@ -53,6 +53,8 @@ plan::PlanResult run_greedy_backward(const Engine& engine, const Bitset& start, 
   plan::BeamOptions bo;
   bo.width = width ? width : plan::greedy_beam_width;
   bo.cell = cell;
+  Progress progress("greedy");  // drawn only when stderr is a terminal
+  bo.progress = &progress;
   auto r = plan::beam_collect_shortened(engine, start, limits, bo);
   r.algorithm = "greedy";
   r.strategy = "backward";
@@ -146,6 +148,8 @@ int run_collect(const CollectCliOptions& o) {
         plan::BeamOptions bo;
         bo.width = o.width ? o.width : plan::thorough_beam_width;
         bo.cell = cell;
+        Progress progress("beam");  // drawn only when stderr is a terminal
+        bo.progress = &progress;
         r = plan::beam_collect_shortened(engine, start, limits, bo);
         r.algorithm = "beam";
       } else if (o.strategy == "eppstein" || o.strategy == "rate") {

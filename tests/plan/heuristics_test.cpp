@@ -13,6 +13,8 @@
 #include "support/test_support.hpp"
 #include "tilt/analysis/pair_graph.hpp"
 #include "tilt/core/engine.hpp"
+#include "tilt/core/progress.hpp"
+#include "tilt/generate/families.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
 #include "tilt/plan/collect_ab.hpp"
@@ -247,11 +249,15 @@ TEST(Heuristics, LimitsStopWithoutAPlan) {
   plan::BeamOptions bo;
   bo.width = 4;
   const auto b = plan::beam_collect(e, e.start(), l, bo);
-  if (!b.has_plan) EXPECT_EQ(b.status, plan::Status::LimitReached);
+  if (!b.has_plan) {
+    EXPECT_EQ(b.status, plan::Status::LimitReached);
+  }
   Limits nodes;
   nodes.max_nodes = 1;
   const auto c = plan::beam_collect(e, e.start(), nodes, bo);
-  if (!c.has_plan) EXPECT_EQ(c.status, plan::Status::LimitReached);
+  if (!c.has_plan) {
+    EXPECT_EQ(c.status, plan::Status::LimitReached);
+  }
 }
 
 TEST(Heuristics, ThreeDimensionalWorlds) {
@@ -320,6 +326,117 @@ TEST(PlanShortening, RandomCollectingPlansStayCollecting) {
       EXPECT_EQ(s, noisy) << "a non-collecting plan is returned unchanged";
     }
   }
+}
+
+// Generous bound on how far past --max-seconds a limited run may return in the default
+// suite (the measured overrun is milliseconds; docs/benchmarks.md "Time limits"). This only
+// catches a run that ignores its limit, not a slow machine.
+constexpr double generous_overrun_seconds = 20;
+
+TEST(BeamLimits, TightTimeLimitOnABigWorldReturnsAndSaysLimit) {
+  // 256 x 256 grid, ~50,000 free cells: the width-3000 beam needs minutes; 0.5 s must stop
+  // it. Either the width-12 beam run first finished (plan, verified) or nothing did.
+  const World w = generate::square(256, 7, 0.2);
+  ASSERT_GT(w.free_count(), 40000);
+  const Engine e(w, small_discrete);
+  Limits l;
+  l.max_seconds = 0.5;
+  plan::BeamOptions bo;
+  bo.width = plan::thorough_beam_width;
+  const Deadline clock(0);
+  const auto r = plan::beam_collect_shortened(e, e.start(), l, bo);
+  const double took = clock.elapsed();
+  EXPECT_EQ(r.status, plan::Status::LimitReached) << r.note;
+  EXPECT_NE(r.note.find("limit reached"), std::string::npos) << r.note;
+  EXPECT_FALSE(r.optimal);
+  EXPECT_LT(took, l.max_seconds + generous_overrun_seconds) << r.note;
+  if (r.has_plan) expect_collects(w, small_discrete, r.plan, "limited beam");
+
+  // The beam alone, stopped mid-depth: no plan, the note names the depth.
+  const auto b = plan::beam_collect(e, e.start(), l, bo);
+  EXPECT_EQ(b.status, plan::Status::LimitReached);
+  EXPECT_FALSE(b.has_plan);
+  EXPECT_NE(b.note.find("time limit reached at depth"), std::string::npos) << b.note;
+}
+
+TEST(BeamLimits, LimitDuringPostOptimisationKeepsTheBeamPlan) {
+  // A long collecting plan on a 48 x 48 world; post-optimisation stopped at several points
+  // (before, inside and after the prefix rebuild, inside the passes) always returns a
+  // collecting plan no longer than the input.
+  const World w = generate::square(48, 3, 0.15);
+  const Engine e(w, small_discrete);
+  plan::BeamOptions bo;
+  bo.width = 4;
+  const auto base = plan::beam_collect(e, e.start(), Limits{}, bo);
+  ASSERT_TRUE(base.has_plan) << base.note;
+  std::mt19937_64 rng(11);
+  Plan noisy = test::random_plan(rng, w, 300);
+  noisy.insert(noisy.end(), base.plan.begin(), base.plan.end());  // junk, then a plan that collects anything
+  bool some_stopped = false, some_finished = false;
+  for (double seconds : {1e-6, 1e-4, 1e-3, 1e-2, 0.05, 0.0}) {
+    SCOPED_TRACE("max_seconds " + std::to_string(seconds));
+    Limits l;
+    l.max_seconds = seconds;
+    plan::ShortenReport report;
+    const auto s = plan::shorten_plan(e, e.start(), noisy, l, {}, &report);
+    EXPECT_LE(s.size(), noisy.size());
+    expect_collects(w, small_discrete, s, "interrupted shortening");
+    (report.stopped_by_limit ? some_stopped : some_finished) = true;
+    if (seconds == 0.0) {
+      EXPECT_FALSE(report.stopped_by_limit);
+    }
+    EXPECT_EQ(report.deleted, noisy.size() - s.size());
+  }
+  EXPECT_TRUE(some_stopped);
+  EXPECT_TRUE(some_finished);
+}
+
+TEST(BeamLimits, ProgressReportsDepthWidthAndCover) {
+  const World w = generate::square(40, 5, 0.2);
+  const Engine e(w, small_discrete);
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  std::string text;
+  {
+    Progress progress("beam", Progress::Mode::Always, out, 0.0);
+    plan::BeamOptions bo;
+    bo.width = 50;
+    bo.progress = &progress;
+    const auto r = plan::beam_collect_shortened(e, e.start(), Limits{}, bo);
+    ASSERT_TRUE(r.has_plan) << r.note;
+    expect_collects(w, small_discrete, r.plan, "beam with progress");
+    EXPECT_GT(progress.state().depth, 0u);
+  }
+  std::rewind(out);
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, out)) > 0;) text.append(buf, n);
+  std::fclose(out);
+  EXPECT_NE(text.find("[beam] width 50, best set covers "), std::string::npos) << text.substr(0, 300);
+  EXPECT_NE(text.find("post-optimising: pass 1"), std::string::npos) << text.substr(0, 300);
+}
+
+TEST(PlanResultConclude, KeepsOnlyPlansThatStand) {
+  plan::PlanResult r;
+  r.plan = {Direction::Up};
+  r.has_plan = true;
+  r.note = "width lowered";
+  const auto a = plan::finished(r, plan::Status::LimitReached, "time limit reached", 1.5);
+  EXPECT_TRUE(a.has_plan);
+  EXPECT_EQ(a.plan.size(), 1u);
+  EXPECT_EQ(a.note, "width lowered; time limit reached");
+  EXPECT_EQ(a.seconds, 1.5);
+  plan::PlanResult b;
+  b.plan = {Direction::Up, Direction::Left};  // a partial plan that does not collect
+  const auto c = plan::finished(b, plan::Status::LimitReached, "node limit reached", 0);
+  EXPECT_FALSE(c.has_plan);
+  EXPECT_TRUE(c.plan.empty());
+  plan::PlanResult d;
+  d.plan = {Direction::Up};
+  d.has_plan = true;
+  const auto f = plan::finished(d, plan::Status::Infeasible, "", 0);
+  EXPECT_FALSE(f.has_plan);
+  EXPECT_TRUE(f.plan.empty());
+  EXPECT_TRUE(f.note.empty());
 }
 
 TEST(Sticky, TheoremFourDeliversWithinMTimesD) {

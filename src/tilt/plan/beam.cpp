@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tilt/plan/fast_popcount.hpp"
+#include "tilt/plan/merge_words.hpp"
 #include "tilt/plan/plan_shortening.hpp"
 
 namespace tilt::plan {
@@ -130,16 +131,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   PlanResult result;
   result.algorithm = "beam";
   result.strategy = "backward_preimage";
-  const auto finish = [&](Status s, std::string note) -> PlanResult {
-    result.status = s;
-    if (!note.empty()) result.note = result.note.empty() ? note : result.note + "; " + note;
-    result.seconds = deadline.elapsed();
-    if (s != Status::Found) {
-      result.plan.clear();
-      result.has_plan = false;
-    }
-    return std::move(result);
-  };
+  const auto finish = [&](Status s, std::string_view note) { return finished(result, s, note, deadline.elapsed()); };
   if (engine.model().large()) return finish(Status::LimitReached, "backward beam search is for small particles only");
   const std::size_t need = start.count();
   result.lower_bound = need > 1 ? 1 : 0;
@@ -160,23 +152,22 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   }
   const std::size_t max_depth = options.max_depth ? options.max_depth : 4 * static_cast<std::size_t>(world.free_count()) + 64;
 
-  // Seed: the requested cell, or the `width` cells with the largest one-step preimages.
+  // Seed: the requested cell, or the `width` cells with the largest one-step preimages
+  // (|pre({c}, d)| = number of cells q with q·d = c, counted in one sweep per command).
   std::vector<std::int32_t> seeds;
   if (options.cell) {
     seeds.push_back(*options.cell);
   } else {
-    std::vector<std::pair<std::size_t, std::int32_t>> scored;
-    std::vector<std::uint64_t> one(W), out(W);
-    for (auto c : world.free_cells()) {
-      std::fill(one.begin(), one.end(), 0);
-      one[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
-      std::size_t best = 0;
-      for (auto d : world.directions()) {
-        pre.apply(one.data(), d, out.data());
-        best = std::max(best, popcount(out.data(), W));
-      }
-      scored.emplace_back(best, c);
+    std::vector<std::size_t> best(static_cast<std::size_t>(world.grid_size()), 0), count(best.size());
+    for (auto d : world.directions()) {
+      std::fill(count.begin(), count.end(), 0);
+      for (auto q : world.free_cells()) ++count[static_cast<std::size_t>(small_step(engine, q, d))];
+      for (auto c : world.free_cells())
+        best[static_cast<std::size_t>(c)] = std::max(best[static_cast<std::size_t>(c)], count[static_cast<std::size_t>(c)]);
     }
+    std::vector<std::pair<std::size_t, std::int32_t>> scored;
+    scored.reserve(static_cast<std::size_t>(world.free_count()));
+    for (auto c : world.free_cells()) scored.emplace_back(best[static_cast<std::size_t>(c)], c);
     std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (std::size_t i = 0; i < scored.size() && i < width; ++i) seeds.push_back(scored[i].second);
   }
@@ -200,8 +191,25 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   std::vector<std::size_t> covered, sizes, order;
   const std::uint64_t* s = start.words();
 
+  const auto stopped_at = [&](std::size_t depth, std::size_t p) {
+    return "time limit reached at depth " + std::to_string(depth) + " (" + std::to_string(p) + " of " +
+           std::to_string(cur_count) + " sets expanded)";
+  };
+  std::size_t best_cover = 0;  // most start cells covered by a kept set so far
+  const auto show = [&](std::size_t depth) {
+    if (!options.progress) return;
+    ProgressState st;
+    st.nodes = result.nodes_expanded;
+    st.depth = depth;
+    st.lower = result.lower_bound;
+    st.note = "width " + std::to_string(width) + ", best set covers " + std::to_string(best_cover) + "/" +
+              std::to_string(need) + " start cells";
+    options.progress->update(st);
+  };
+  if (options.progress) options.progress->finish();  // a new run: the next update draws at once
   for (std::size_t depth = 1; depth <= max_depth; ++depth) {
-    if (deadline.expired()) return finish(Status::LimitReached, "time limit reached at depth " + std::to_string(depth));
+    if (deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, 0));
+    show(depth);
     if (limits.max_horizon && depth > limits.max_horizon)
       return finish(Status::LimitReached, "plan length limit (max_horizon) reached");
     const std::size_t cap = cur_count * dirs.size();
@@ -218,6 +226,10 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     for (std::size_t p = 0; p < cur_count && goal < 0; ++p) {
       if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes)
         return finish(Status::LimitReached, "node limit reached");
+      // One expansion costs a few passes over the grid's words: read the clock every time
+      // on big grids, every 64 expansions on small ones.
+      if ((W >= 256 || (p & 63) == 0) && deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, p));
+      if ((p & (W >= 256 ? 15 : 255)) == 0) show(depth);  // Progress reads its clock every 64 calls
       ++result.nodes_expanded;
       const std::uint64_t* parent = cur.data() + p * W;
       for (auto d : dirs) {
@@ -295,6 +307,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       std::memcpy(cur.data() + i * W, next.data() + order[i] * W, W * 8);
     }
     cur_count = order.size();
+    for (auto i : order) best_cover = std::max(best_cover, covered[i]);
     levels.push_back(std::move(kept));
     result.peak_memory_mb = std::max<std::uint64_t>(
         result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + levels.size() * width * sizeof(Link)) >> 20);
@@ -305,26 +318,61 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
 PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, const Limits& limits,
                                   const BeamOptions& options) {
   const Deadline clock(0);
-  auto r = beam_collect(engine, start, limits, options);
-  if (options.width <= greedy_beam_width) {
+  const bool narrow = options.width <= greedy_beam_width;
+  const auto until = [&](double share) {  // the limits, with `share` of the time that is left
+    Limits l = limits;
+    if (limits.max_seconds > 0) l.max_seconds = std::max(0.01, share * (limits.max_seconds - clock.elapsed()));
+    return l;
+  };
+  // A wide beam first runs the narrow one (about 1/250 of its work on the leaf): its plan is
+  // the fallback when a limit stops the wide search, and the shorter raw plan is the one
+  // post-optimised.
+  PlanResult quick;
+  if (!narrow) {
+    BeamOptions qo = options;
+    qo.width = greedy_beam_width;
+    quick = beam_collect(engine, start, limits, qo);
+  }
+  // With a fallback in hand, keep a tenth of the time for post-optimising it.
+  auto r = beam_collect(engine, start, until(quick.has_plan ? 0.9 : 1.0), options);
+  if (narrow) {
     r.algorithm = "greedy";
     r.strategy = "backward";
   }
+  r.nodes_expanded += quick.nodes_expanded;
+  r.peak_memory_mb = std::max(r.peak_memory_mb, quick.peak_memory_mb);
+  bool limited = false;
+  if (quick.has_plan && (!r.has_plan || quick.plan.size() < r.plan.size())) {
+    if (!r.has_plan) {
+      limited = r.status == Status::LimitReached;
+      r.note += (r.note.empty() ? "" : "; ") + std::string("returning the plan of the width-") +
+                std::to_string(greedy_beam_width) + " beam run first";
+    } else {
+      r.note += (r.note.empty() ? "" : "; ") + std::string("the width-") + std::to_string(greedy_beam_width) +
+                " beam run first was shorter (" + std::to_string(quick.plan.size()) + " < " +
+                std::to_string(r.plan.size()) + ")";
+    }
+    r.plan = std::move(quick.plan);
+    r.has_plan = true;
+  }
   if (r.has_plan && !options.cell) {
-    Limits rest = limits;
-    if (limits.max_seconds > 0) rest.max_seconds = std::max(0.01, limits.max_seconds - clock.elapsed());
     const auto before = r.plan.size();
     ShortenOptions so;
-    if (options.width <= greedy_beam_width) {  // the fast heuristic: a lighter post-optimisation
+    so.progress = options.progress;
+    if (narrow) {  // the fast heuristic: a lighter post-optimisation
       so.window = 48;
       so.max_passes = 2;
     }
-    r.plan = shorten_plan(engine, start, r.plan, rest, so);
-    if (r.plan.size() < before)
-      r.note = (r.note.empty() ? "" : r.note + "; ") + "post-optimisation " + std::to_string(before) + " -> " +
-               std::to_string(r.plan.size());
+    ShortenReport report;
+    r.plan = shorten_plan(engine, start, r.plan, until(1.0), so, &report);
+    std::string what = "post-optimisation " + std::to_string(before) + " -> " + std::to_string(r.plan.size());
+    if (report.stopped_by_limit) {
+      what = "time limit reached during the " + what;
+      limited = true;
+    }
+    if (r.plan.size() < before || report.stopped_by_limit) r.note += (r.note.empty() ? "" : "; ") + what;
   }
-  r.seconds = clock.elapsed();
+  r.conclude(r.has_plan ? (limited ? Status::LimitReached : Status::Found) : r.status, "", clock.elapsed());
   return r;
 }
 

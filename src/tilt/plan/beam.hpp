@@ -18,6 +18,7 @@
 #include "tilt/core/bitset.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/limits.hpp"
+#include "tilt/core/progress.hpp"
 #include "tilt/plan/plan_result.hpp"
 
 namespace tilt::plan {
@@ -31,13 +32,18 @@ struct BeamOptions {
   /// progress (basins grow towards the whole space, which covers any start); weighting the
   /// covered start cells steers towards the start but can stall when it dominates.
   double cover_weight = 1.0;
+  /// Optional live line (depth, width, most start cells covered by a kept set, nodes; then
+  /// the post-optimisation's pass and position). Drawn only on a terminal.
+  Progress* progress = nullptr;
 };
 
 /// Backward beam search (see above) for small particles, discrete or maximal moves.
 /// Found with the plan (never claimed optimal); LimitReached when a limit (max_seconds,
 /// max_memory_mb, max_horizon, max_nodes = sets expanded) or max_depth stops it, or when
 /// the beam dies out (every preimage empty or already seen) — a heuristic failure, not a
-/// proof. Never returns Infeasible.
+/// proof. Never returns Infeasible. The clock is read before every expansion on grids of
+/// 16,384 cells or more (every 64 expansions below), so a time limit stops it within about
+/// one expansion (well under a millisecond; docs/benchmarks.md).
 PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits,
                         const BeamOptions& options = {});
 
@@ -47,8 +53,14 @@ inline constexpr std::size_t greedy_beam_width = 12;
 inline constexpr std::size_t thorough_beam_width = 3000;
 
 /// beam_collect followed by shorten_plan (skipped when options.cell is set; a lighter
-/// pass — window 48, 2 passes — for widths up to greedy_beam_width); the time limit covers both. algorithm "greedy" (strategy "backward") when `width` is at most
-/// greedy_beam_width, else "beam".
+/// pass — window 48, 2 passes — for widths up to greedy_beam_width); the limits cover the
+/// whole run. algorithm "greedy" (strategy "backward") when `width` is at most
+/// greedy_beam_width, else "beam". A wider beam first runs the width-greedy_beam_width one
+/// and keeps its plan as the fallback: when a limit stops the wide search (it then gets
+/// 90 % of the time, the rest goes to post-optimisation) or the wide plan is longer, that
+/// plan is used. Status: Found when nothing was cut short; LimitReached with `has_plan`
+/// (the best verified plan so far, note saying which limit) when a limit stopped the wide
+/// search or the post-optimisation; LimitReached without a plan when no beam finished.
 PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, const Limits& limits,
                                   const BeamOptions& options);
 

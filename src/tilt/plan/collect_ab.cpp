@@ -139,16 +139,7 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
   CollectAbResult result;
   result.algorithm = "collect_ab";
   result.strategy = std::string(to_string(strategy));
-  const auto finish = [&](Status s, std::string note) -> CollectAbResult {
-    result.status = s;
-    result.note = std::move(note);
-    result.seconds = deadline.elapsed();
-    if (s != Status::Found) {
-      result.plan.clear();
-      result.has_plan = false;
-    }
-    return std::move(result);
-  };
+  const auto finish = [&](Status s, std::string_view note) { return finished(result, s, note, deadline.elapsed()); };
   if (engine.model().large()) return finish(Status::LimitReached, "CollectAB is defined for small particles only");
 
   Bitset config = start;

@@ -53,16 +53,7 @@ PlanResult greedy_collect(const Engine& engine, const Bitset& start, const analy
   result.algorithm = "greedy";
   result.strategy = std::string(to_string(options.rule));
   result.peak_memory_mb = pg.memory_bytes() >> 20;
-  const auto finish = [&](Status s, std::string note) -> PlanResult {
-    result.status = s;
-    result.note = std::move(note);
-    result.seconds = deadline.elapsed();
-    if (s != Status::Found) {
-      result.plan.clear();
-      result.has_plan = false;
-    }
-    return std::move(result);
-  };
+  const auto finish = [&](Status s, std::string_view note) { return finished(result, s, note, deadline.elapsed()); };
   if (engine.model().large()) return finish(Status::LimitReached, "pair merging is defined for small particles only");
   if (pg.move() != engine.model().move) throw std::invalid_argument("greedy_collect: pair graph built for another move kind");
 

@@ -11,4 +11,18 @@ const char* to_string(Status s) {
   return "found";
 }
 
+void PlanResult::conclude(Status s, std::string_view remark, double elapsed_seconds) {
+  status = s;
+  if (!remark.empty()) {
+    if (!note.empty()) note += "; ";
+    note += remark;
+  }
+  seconds = elapsed_seconds;
+  const bool stands = s == Status::Found || (s == Status::LimitReached && has_plan);
+  if (!stands) {
+    plan.clear();
+    has_plan = false;
+  }
+}
+
 }  // namespace tilt::plan

@@ -2,6 +2,8 @@
 // What every collection planner returns: a status value, never an exception.
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "tilt/core/direction.hpp"
 
@@ -30,6 +32,20 @@ struct PlanResult {
   std::string algorithm;             ///< e.g. "bfs", "exact", "greedy", "beam"
   std::string strategy;              ///< pair choice or variant, when meaningful
   std::string note;                  ///< a short human-readable remark (e.g. which limit)
+
+  /// Ends a run: sets `status`, appends `remark` to `note` (after "; " when there is one
+  /// already), stamps `seconds`, and drops a plan that does not stand. The plan is kept for
+  /// Found, and for LimitReached when `has_plan` (the best collecting plan found before a
+  /// limit stopped the run); otherwise it is cleared and `has_plan` set false.
+  void conclude(Status s, std::string_view remark, double elapsed_seconds);
 };
+
+/// conclude() and move the result out: `return finished(result, Status::Found, "", clock.elapsed());`
+/// (works for types derived from PlanResult, e.g. CollectAbResult).
+template <class Result>
+Result finished(Result& result, Status s, std::string_view remark, double elapsed_seconds) {
+  result.conclude(s, remark, elapsed_seconds);
+  return std::move(result);
+}
 
 }  // namespace tilt::plan

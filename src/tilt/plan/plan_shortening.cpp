@@ -51,23 +51,66 @@ void step_cells(const Engine& engine, Cells& c, Direction d) {
   c.erase(std::unique(c.begin(), c.end()), c.end());
 }
 
+// Reads the deadline only after about `every` units of work (cells stepped), so the check
+// costs nothing on small configurations and stops big ones within milliseconds.
+class Watch {
+ public:
+  explicit Watch(const Deadline& deadline) : deadline_(deadline) {}
+  /// Adds `units` of work; whether the deadline has passed (sticky once true).
+  bool tick(std::size_t units) {
+    work_ += units + 1;
+    if (work_ < every) return stopped_;
+    work_ = 0;
+    if (deadline_.expired()) stopped_ = true;
+    return stopped_;
+  }
+  /// Reads the clock now.
+  bool expired() {
+    if (deadline_.expired()) stopped_ = true;
+    return stopped_;
+  }
+  bool stopped() const { return stopped_; }
+
+ private:
+  static constexpr std::size_t every = std::size_t{1} << 15;
+  const Deadline& deadline_;
+  std::size_t work_ = 0;
+  bool stopped_ = false;
+};
+
+void show(const ShortenOptions& options, std::size_t pass, std::size_t i, std::size_t length) {
+  if (!options.progress) return;
+  ProgressState st;
+  st.depth = length;
+  st.upper = length;
+  st.note = "post-optimising: pass " + std::to_string(pass + 1) + " at step " + std::to_string(i) + "/" +
+            std::to_string(length);
+  options.progress->update(st);
+}
+
 Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const ShortenOptions& options,
-                   const Deadline& deadline) {
+                   Watch& watch, ShortenReport& report) {
   std::vector<Cells> prefix;
+  // Recomputes the configurations after step i; false when the deadline stopped it (the
+  // prefixes are then incomplete and the caller must return the plan as it is).
   const auto rebuild_from = [&](std::size_t i) {
     prefix.resize(plan.size() + 1);
     if (i == 0) prefix[0] = to_cells(start);
     for (std::size_t j = i; j < plan.size(); ++j) {
+      if (watch.tick(prefix[j].size())) return false;
       prefix[j + 1] = prefix[j];
       step_cells(engine, prefix[j + 1], plan[j]);
     }
+    return true;
   };
-  rebuild_from(0);
+  if (!rebuild_from(0)) return plan;
   Cells t;
   for (std::size_t pass = 0; pass < options.max_passes; ++pass) {
+    ++report.passes;
     bool improved = false;
     for (std::size_t i = 0; i < plan.size(); ++i) {
-      if ((i & 63) == 0 && deadline.expired()) return plan;
+      if (watch.expired()) return plan;
+      if ((i & 15) == 0) show(options, pass, i, plan.size());
       for (std::size_t len = std::min(options.max_segment, plan.size() - i); len >= 1; --len) {
         // Try plan' = plan[0, i) + plan[i + len, L): proved when the shortened run's
         // configuration is a subset of the original one at the same suffix.
@@ -75,6 +118,7 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
         t = prefix[i];
         std::size_t j = i + len;
         for (std::size_t steps = 0;; ++steps) {
+          if (watch.tick(t.size())) return plan;
           if (std::includes(prefix[j].begin(), prefix[j].end(), t.begin(), t.end())) {
             ok = true;
             break;
@@ -88,17 +132,21 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
         }
         if (ok) {
           plan.erase(plan.begin() + static_cast<std::ptrdiff_t>(i), plan.begin() + static_cast<std::ptrdiff_t>(i + len));
-          rebuild_from(i);
+          report.deleted += len;
+          if (!rebuild_from(i)) return plan;  // the shortened plan is proved; only the prefixes are stale
           improved = true;
           len = std::min(options.max_segment, plan.size() - i) + 1;  // retry at i
           if (len == 1) break;
         }
       }
     }
-    if (options.pairs && options.pairs->move() == engine.model().move &&
-        replace_two_cell_tail(engine, *options.pairs, start, plan)) {
-      rebuild_from(0);
-      improved = true;
+    if (options.pairs && options.pairs->move() == engine.model().move) {
+      const auto before = plan.size();
+      if (replace_two_cell_tail(engine, *options.pairs, start, plan)) {
+        report.deleted += before - plan.size();
+        if (!rebuild_from(0)) return plan;
+        improved = true;
+      }
     }
     if (!improved) break;
   }
@@ -108,37 +156,56 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
 }  // namespace
 
 Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& input, const Limits& limits,
-                  const ShortenOptions& options) {
+                  const ShortenOptions& options, ShortenReport* report_out) {
   const Deadline deadline(limits.max_seconds);
-  if (!collects(engine, start, input, 0)) return input;
+  Watch watch(deadline);
+  ShortenReport local;
+  ShortenReport& report = report_out ? *report_out : local;
+  report = {};
+  const auto done = [&](Plan p) {
+    report.stopped_by_limit = watch.stopped();
+    if (options.progress) options.progress->finish();
+    return p;
+  };
+  if (options.progress) options.progress->finish();  // a new phase: the next update draws at once
+  if (!collects(engine, start, input, 0)) return done(input);
   Plan plan = input;
   const bool small = !engine.model().large();
-  if (small && options.pairs && options.pairs->move() == engine.model().move)
-    replace_two_cell_tail(engine, *options.pairs, start, plan);
-  if (small && start.any()) return shorten_small(engine, start, std::move(plan), options, deadline);
+  if (small && options.pairs && options.pairs->move() == engine.model().move) {
+    const auto before = plan.size();
+    if (replace_two_cell_tail(engine, *options.pairs, start, plan)) report.deleted += before - plan.size();
+  }
+  if (small && start.any()) return done(shorten_small(engine, start, std::move(plan), options, watch, report));
 
   // Large particles: prefix configurations S_0 .. S_L as bitsets; each deletion is checked
   // by simulating to the end. Very long plans would need too much memory: left as they are.
   const std::size_t words = start.word_count();
-  if (static_cast<double>(plan.size() + 1) * static_cast<double>(words) * 8.0 > 512.0 * (1 << 20)) return plan;
+  if (static_cast<double>(plan.size() + 1) * static_cast<double>(words) * 8.0 > 512.0 * (1 << 20)) return done(plan);
   std::vector<Bitset> prefix;
   const auto rebuild_from = [&](std::size_t i) {
     prefix.resize(plan.size() + 1);
     if (i == 0) prefix[0] = start;
     for (std::size_t j = i; j < plan.size(); ++j) {
+      if (watch.tick(words)) return false;
       prefix[j + 1] = prefix[j];
       engine.apply(prefix[j + 1], plan[j]);
     }
+    return true;
   };
-  rebuild_from(0);
+  if (!rebuild_from(0)) return done(plan);
   for (std::size_t pass = 0; pass < options.max_passes; ++pass) {
+    ++report.passes;
     bool improved = false;
     for (std::size_t i = 0; i < plan.size(); ++i) {
-      if (deadline.expired()) return plan;
+      if (watch.expired()) return done(plan);
+      if ((i & 15) == 0) show(options, pass, i, plan.size());
       for (std::size_t len = std::min(options.max_segment, plan.size() - i); len >= 1; --len) {
+        // Each trial simulates the rest of the plan: the clock is read before each one.
+        if (watch.expired()) return done(plan);
         if (collects(engine, prefix[i], plan, i + len)) {
           plan.erase(plan.begin() + static_cast<std::ptrdiff_t>(i), plan.begin() + static_cast<std::ptrdiff_t>(i + len));
-          rebuild_from(i);
+          report.deleted += len;
+          if (!rebuild_from(i)) return done(plan);
           improved = true;
           len = std::min(options.max_segment, plan.size() - i) + 1;  // retry at i
           if (len == 1) break;
@@ -147,7 +214,7 @@ Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& input, 
     }
     if (!improved) break;
   }
-  return plan;
+  return done(plan);
 }
 
 }  // namespace tilt::plan

@@ -16,6 +16,7 @@
 #include "tilt/core/bitset.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/limits.hpp"
+#include "tilt/core/progress.hpp"
 
 namespace tilt::plan {
 
@@ -25,11 +26,22 @@ struct ShortenOptions {
   std::size_t window = 96;       ///< small particles: steps to look for the subset proof
   std::size_t max_passes = 4;    ///< repeat while a pass improves
   const analysis::PairGraph* pairs = nullptr;  ///< enables the two-cell tail replacement
+  Progress* progress = nullptr;  ///< optional live line: pass, position, current length
+};
+
+/// What a shorten_plan() run did.
+struct ShortenReport {
+  bool stopped_by_limit = false;  ///< limits.max_seconds stopped it before its passes were done
+  std::size_t passes = 0;         ///< passes started
+  std::size_t deleted = 0;        ///< commands removed
 };
 
 /// A plan no longer than `plan` that still reaches engine.collected() from `start`
-/// (returns `plan` unchanged if it does not collect). Respects limits.max_seconds.
+/// (returns `plan` unchanged if it does not collect). Respects limits.max_seconds: the
+/// clock is read inside every loop (the segment trials, the subset-proof window, the prefix
+/// rebuild), so it stops within a few milliseconds of the deadline on grids of 10^5 cells
+/// and returns the shortest plan proved so far (always collecting).
 Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& plan, const Limits& limits,
-                  const ShortenOptions& options = {});
+                  const ShortenOptions& options = {}, ShortenReport* report = nullptr);
 
 }  // namespace tilt::plan
