@@ -61,6 +61,16 @@ plan::PlanResult run_greedy_backward(const Engine& engine, const Bitset& start, 
   return r;
 }
 
+// The limits with what is left of the time after `used` seconds; nothing when the time is
+// up (a fallback search then has no time of its own and is skipped).
+std::optional<Limits> time_left(const Limits& limits, double used) {
+  if (limits.max_seconds <= 0) return limits;
+  if (used >= limits.max_seconds) return std::nullopt;
+  Limits rest = limits;
+  rest.max_seconds = limits.max_seconds - used;
+  return rest;
+}
+
 plan::PlanResult run_pair_greedy(const World& w, const Engine& engine, const Bitset& start, const Limits& limits,
                                  plan::GreedyRule rule) {
   const Deadline clock(0);
@@ -158,10 +168,13 @@ int run_collect(const CollectCliOptions& o) {
       } else {
         r = run_greedy_backward(engine, start, limits, o.width, cell);
       }
-      if (!r.has_plan && r.status == plan::Status::LimitReached && !cell && algo == "greedy" && o.strategy.empty()) {
+      const auto rest = time_left(limits, r.seconds);
+      if (!r.has_plan && r.status == plan::Status::LimitReached && !cell && algo == "greedy" && o.strategy.empty() && rest) {
         // The backward search can die out (maximal moves); pair merging decides collectability.
         note = "backward search: " + r.note + "; fell back to Eppstein's greedy";
-        r = run_pair_greedy(w, engine, start, limits, plan::GreedyRule::Eppstein);
+        const double used = r.seconds;
+        r = run_pair_greedy(w, engine, start, *rest, plan::GreedyRule::Eppstein);
+        r.seconds += used;
       }
     } else if (sticky_ok) {
       note = "large particles with a sticky target: Theorem 4 delivery";
@@ -192,9 +205,12 @@ int run_collect(const CollectCliOptions& o) {
     } else {
       note = "auto: " + std::to_string(w.free_count()) + " free cells > " + std::to_string(auto_exact_cells) + " -> greedy";
       r = run_greedy_backward(engine, start, limits, 0, cell);
-      if (!r.has_plan && r.status == plan::Status::LimitReached && !cell) {
+      const auto rest = time_left(limits, r.seconds);
+      if (!r.has_plan && r.status == plan::Status::LimitReached && !cell && rest) {
         note += "; backward search: " + r.note + "; fell back to Eppstein's greedy";
-        r = run_pair_greedy(w, engine, start, limits, plan::GreedyRule::Eppstein);
+        const double used = r.seconds;
+        r = run_pair_greedy(w, engine, start, *rest, plan::GreedyRule::Eppstein);
+        r.seconds += used;
       }
     }
   }

@@ -35,21 +35,105 @@ bool replace_two_cell_tail(const Engine& engine, const analysis::PairGraph& pg, 
   return false;
 }
 
-// Small particles: configurations as sorted cell lists (sparse; most of a plan runs with
-// few occupied cells, where this is far cheaper than whole-grid bitsets).
+// Small particles: configurations as sorted cell lists while sparse (most of a plan runs
+// with few occupied cells, where this is far cheaper than whole-grid bitsets), as the
+// engine's grid bitsets while dense (more than `dense_per_word` cells per 64-bit word: the
+// bitset is then smaller, and one word-parallel engine step replaces a pass over the list).
 using Cells = std::vector<std::int32_t>;
 
 Cells to_cells(const Bitset& b) {
   Cells out;
+  out.reserve(b.count());
   b.for_each([&](std::size_t i) { out.push_back(static_cast<std::int32_t>(i)); });
   return out;
 }
 
-void step_cells(const Engine& engine, Cells& c, Direction d) {
-  for (auto& x : c) x = small_step(engine, x, d);
-  std::sort(c.begin(), c.end());
+// One command on a sorted list. Discrete moves shift every movable cell by the same grid
+// offset and leave the blocked ones: two sorted runs, merged in linear time. Maximal moves
+// (slides) do not keep the order: sort.
+void step_cells(const Engine& engine, Cells& c, Direction d, Cells& moved) {
+  if (engine.model().maximal()) {
+    for (auto& x : c) x = engine.slide(x, d);
+    std::sort(c.begin(), c.end());
+  } else {
+    const World& w = engine.world();
+    moved.clear();
+    std::size_t kept = 0;
+    for (auto x : c) {
+      const auto j = w.neighbour(x, d);
+      if (j == no_cell)
+        c[kept++] = x;
+      else
+        moved.push_back(j);
+    }
+    c.resize(kept);
+    const auto mid = c.size();
+    c.insert(c.end(), moved.begin(), moved.end());
+    std::inplace_merge(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(mid), c.end());
+  }
   c.erase(std::unique(c.begin(), c.end()), c.end());
 }
+
+// Dense form above this many cells per 64-bit word (on the leaf 0.5 to 8 all cost the
+// same within noise: the sparse tail of a plan dominates; 2 keeps the bitsets smaller than
+// the lists they replace).
+constexpr double dense_per_word = 2.0;
+inline bool dense_enough(std::size_t count, std::size_t words) { return static_cast<double>(count) > dense_per_word * static_cast<double>(words); }
+
+// A configuration in one of the two forms above; never grows (small particles only merge).
+class Config {
+ public:
+  Config() = default;
+  /// `dense` decides the form (callers pass count > dense_per_word * words and no sticky target).
+  Config(const Bitset& b, bool dense) : dense_(dense), count_(b.count()) {
+    if (dense_)
+      bits_ = b;
+    else
+      cells_ = to_cells(b);
+  }
+  std::size_t size() const { return count_; }
+  /// Rough cost of one step, for the deadline watch.
+  std::size_t work() const { return dense_ ? bits_.word_count() : count_; }
+  /// Applies one command; switches to the list form once sparse.
+  void step(const Engine& engine, Direction d, Cells& scratch) {
+    if (!dense_) {
+      step_cells(engine, cells_, d, scratch);
+      count_ = cells_.size();
+      return;
+    }
+    engine.apply(bits_, d);
+    count_ = bits_.count();
+    if (!dense_enough(count_, bits_.word_count())) {
+      cells_ = to_cells(bits_);
+      bits_ = Bitset();
+      dense_ = false;
+    }
+  }
+  /// Whether `t` is a subset of this configuration.
+  bool contains(const Config& t) const {
+    if (t.count_ > count_) return false;
+    if (dense_ && t.dense_) {
+      const auto* a = bits_.words();
+      const auto* b = t.bits_.words();
+      for (std::size_t j = 0, n = bits_.word_count(); j < n; ++j)
+        if (b[j] & ~a[j]) return false;
+      return true;
+    }
+    if (dense_) {
+      for (auto x : t.cells_)
+        if (!bits_.test(static_cast<std::size_t>(x))) return false;
+      return true;
+    }
+    if (t.dense_) return false;  // |t| > dense bound >= |this|: cannot happen after the count test
+    return std::includes(cells_.begin(), cells_.end(), t.cells_.begin(), t.cells_.end());
+  }
+
+ private:
+  bool dense_ = false;
+  std::size_t count_ = 0;
+  Bitset bits_;
+  Cells cells_;
+};
 
 // Reads the deadline only after about `every` units of work (cells stepped), so the check
 // costs nothing on small configurations and stops big ones within milliseconds.
@@ -90,21 +174,26 @@ void show(const ShortenOptions& options, std::size_t pass, std::size_t i, std::s
 
 Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const ShortenOptions& options,
                    Watch& watch, ShortenReport& report) {
-  std::vector<Cells> prefix;
+  std::vector<Config> prefix;
+  Cells scratch;
+  // The world's sticky targets absorb particles in the engine but not in the list steps
+  // (which follow the original lists' semantics): keep the list form there.
+  const bool may_be_dense =
+      !engine.sticky() && dense_enough(start.count(), start.word_count());
   // Recomputes the configurations after step i; false when the deadline stopped it (the
   // prefixes are then incomplete and the caller must return the plan as it is).
   const auto rebuild_from = [&](std::size_t i) {
     prefix.resize(plan.size() + 1);
-    if (i == 0) prefix[0] = to_cells(start);
+    if (i == 0) prefix[0] = Config(start, may_be_dense);
     for (std::size_t j = i; j < plan.size(); ++j) {
-      if (watch.tick(prefix[j].size())) return false;
+      if (watch.tick(prefix[j].work())) return false;
       prefix[j + 1] = prefix[j];
-      step_cells(engine, prefix[j + 1], plan[j]);
+      prefix[j + 1].step(engine, plan[j], scratch);
     }
     return true;
   };
   if (!rebuild_from(0)) return plan;
-  Cells t;
+  Config t;
   for (std::size_t pass = 0; pass < options.max_passes; ++pass) {
     ++report.passes;
     bool improved = false;
@@ -118,8 +207,8 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
         t = prefix[i];
         std::size_t j = i + len;
         for (std::size_t steps = 0;; ++steps) {
-          if (watch.tick(t.size())) return plan;
-          if (std::includes(prefix[j].begin(), prefix[j].end(), t.begin(), t.end())) {
+          if (watch.tick(t.work())) return plan;
+          if (prefix[j].contains(t)) {
             ok = true;
             break;
           }
@@ -128,7 +217,7 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
             break;
           }
           if (steps >= options.window) break;
-          step_cells(engine, t, plan[j++]);
+          t.step(engine, plan[j++], scratch);
         }
         if (ok) {
           plan.erase(plan.begin() + static_cast<std::ptrdiff_t>(i), plan.begin() + static_cast<std::ptrdiff_t>(i + len));
