@@ -123,6 +123,10 @@ std::size_t popcount_and(const std::uint64_t* a, const std::uint64_t* b, std::si
 }
 std::size_t popcount(const std::uint64_t* a, std::size_t n) { return detail::popcount_words(a, n); }
 
+// The wide beam's plan is usually about this share of the narrow one's depth (leaf: 732 of
+// 1,209); the skip rule in beam_collect_shortened uses it to estimate the wide run's time.
+constexpr double wide_depth_share = 0.5;
+
 }  // namespace
 
 PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits, const BeamOptions& options) {
@@ -324,6 +328,9 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     if (limits.max_seconds > 0) l.max_seconds = std::max(0.01, share * (limits.max_seconds - clock.elapsed()));
     return l;
   };
+  std::string notes;
+  const auto say = [&](const std::string& n) { notes += (notes.empty() ? "" : "; ") + n; };
+  const std::string quick_name = "the width-" + std::to_string(greedy_beam_width) + " beam";
   // A wide beam first runs the narrow one (about 1/250 of its work on the leaf): its plan is
   // the fallback when a limit stops the wide search, and the shorter raw plan is the one
   // post-optimised.
@@ -332,29 +339,47 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     BeamOptions qo = options;
     qo.width = greedy_beam_width;
     quick = beam_collect(engine, start, limits, qo);
+    if (quick.has_plan)
+      say(quick_name + " run first: " + std::to_string(quick.plan.size()) + " moves in " +
+          std::to_string(quick.seconds) + " s");
   }
-  // With a fallback in hand, keep a tenth of the time for post-optimising it.
-  auto r = beam_collect(engine, start, until(quick.has_plan ? 0.9 : 1.0), options);
+  bool limited = false;
+  PlanResult r;
+  // Under a time limit, skip the wide beam when even half the narrow run's depth at the
+  // wide width would not fit into the time left (every depth costs `width` expansions of
+  // the same price): the time is better spent post-optimising the narrow plan.
+  const double wide_estimate =
+      quick.seconds * static_cast<double>(options.width) / static_cast<double>(greedy_beam_width) * wide_depth_share;
+  const double left = limits.max_seconds - clock.elapsed();
+  if (quick.has_plan && limits.max_seconds > 0 && wide_estimate > left) {
+    say("width-" + std::to_string(options.width) + " beam skipped: about " + std::to_string(wide_estimate) +
+        " s expected, " + std::to_string(std::max(0.0, left)) + " s left (time limit reached before it could run)");
+    r = std::move(quick);
+    r.note.clear();
+    limited = true;
+  } else {
+    // With a fallback in hand, keep a tenth of the time for post-optimising it.
+    r = beam_collect(engine, start, until(quick.has_plan ? 0.9 : 1.0), options);
+    r.nodes_expanded += quick.nodes_expanded;
+    r.peak_memory_mb = std::max(r.peak_memory_mb, quick.peak_memory_mb);
+    if (quick.has_plan && (!r.has_plan || quick.plan.size() < r.plan.size())) {
+      if (!r.has_plan) {
+        limited = r.status == Status::LimitReached;
+        r.note += (r.note.empty() ? "" : "; ") + ("returning the plan of " + quick_name);
+      } else {
+        r.note += (r.note.empty() ? "" : "; ") + (quick_name + " was shorter (" + std::to_string(quick.plan.size()) +
+                                                  " < " + std::to_string(r.plan.size()) + ")");
+      }
+      r.plan = std::move(quick.plan);
+      r.has_plan = true;
+    }
+  }
   if (narrow) {
     r.algorithm = "greedy";
     r.strategy = "backward";
   }
-  r.nodes_expanded += quick.nodes_expanded;
-  r.peak_memory_mb = std::max(r.peak_memory_mb, quick.peak_memory_mb);
-  bool limited = false;
-  if (quick.has_plan && (!r.has_plan || quick.plan.size() < r.plan.size())) {
-    if (!r.has_plan) {
-      limited = r.status == Status::LimitReached;
-      r.note += (r.note.empty() ? "" : "; ") + std::string("returning the plan of the width-") +
-                std::to_string(greedy_beam_width) + " beam run first";
-    } else {
-      r.note += (r.note.empty() ? "" : "; ") + std::string("the width-") + std::to_string(greedy_beam_width) +
-                " beam run first was shorter (" + std::to_string(quick.plan.size()) + " < " +
-                std::to_string(r.plan.size()) + ")";
-    }
-    r.plan = std::move(quick.plan);
-    r.has_plan = true;
-  }
+  if (!r.note.empty()) say(r.note);
+  r.note = std::move(notes);
   if (r.has_plan && !options.cell) {
     const auto before = r.plan.size();
     ShortenOptions so;
