@@ -1,7 +1,8 @@
 // Heuristic collection planners on real worlds (../shared/worlds; skipped when absent).
 //   BM_LeafCollectAb/<k>   Alg. 2 CollectAB on the 8,493-cell leaf, strategy k in the paper's
 //                          order (closest, furthest, connect_to_first, random, first_to_last)
-//   BM_LeafGreedy/<w>      the fast heuristic (backward beam of width w, post-optimised)
+//   BM_LeafGreedy/<w>      the fast heuristic (backward beam of width w, post-optimised;
+//                          w = 0: exactly as `collect --algorithm greedy`, in every BM_ below)
 //   BM_LeafBeam/<w>        the thorough heuristic (same code, wider beam)
 //   BM_LeafEppstein/<r>    pair-graph greedy (0 Eppstein, 1 rate rule), pair graph included
 //   BM_Becker/<map>/<w>    width-w backward beam on the paper's 21 maps; counters optimum
@@ -67,6 +68,19 @@ bool record(benchmark::State& state, const World& w, const Model& m, const plan:
   return true;
 }
 
+// Width argument 0: the fast heuristic's defaults (greedy_width, light post-optimisation),
+// as `tiltlab collect --algorithm greedy` runs it.
+plan::BeamOptions beam_options(const World& w, std::int64_t width) {
+  plan::BeamOptions o;
+  if (width == 0) {
+    o.width = plan::greedy_width(w);
+    o.fast = true;
+  } else {
+    o.width = static_cast<std::size_t>(width);
+  }
+  return o;
+}
+
 const World* leaf() {
   static const auto w = load("worlds/leaf/leafBW_8493.map");
   return w ? &*w : nullptr;
@@ -91,8 +105,7 @@ void leaf_beam(benchmark::State& state, const char* label) {
   const World* w = leaf();
   if (!w) return state.SkipWithError("leaf map not found");
   const Engine e(*w, Model{});
-  plan::BeamOptions o;
-  o.width = static_cast<std::size_t>(state.range(0));
+  const auto o = beam_options(*w, state.range(0));
   for (auto _ : state) {
     const double c0 = cpu_seconds();
     const auto r = plan::beam_collect_shortened(e, e.start(), Limits{}, o);
@@ -129,8 +142,7 @@ void BM_Becker(benchmark::State& state) {
   const auto w = load(rel);
   if (!w) return state.SkipWithError("paper map not found");
   const Engine e(*w, Model{});
-  plan::BeamOptions o;
-  o.width = static_cast<std::size_t>(state.range(1));
+  const auto o = beam_options(*w, state.range(1));
   for (auto _ : state) {
     const double c0 = cpu_seconds();
     const auto r = plan::beam_collect_shortened(e, e.start(), Limits{}, o);
@@ -168,8 +180,7 @@ void BM_MovingAi(benchmark::State& state) {
   if (!w) return state.SkipWithError("Moving AI map not found");
   const auto full = load(std::string("worlds/movingai/") + name + ".map", false);
   const Engine e(*w, Model{});
-  plan::BeamOptions o;
-  o.width = static_cast<std::size_t>(state.range(1));
+  const auto o = beam_options(*w, state.range(1));
   Limits l;
   const char* env = std::getenv("TILT_HEUR_SECONDS");
   l.max_seconds = env ? std::atof(env) : 300;
@@ -188,15 +199,15 @@ void leaf_strategies(benchmark::internal::Benchmark* b) {
 }
 void becker_maps(benchmark::internal::Benchmark* b) {
   for (int id = 1; id <= 21; ++id)
-    for (int wdt : {12, 2000}) b->Args({id, wdt});
+    for (int wdt : {0, 12, 2000}) b->Args({id, wdt});
 }
 void movingai_maps(benchmark::internal::Benchmark* b) {
   for (int k = 0; k < static_cast<int>(std::size(movingai)); ++k)
-    for (int wdt : {12, 200}) b->Args({k, wdt});
+    for (int wdt : {0, 200}) b->Args({k, wdt});
 }
 
 BENCHMARK(BM_LeafCollectAb)->Apply(leaf_strategies)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LeafGreedy)->Arg(12)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LeafGreedy)->Arg(0)->Arg(12)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LeafBeam)->Arg(2000)->Arg(3000)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LeafEppstein)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Becker)->Apply(becker_maps)->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -51,7 +51,8 @@ constexpr double auto_exact_seconds = 60;
 plan::PlanResult run_greedy_backward(const Engine& engine, const Bitset& start, const Limits& limits,
                                      std::size_t width, std::optional<std::int32_t> cell) {
   plan::BeamOptions bo;
-  bo.width = width ? width : plan::greedy_beam_width;
+  bo.width = width ? width : plan::greedy_width(engine.world());
+  bo.fast = true;
   bo.cell = cell;
   Progress progress("greedy");  // drawn only when stderr is a terminal
   bo.progress = &progress;
@@ -300,7 +301,7 @@ void add_collect(CLI::App& app, Runner& run) {
                   "collect_ab: closest, furthest, connect_to_first (default), random, first_to_last; "
                   "greedy: backward (default), eppstein, rate");
   cmd->add_option("--seed", o->seed, "Seed of the random pair choice")->capture_default_str();
-  cmd->add_option("--width", o->width, "Beam width (greedy backward: 12, beam: 3000)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--width", o->width, "Beam width (greedy backward: 12 on grids of 20,480 cells or more, up to 1000 on smaller ones; beam: 3000)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--cell", o->cell, "Small particles: collect on this cell X,Y");
   cmd->add_option("--max-horizon", o->max_horizon, "Give up on plans longer than this (0 = no limit)")->capture_default_str();
   add_model_options(cmd, o->model);

@@ -319,10 +319,15 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   return finish(Status::LimitReached, "depth limit reached");
 }
 
+std::size_t greedy_width(const World& world) {
+  const auto words = std::max<std::size_t>(1, (static_cast<std::size_t>(world.grid_size()) + 63) / 64);
+  return std::clamp(greedy_word_budget / words, greedy_beam_width, greedy_max_width);
+}
+
 PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, const Limits& limits,
                                   const BeamOptions& options) {
   const Deadline clock(0);
-  const bool narrow = options.width <= greedy_beam_width;
+  const bool narrow = options.fast.value_or(options.width <= greedy_beam_width);
   const auto until = [&](double share) {  // the limits, with `share` of the time that is left
     Limits l = limits;
     if (limits.max_seconds > 0) l.max_seconds = std::max(0.01, share * (limits.max_seconds - clock.elapsed()));
@@ -384,9 +389,10 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     const auto before = r.plan.size();
     ShortenOptions so;
     so.progress = options.progress;
-    if (narrow) {  // the fast heuristic: a lighter post-optimisation
-      so.window = 48;
+    if (narrow) {  // the fast heuristic: a lighter post-optimisation (leaf: 1,125 moves in 0.4 s of
+      so.window = 96;  // shortening; window 48 with segments up to 6 gave 1,157, the full pass 1,121 in 1.5 s)
       so.max_passes = 2;
+      so.max_segment = 3;
     }
     ShortenReport report;
     r.plan = shorten_plan(engine, start, r.plan, until(1.0), so, &report);

@@ -35,6 +35,9 @@ struct BeamOptions {
   /// Optional live line (depth, width, most start cells covered by a kept set, nodes; then
   /// the post-optimisation's pass and position). Drawn only on a terminal.
   Progress* progress = nullptr;
+  /// beam_collect_shortened only: use the fast heuristic's settings (light post-optimisation,
+  /// no narrow pre-run, named "greedy"). Unset: when width <= greedy_beam_width.
+  std::optional<bool> fast;
 };
 
 /// Backward beam search (see above) for small particles, discrete or maximal moves.
@@ -49,13 +52,21 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
 
 /// Default width of the fast heuristic (`tiltlab collect --algorithm greedy`).
 inline constexpr std::size_t greedy_beam_width = 12;
+/// greedy_width() keeps width x grid words per depth near this (width 12 on the leaf's 308 words).
+inline constexpr std::size_t greedy_word_budget = 12 * 320;
+/// greedy_width() never goes beyond this.
+inline constexpr std::size_t greedy_max_width = 1000;
+/// Default width of the fast heuristic on `world`: greedy_beam_width on grids of 20,480
+/// cells or more; on smaller grids wider, so that a depth costs about as much as on the
+/// leaf: greedy_word_budget / (grid cells / 64), at most greedy_max_width.
+std::size_t greedy_width(const World& world);
 /// Default width of the thorough heuristic (`tiltlab collect --algorithm beam`).
 inline constexpr std::size_t thorough_beam_width = 3000;
 
 /// beam_collect followed by shorten_plan (skipped when options.cell is set; a lighter
-/// pass — window 48, 2 passes — for widths up to greedy_beam_width); the limits cover the
-/// whole run. algorithm "greedy" (strategy "backward") when `width` is at most
-/// greedy_beam_width, else "beam". A wider beam first runs the width-greedy_beam_width one
+/// pass — window 96, 2 passes, segments up to 3 — for the fast heuristic, see
+/// BeamOptions::fast); the limits cover the whole run. algorithm "greedy" (strategy
+/// "backward") for the fast heuristic, else "beam". The thorough one first runs the width-greedy_beam_width one
 /// and keeps its plan as the fallback: when a limit stops the wide search (it then gets
 /// 90 % of the time, the rest goes to post-optimisation) or the wide plan is longer, that
 /// plan is used. Status: Found when nothing was cut short; LimitReached with `has_plan`
