@@ -14,29 +14,36 @@
 namespace tilt::plan {
 namespace {
 
-// out[q] = t[q + s] for every bit q (bits shifted in from outside are zero).
-void shift_towards_low(const std::uint64_t* t, std::uint64_t* out, std::size_t n, std::int64_t s) {
-  if (s >= 0) {
-    const std::size_t qw = static_cast<std::size_t>(s) >> 6;
-    const unsigned r = static_cast<unsigned>(s & 63);
-    for (std::size_t j = 0; j < n; ++j) {
-      std::uint64_t v = 0;
+// out = pre(t, d) for discrete moves in one pass: out[q] = (t[q + s] & movable[q]) | (t[q] & still[q])
+// (bits shifted in from outside are zero). The loops are branch-free in their bulk, so the
+// compiler vectorises them (the earlier shift-then-mask version, two branchy passes, was a
+// third of the beam's time).
+void preimage_discrete(const std::uint64_t* t, const std::uint64_t* m, const std::uint64_t* st, std::uint64_t* out,
+                       std::size_t n, std::int64_t s) {
+  const std::size_t qw = static_cast<std::size_t>(s >= 0 ? s : -s) >> 6;
+  const unsigned r = static_cast<unsigned>((s >= 0 ? s : -s) & 63);
+  std::size_t j = 0;
+  if (s >= 0) {  // out[j] takes bits from t[j + qw] and t[j + qw + 1]
+    if (r == 0) {
+      for (; j + qw < n; ++j) out[j] = (t[j + qw] & m[j]) | (t[j] & st[j]);
+    } else {
+      for (; j + qw + 1 < n; ++j) out[j] = ((t[j + qw] >> r | t[j + qw + 1] << (64 - r)) & m[j]) | (t[j] & st[j]);
       if (j + qw < n) {
-        v = t[j + qw] >> r;
-        if (r && j + qw + 1 < n) v |= t[j + qw + 1] << (64 - r);
+        out[j] = ((t[j + qw] >> r) & m[j]) | (t[j] & st[j]);
+        ++j;
       }
-      out[j] = v;
     }
-  } else {
-    const std::size_t qw = static_cast<std::size_t>(-s) >> 6;
-    const unsigned r = static_cast<unsigned>((-s) & 63);
-    for (std::size_t j = n; j-- > 0;) {
-      std::uint64_t v = 0;
-      if (j >= qw) {
-        v = t[j - qw] << r;
-        if (r && j >= qw + 1) v |= t[j - qw - 1] >> (64 - r);
+    for (; j < n; ++j) out[j] = t[j] & st[j];
+  } else {  // out[j] takes bits from t[j - qw] and t[j - qw - 1]
+    for (; j < qw && j < n; ++j) out[j] = t[j] & st[j];
+    if (r == 0) {
+      for (; j < n; ++j) out[j] = (t[j - qw] & m[j]) | (t[j] & st[j]);
+    } else {
+      if (j < n) {
+        out[j] = ((t[j - qw] << r) & m[j]) | (t[j] & st[j]);
+        ++j;
       }
-      out[j] = v;
+      for (; j < n; ++j) out[j] = ((t[j - qw] << r | t[j - qw - 1] >> (64 - r)) & m[j]) | (t[j] & st[j]);
     }
   }
 }
@@ -81,10 +88,7 @@ class Preimage {
   void apply(const std::uint64_t* t, Direction d, std::uint64_t* out) const {
     const auto k = static_cast<std::size_t>(d);
     if (!maximal_) {
-      shift_towards_low(t, out, words_, shift_[k]);
-      const auto* m = movable_[k].words();
-      const auto* s = still_[k].words();
-      for (std::size_t j = 0; j < words_; ++j) out[j] = (out[j] & m[j]) | (t[j] & s[j]);
+      preimage_discrete(t, movable_[k].words(), still_[k].words(), out, words_, shift_[k]);
       return;
     }
     std::memset(out, 0, words_ * 8);
@@ -109,19 +113,64 @@ class Preimage {
   std::vector<std::int32_t> front_[6], group_begin_[6], group_cells_[6];
 };
 
-std::uint64_t hash_words(const std::uint64_t* w, std::size_t n) {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull;
-  for (std::size_t j = 0; j < n; ++j) {
-    h ^= w[j] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    h *= 0xff51afd7ed558ccdull;
+// What the beam needs of a new preimage, in one pass over its words: whether it differs
+// from its parent, its size, how many start cells it covers, and a hash for the duplicate
+// table (four independent multiply-rotate lanes, so the pass is not one long dependency
+// chain; murmur's finaliser mixes them).
+struct ChildStats {
+  bool changed = false;
+  std::size_t size = 0, covered = 0;
+  std::uint64_t hash = 0;
+};
+
+inline std::uint64_t rotl(std::uint64_t x, int r) { return (x << r) | (x >> (64 - r)); }
+
+template <class Popcount>
+inline __attribute__((always_inline)) ChildStats child_stats_body(const std::uint64_t* c, const std::uint64_t* p,
+                                                                  const std::uint64_t* s, std::size_t n, Popcount pc) {
+  constexpr std::uint64_t m = 0xff51afd7ed558ccdull;
+  std::uint64_t diff = 0, h[4] = {0x9e3779b97f4a7c15ull, 0xc2b2ae3d27d4eb4full, 0x165667b19e3779f9ull,
+                                   0x27d4eb2f165667c5ull};
+  std::size_t cnt = 0, cov = 0, j = 0;
+  for (; j + 4 <= n; j += 4) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::uint64_t v = c[j + k];
+      diff |= v ^ p[j + k];
+      cnt += pc(v);
+      cov += pc(v & s[j + k]);
+      h[k] = rotl((h[k] ^ v) * m, 29);
+    }
   }
-  return h ^ (h >> 33);
+  for (; j < n; ++j) {
+    const std::uint64_t v = c[j];
+    diff |= v ^ p[j];
+    cnt += pc(v);
+    cov += pc(v & s[j]);
+    h[0] = rotl((h[0] ^ v) * m, 29);
+  }
+  std::uint64_t x = h[0] ^ rotl(h[1], 16) ^ rotl(h[2], 32) ^ rotl(h[3], 48) ^ n;
+  x ^= x >> 33;
+  x *= m;
+  x ^= x >> 33;
+  x *= 0xc4ceb9fe1a85ec53ull;
+  x ^= x >> 33;
+  return {diff != 0, cnt, cov, x};
 }
 
-std::size_t popcount_and(const std::uint64_t* a, const std::uint64_t* b, std::size_t n) {
-  return detail::popcount_and_words(a, b, n);
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("popcnt"))) ChildStats child_stats_hw(const std::uint64_t* c, const std::uint64_t* p,
+                                                            const std::uint64_t* s, std::size_t n) {
+  return child_stats_body(c, p, s, n, [](std::uint64_t v) { return static_cast<std::size_t>(__builtin_popcountll(v)); });
 }
-std::size_t popcount(const std::uint64_t* a, std::size_t n) { return detail::popcount_words(a, n); }
+#endif
+
+ChildStats child_stats(const std::uint64_t* c, const std::uint64_t* p, const std::uint64_t* s, std::size_t n) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (detail::has_popcnt()) return child_stats_hw(c, p, s, n);
+#endif
+  return child_stats_body(c, p, s, n, [](std::uint64_t v) { return static_cast<std::size_t>(std::popcount(v)); });
+}
+
 
 // The wide beam's plan is usually about this share of the narrow one's depth (leaf: 732 of
 // 1,209); the skip rule in beam_collect_shortened uses it to estimate the wide run's time.
@@ -239,10 +288,11 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       for (auto d : dirs) {
         std::uint64_t* child = next.data() + made * W;
         pre.apply(parent, d, child);
-        if (std::memcmp(child, parent, W * 8) == 0) continue;
-        const std::size_t size = popcount(child, W);
+        const auto st = child_stats(child, parent, s, W);
+        if (!st.changed) continue;
+        const std::size_t size = st.size;
         if (size == 0) continue;
-        const auto h = hash_words(child, W);
+        const auto h = st.hash;
         std::size_t slot = static_cast<std::size_t>(h) & (tsize - 1);
         bool dup = false;
         while (table[slot]) {
@@ -257,7 +307,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
         table[slot] = static_cast<std::uint32_t>(made + 1);
         hashes[made] = h;
         links[made] = {static_cast<std::uint32_t>(p), static_cast<std::uint8_t>(d)};
-        covered[made] = popcount_and(child, s, W);
+        covered[made] = st.covered;
         sizes[made] = size;
         if (covered[made] == need) {
           goal = static_cast<std::int64_t>(made);
