@@ -4,5 +4,5 @@ if(NOT COMMAND tilt_add_cli_test OR NOT TARGET tiltlab)
   return()
 endif()
 tilt_add_cli_test(test_limits SOURCES limits_test.cpp determinism_test.cpp replay_test.cpp allocation_test.cpp
-  LIBS tilt_io tilt_checkers)
+  LIBS tilt_io tilt_checkers tilt_geometry)
 target_include_directories(test_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)

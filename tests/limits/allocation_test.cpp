@@ -3,6 +3,9 @@
 // pixel array (about 500 MB for a 15-byte file) before noticing the data was missing. The
 // test counts the largest single allocation made while parsing such files (operator new is
 // replaced in this test program, counting only) and expects the same error as before.
+// Likewise for WKT (fuzz_wkt's slow inputs): a 43-byte polygon at cell size 1 described an
+// 8000 x 8000 grid, which was built (64 MB per cell array, about 50 s) because only the
+// general 2^26-cell limit applied; the 2^24-cell WKT limit now rejects it before allocating.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +15,7 @@
 #include <string>
 
 #include "tilt/core/input_error.hpp"
+#include "tilt/geometry/wkt.hpp"
 #include "tilt/io/world_io.hpp"
 
 namespace {
@@ -44,6 +48,30 @@ TEST(Allocation, ShortImageDeclaringHugeSizeAllocatesLittle) {
     EXPECT_LT(largest_allocation.load(), std::size_t{1} << 20) << "allocated " << largest_allocation.load()
                                                                << " bytes at once for: " << bytes;
   }
+}
+
+TEST(Allocation, TinyWktDescribingHugeGridAllocatesLittle) {
+  const std::string cases[] = {
+      "POLYGON((0 0,8000 0,8000 8000,0 8000,0 0))",  // 64 M cells at cell size 1
+      "POLYGON((0 0,1e9 0,1e9 1,0 1,0 0))",          // one row of 10^9 cells
+      "MULTIPOLYGON(((0 0,1 0,1 1,0 0)),((4100 4100,4101 4100,4101 4101,4100 4100)))",  // 4101 x 4101
+  };
+  for (const auto& text : cases) {
+    largest_allocation = 0;
+    try {
+      (void)tilt::geometry::rasterize_wkt(text, "huge.wkt", 1.0);
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const tilt::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("cell limit for WKT input"), std::string::npos) << e.what();
+    }
+    EXPECT_LT(largest_allocation.load(), std::size_t{1} << 20) << "allocated " << largest_allocation.load()
+                                                               << " bytes at once for: " << text;
+  }
+  // The boundary, with a smaller cap (the same comparison as for max_wkt_cells, without
+  // building 16 M cells): 10 x 10 fits 100 cells, 10 x 11 does not.
+  EXPECT_EQ(tilt::geometry::rasterize_wkt("POLYGON((0 0,10 0,10 10,0 10,0 0))", "fits.wkt", 1.0, nullptr, 100).free_count(), 100);
+  EXPECT_THROW((void)tilt::geometry::rasterize_wkt("POLYGON((0 0,10 0,10 11,0 11,0 0))", "over.wkt", 1.0, nullptr, 100),
+               tilt::InputError);
 }
 
 }  // namespace

@@ -40,6 +40,14 @@ RingE to_exact(const CGAL::Polygon_2<Ki>& r) {
   return out;
 }
 
+// A number for an error line: integers without decimals, others with up to 6 significant digits.
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(v == std::floor(v) && std::abs(v) < 1e15 ? 15 : 6);
+  os << v;
+  return os.str();
+}
+
 bool finite_ring(const CGAL::Polygon_2<Ki>& r) {
   for (auto v = r.vertices_begin(); v != r.vertices_end(); ++v)
     if (!std::isfinite(v->x()) || !std::isfinite(v->y())) return false;
@@ -48,7 +56,7 @@ bool finite_ring(const CGAL::Polygon_2<Ki>& r) {
 
 }  // namespace
 
-World rasterize_wkt(std::string_view text, const std::string& name, double cell_size, WktInfo* info) {
+World rasterize_wkt(std::string_view text, const std::string& name, double cell_size, WktInfo* info, std::int64_t max_cells) {
   auto fail = [&](const std::string& msg) { return InputError(name, 1, 1, msg); };
   if (!(cell_size > 0) || !std::isfinite(cell_size)) throw InputError("--cell-size", 0, 0, "cell size must be a positive number");
   // One line, type keyword in upper case.
@@ -115,9 +123,20 @@ World rasterize_wkt(std::string_view text, const std::string& name, double cell_
   }
   wi.min_x = min_x, wi.min_y = min_y, wi.max_x = max_x, wi.max_y = max_y;
   const double cols = std::ceil((max_x - min_x) / cell_size), rows = std::ceil((max_y - min_y) / cell_size);
-  if (cols < 1 || rows < 1 || cols * rows > static_cast<double>(max_grid_cells))
-    throw fail("cell size " + std::to_string(cell_size) + " gives a " + std::to_string(cols) + " x " +
-               std::to_string(rows) + " grid (at most " + std::to_string(max_grid_cells) + " cells)");
+  if (cols < 1 || rows < 1) throw fail("cell size " + number(cell_size) + " gives an empty grid");
+  const std::int64_t limit = std::min<std::int64_t>(max_cells, max_grid_cells);
+  if (cols * rows > static_cast<double>(limit)) {
+    // The smallest cell size (3 significant digits, rounded up) whose grid fits.
+    const double w = max_x - min_x, h = max_y - min_y;
+    double s = std::max({std::sqrt(w * h / static_cast<double>(limit)), w / static_cast<double>(limit), h / static_cast<double>(limit)});
+    auto fits = [&](double t) { return std::ceil(w / t) * std::ceil(h / t) <= static_cast<double>(limit); };
+    while (!fits(s)) s *= 1.001;
+    const double step = std::pow(10.0, std::floor(std::log10(s)) - 2);
+    s = std::ceil(s / step) * step;
+    while (!fits(s)) s += step;
+    throw fail("cell size " + number(cell_size) + " gives a " + number(cols) + " x " + number(rows) + " grid, over the " +
+               std::to_string(limit) + "-cell limit for WKT input; a cell size of at least " + number(s) + " fits");
+  }
   const int W = static_cast<int>(cols), H = static_cast<int>(rows);
   const Ke::FT x0(min_x), y1(max_y), S(cell_size);
   auto square = [&](int c, int r) {
@@ -160,30 +179,56 @@ World rasterize_wkt(std::string_view text, const std::string& name, double cell_
     };
     mark_ring(pe.outer);
     for (const auto& h : pe.holes) mark_ring(h);
-    for (int r = 0; r < H; ++r)
+    // Centre tests, one exact test per run of uncrossed cells in a row: between the centres
+    // of two horizontally adjacent uncrossed cells the boundary can only pass through the
+    // point of their shared side at centre height (anywhere else on that segment it would
+    // meet an open square, which marks the cell), and only along that vertical side, i.e.
+    // along an edge whose two vertices lie exactly on that grid line. So the inside test is
+    // repeated only at the start of a run and after a grid line holding a vertex; before,
+    // every cell built and tested its own exact centre (0.6 us per cell, 11 s for a
+    // 4000 x 4000 grid from a 40-byte file; found by fuzz_wkt running at 70 inputs/s).
+    std::vector<char> vertex_line(static_cast<std::size_t>(W) + 1, 0);
+    auto mark_vertex_lines = [&](const RingE& ring) {
+      for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) {
+        const double t = std::floor((CGAL::to_double(v->x()) - min_x) / cell_size);
+        for (double k = std::max(0.0, t - 1); k <= std::min(static_cast<double>(W), t + 1); ++k)
+          if (v->x() == x0 + S * static_cast<int>(k)) vertex_line[static_cast<std::size_t>(k)] = 1;
+      }
+    };
+    mark_vertex_lines(pe.outer);
+    for (const auto& h : pe.holes) mark_vertex_lines(h);
+    auto centre_inside = [&](int c, int r) {
+      const Ke::Point_2 centre(x0 + S * c + S / 2, y1 - S * r - S / 2);
+      if (CGAL::bounded_side_2(pe.outer.vertices_begin(), pe.outer.vertices_end(), centre) != CGAL::ON_BOUNDED_SIDE)
+        return false;
+      for (const auto& h : pe.holes)
+        if (CGAL::bounded_side_2(h.vertices_begin(), h.vertices_end(), centre) != CGAL::ON_UNBOUNDED_SIDE) return false;
+      return true;
+    };
+    for (int r = 0; r < H; ++r) {
+      bool known = false, inside = false;
       for (int c = 0; c < W; ++c) {
         const auto idx = static_cast<std::size_t>(c) + static_cast<std::size_t>(W) * static_cast<std::size_t>(r);
-        if (crossed[idx] || kinds[idx] != CellKind::Obstacle) continue;
-        const Ke::Point_2 centre(x0 + S * c + S / 2, y1 - S * r - S / 2);
-        if (CGAL::bounded_side_2(pe.outer.vertices_begin(), pe.outer.vertices_end(), centre) != CGAL::ON_BOUNDED_SIDE)
+        if (crossed[idx]) {
+          known = false;
           continue;
-        bool in_hole = false;
-        for (const auto& h : pe.holes)
-          if (CGAL::bounded_side_2(h.vertices_begin(), h.vertices_end(), centre) != CGAL::ON_UNBOUNDED_SIDE) in_hole = true;
-        if (!in_hole) kinds[idx] = CellKind::Free;
+        }
+        if (!known || vertex_line[static_cast<std::size_t>(c)]) inside = centre_inside(c, r), known = true;
+        if (inside) kinds[idx] = CellKind::Free;
       }
+    }
   }
   if (info) *info = wi;
   World w(W, H, 1, std::move(kinds));
   return w;
 }
 
-World read_wkt_world(const std::string& path, double cell_size, WktInfo* info) {
+World read_wkt_world(const std::string& path, double cell_size, WktInfo* info, std::int64_t max_cells) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "cannot open file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return rasterize_wkt(ss.str(), path, cell_size, info);
+  return rasterize_wkt(ss.str(), path, cell_size, info, max_cells);
 }
 
 }  // namespace tilt::geometry

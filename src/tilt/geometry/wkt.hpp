@@ -10,12 +10,21 @@
 // its centre is inside the polygon and no polygon edge (outer or hole) meets the open
 // square. Squares that touch the boundary only along their own sides or corners stay free.
 // The tests are exact (CGAL exact predicates and constructions).
+//
+// Size limit: a few bytes of WKT can describe any grid size (large coordinates or a tiny
+// cell size), so the rasterised grid is capped at max_wkt_cells (2^24 = 16,777,216 cells,
+// e.g. 4096 x 4096: about 3 s and 640 MB for `tiltlab convert`), below the general
+// max_grid_cells; a finer cell size is an InputError that names the smallest one that fits.
+#include <cstdint>
 #include <string>
 #include <string_view>
 
 #include "tilt/core/world.hpp"
 
 namespace tilt::geometry {
+
+/// Largest grid (W x H cells) that rasterize_wkt builds by default.
+inline constexpr std::int64_t max_wkt_cells = std::int64_t{1} << 24;
 
 /// Summary of the polygons read from a WKT text.
 struct WktInfo {
@@ -28,10 +37,13 @@ struct WktInfo {
 /// Reads a WKT POLYGON or MULTIPOLYGON (may span several lines) and rasterises it at cell
 /// size `cell_size` (> 0) by the rule above; every free cell holds a particle. Throws
 /// InputError naming `name` for unreadable WKT, an empty or degenerate polygon, a bad cell
-/// size, or a grid over max_grid_cells. `info` (optional) receives the polygon summary.
-World rasterize_wkt(std::string_view text, const std::string& name, double cell_size, WktInfo* info = nullptr);
+/// size, or a grid over `max_cells` (at most max_grid_cells). `info` (optional) receives
+/// the polygon summary.
+World rasterize_wkt(std::string_view text, const std::string& name, double cell_size, WktInfo* info = nullptr,
+                    std::int64_t max_cells = max_wkt_cells);
 
 /// Reads a WKT file and rasterises it (see rasterize_wkt); throws InputError.
-World read_wkt_world(const std::string& path, double cell_size, WktInfo* info = nullptr);
+World read_wkt_world(const std::string& path, double cell_size, WktInfo* info = nullptr,
+                     std::int64_t max_cells = max_wkt_cells);
 
 }  // namespace tilt::geometry
