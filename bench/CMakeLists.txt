@@ -11,5 +11,5 @@ tilt_add_bench(engine_bench SOURCES engine_bench.cpp LIBS tilt_core tilt_io tilt
 tilt_add_bench(exact_bench SOURCES exact_bench.cpp LIBS tilt_plan tilt_generate)
 tilt_add_bench(analysis_bench SOURCES analysis_bench.cpp LIBS tilt_analysis tilt_io)
 tilt_add_bench(smt_bench SOURCES smt_bench.cpp LIBS tilt_smt tilt_plan tilt_io)
-tilt_add_bench(heuristic_bench SOURCES heuristic_bench.cpp LIBS tilt_plan tilt_io tilt_checkers tilt_analysis)
+tilt_add_bench(heuristic_bench SOURCES heuristic_bench.cpp LIBS tilt_plan tilt_io tilt_checkers tilt_analysis tilt_generate)
 tilt_add_bench(reductions_bench SOURCES reductions_bench.cpp LIBS tilt_reductions)

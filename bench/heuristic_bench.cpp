@@ -9,6 +9,12 @@
 //                          (paper's table, else exact_search within TILT_HEUR_EXACT_SECONDS,
 //                          default 60) and ratio = length / optimum
 //   BM_MovingAi/<k>/<w>    the Moving AI maps, largest free component (label says so)
+//   BM_LimitOverrun/<k>/<ms>  how far past --max-seconds a limited run returns, on a generated
+//                          512 x 512 world (~210,000 free cells, 4,096 words per set):
+//                          k = 0 beam_collect width 3,000 (stopped inside a depth), 1 shorten_plan
+//                          of the width-12 plan (stopped inside its passes), 2 beam_collect_shortened
+//                          width 3,000 (skips the wide beam, post-optimises the width-12 plan);
+//                          counters overrun_ms = seconds - limit, length (-1: no plan)
 // Every plan is replayed by checkers::validate; a failure aborts the benchmark with an
 // error. Counters: length, seconds, cpu (process CPU seconds of the run), peak_mb.
 // Results and the exact commands: docs/benchmarks.md "Heuristics".
@@ -22,12 +28,14 @@
 #include "checkers/plan_validator.hpp"
 #include "tilt/analysis/pair_graph.hpp"
 #include "tilt/core/engine.hpp"
+#include "tilt/generate/families.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/collect_ab.hpp"
 #include "tilt/plan/exact_search.hpp"
 #include "tilt/plan/free_space.hpp"
 #include "tilt/plan/greedy.hpp"
+#include "tilt/plan/plan_shortening.hpp"
 
 namespace {
 
@@ -194,6 +202,46 @@ void BM_MovingAi(benchmark::State& state) {
   }
 }
 
+void BM_LimitOverrun(benchmark::State& state) {
+  static const World w = generate::square(512, 1, 0.2);
+  static const Engine e(w, Model{});
+  const double limit = static_cast<double>(state.range(1)) / 1000.0;
+  static const Plan narrow = [] {
+    plan::BeamOptions o;
+    o.width = plan::greedy_beam_width;
+    return plan::beam_collect(e, e.start(), Limits{}, o).plan;
+  }();
+  for (auto _ : state) {
+    Limits l;
+    l.max_seconds = limit;
+    plan::BeamOptions o;
+    o.width = plan::thorough_beam_width;
+    const Deadline clock(0);
+    plan::PlanResult r;
+    std::string what;
+    if (state.range(0) == 0) {
+      r = plan::beam_collect(e, e.start(), l, o);
+      what = "beam_collect";
+    } else if (state.range(0) == 1) {
+      plan::ShortenReport report;
+      r.plan = plan::shorten_plan(e, e.start(), narrow, l, {}, &report);
+      r.has_plan = !narrow.empty();
+      r.note = std::string(report.stopped_by_limit ? "stopped by the limit" : "finished") + ", " +
+               std::to_string(narrow.size()) + " -> " + std::to_string(r.plan.size());
+      what = "shorten_plan";
+    } else {
+      r = plan::beam_collect_shortened(e, e.start(), l, o);
+      what = "beam_collect_shortened";
+    }
+    const double took = clock.elapsed();
+    state.counters["overrun_ms"] = (took - limit) * 1000.0;
+    state.counters["cells"] = w.free_count();
+    state.counters["length"] = r.has_plan ? static_cast<double>(r.plan.size()) : -1;
+    if (r.has_plan && !checkers::validate(w, Model{}, r.plan, Goal{}).ok) return state.SkipWithError("plan fails validation");
+    state.SetLabel(what + ": " + r.note);
+  }
+}
+
 void leaf_strategies(benchmark::internal::Benchmark* b) {
   for (int k = 0; k < 5; ++k) b->Arg(k);
 }
@@ -212,6 +260,10 @@ BENCHMARK(BM_LeafBeam)->Arg(2000)->Arg(3000)->Iterations(1)->Unit(benchmark::kMi
 BENCHMARK(BM_LeafEppstein)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Becker)->Apply(becker_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MovingAi)->Apply(movingai_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LimitOverrun)
+    ->ArgsProduct({{0, 1, 2}, {100, 1000, 5000}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -47,6 +48,26 @@ void preimage_discrete(const std::uint64_t* t, const std::uint64_t* m, const std
     }
   }
 }
+
+// A word buffer that grows without zero-filling (std::vector would write every word of a
+// 400 MB child buffer before the first expansion, unchecked by the deadline; the kernels
+// write each word before reading it).
+class WordBuffer {
+ public:
+  std::uint64_t* data() { return data_.get(); }
+  const std::uint64_t* data() const { return data_.get(); }
+  std::size_t capacity() const { return capacity_; }
+  /// Makes room for n words; old contents are lost when it grows.
+  void reserve_words(std::size_t n) {
+    if (n <= capacity_) return;
+    data_.reset(new std::uint64_t[n]);
+    capacity_ = n;
+  }
+
+ private:
+  std::unique_ptr<std::uint64_t[]> data_;
+  std::size_t capacity_ = 0;
+};
 
 // Preimages of cell sets under one command, for small particles.
 class Preimage {
@@ -194,6 +215,8 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   }
 
   const Preimage pre(engine);
+  // Setting up costs O(grid) per command and seed; on 10^5-cell grids that is noticeable.
+  if (deadline.expired()) return finish(Status::LimitReached, "time limit reached while setting up the beam");
   const std::size_t W = pre.words();
   std::size_t width = std::max<std::size_t>(1, options.width);
   const auto bytes_for = [&](std::size_t b) { return static_cast<double>(b) * 5.0 * static_cast<double>(W) * 8.0 + 64.0 * b; };
@@ -224,9 +247,16 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (std::size_t i = 0; i < scored.size() && i < width; ++i) seeds.push_back(scored[i].second);
   }
-  std::vector<std::uint64_t> cur(seeds.size() * W, 0);
+  if (deadline.expired()) return finish(Status::LimitReached, "time limit reached while choosing the seeds");
+  // width x grid/8 bytes of single-cell sets (100 MB on a 512 x 512 grid): filled in
+  // pieces, with the clock read between them.
+  std::vector<std::uint64_t> cur;
+  cur.reserve(seeds.size() * W);
   for (std::size_t i = 0; i < seeds.size(); ++i) {
+    if ((i & 63) == 63 && deadline.expired())
+      return finish(Status::LimitReached, "time limit reached while setting up the seeds");
     const auto c = static_cast<std::size_t>(seeds[i]);
+    cur.insert(cur.end(), W, 0);
     cur[i * W + (c >> 6)] |= std::uint64_t{1} << (c & 63);
   }
   std::size_t cur_count = seeds.size();
@@ -237,7 +267,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   };
   std::vector<std::vector<Link>> levels;
   const auto dirs = world.directions();
-  std::vector<std::uint64_t> next;
+  WordBuffer next;
   std::vector<std::uint32_t> table;  // open addressing over child indices (+1; 0 = empty)
   std::vector<std::uint64_t> hashes;
   std::vector<Link> links;
@@ -266,7 +296,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     if (limits.max_horizon && depth > limits.max_horizon)
       return finish(Status::LimitReached, "plan length limit (max_horizon) reached");
     const std::size_t cap = cur_count * dirs.size();
-    next.resize(cap * W);
+    next.reserve_words(cap * W);
     std::size_t tsize = 1;
     while (tsize < 2 * cap) tsize <<= 1;
     table.assign(tsize, 0);
@@ -338,6 +368,8 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       return finish(Status::Found, "");
     }
     if (made == 0) return finish(Status::LimitReached, "the beam died out (every preimage empty or unchanged)");
+    // Selecting and copying the kept sets moves width x grid/8 bytes: not after the deadline.
+    if (deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, cur_count));
     // Keep the best `width`: largest |P| + cover_weight * |P & start|, then most covered, then first made.
     order.resize(made);
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -412,6 +444,9 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     r = std::move(quick);
     r.note.clear();
     limited = true;
+  } else if (!narrow && limits.max_seconds > 0 && left <= 0) {
+    // The narrow run used up the time without a plan: nothing is left to start the wide one.
+    r = std::move(quick);
   } else {
     // With a fallback in hand, keep a tenth of the time for post-optimising it.
     r = beam_collect(engine, start, until(quick.has_plan ? 0.9 : 1.0), options);
