@@ -5,7 +5,8 @@
 //   3 image options --crop "X,Y,W,H", --resize "WxH", --resample, --input-format, --threshold
 //     (load_world on a fixed small PGM, the rest of the input split at newlines),
 //   4 whole option lists through CLI11 (model, limit and world options; CLI::ParseError is
-//     the command line's own accepted failure, as in main).
+//     the command line's own accepted failure, as in main),
+//   5 `render --frames` values (parse_frames_every; plan length 997 * the second byte).
 // Each must return or throw tilt::InputError (CLI::ParseError for 4); anything else is a finding.
 #include <fstream>
 #include <sstream>
@@ -57,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 2) return 0;
   static const World w2 = make_world(1), w3 = make_world(2);
   const std::string text(fuzz::as_text(data + 2, size - 2));
-  switch (data[0] % 5) {
+  switch (data[0] % 6) {
     case 0:
       for (const World* w : {&w2, &w3}) {
         std::int32_t i = -1;
@@ -120,6 +121,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       fuzz::accepts([&] { (void)mo.model(); });
+      break;
+    }
+    case 5: {
+      const std::size_t length = std::size_t{997} * data[1];
+      std::size_t every = 0;
+      if (fuzz::accepts([&] { every = cli::parse_frames_every(text, length); })) {
+        fuzz::check((every == 0) == (text == "ends"), "--frames: every = 0 for a value other than 'ends'");
+        if (text == "auto") fuzz::check(every * 8 >= length && (every == 1 || (every - 1) * 8 < length), "--frames auto: not about 8 frames");
+        if (text.rfind("every:", 0) == 0) fuzz::check(std::to_string(every) == text.substr(6 + text.substr(6).find_first_not_of('0')), "--frames every:K: K differs");
+      }
       break;
     }
   }

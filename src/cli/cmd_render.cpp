@@ -29,21 +29,6 @@ struct RenderOptions {
 constexpr std::size_t max_frames = 400;
 constexpr double validate_budget = 2e8;  // particle-steps replayed by the reference simulator
 
-// "every:K", "all" (= every:1), "ends" (start and end), "auto" (about eight frames).
-std::size_t parse_every(const std::string& s, std::size_t plan_length) {
-  if (s == "auto") return plan_length <= 8 ? 1 : (plan_length + 7) / 8;
-  if (s == "all") return 1;
-  if (s == "ends") return 0;
-  if (s.rfind("every:", 0) == 0) {
-    std::string k = s.substr(6);
-    if (!k.empty() && k.size() <= 9 && k.find_first_not_of("0123456789") == std::string::npos) {
-      std::size_t v = std::stoul(k);
-      if (v > 0) return v;
-    }
-  }
-  throw InputError("--frames", 0, 0, "expected every:K (K >= 1), all, ends or auto, got '" + s + "'");
-}
-
 // "label=X,Y;X,Y" or "X,Y;X,Y".
 render::CellSet parse_highlight(const World& w, const std::string& text, std::size_t index) {
   render::CellSet set;
@@ -109,7 +94,7 @@ int render_cmd(const RenderOptions& o) {
     render::draw_world(o.output, w, model, pic);
     unique_final = engine.start().count();
   } else {
-    const auto steps = render::frame_steps(plan.size(), parse_every(o.frames, plan.size()));
+    const auto steps = render::frame_steps(plan.size(), parse_frames_every(o.frames, plan.size()));
     if (steps.size() > max_frames)
       throw InputError("--frames", 0, 0,
                        std::to_string(steps.size()) + " frames is too many (at most " + std::to_string(max_frames) +

@@ -133,6 +133,20 @@ std::int32_t parse_cell(const World& w, const std::string& text, const std::stri
   return i;
 }
 
+std::size_t parse_frames_every(const std::string& s, std::size_t plan_length) {
+  if (s == "auto") return plan_length <= 8 ? 1 : plan_length / 8 + (plan_length % 8 != 0);
+  if (s == "all") return 1;
+  if (s == "ends") return 0;
+  if (s.rfind("every:", 0) == 0) {
+    const std::string k = s.substr(6);
+    if (!k.empty() && k.size() <= 9 && k.find_first_not_of("0123456789") == std::string::npos) {
+      const std::size_t v = std::stoul(k);
+      if (v > 0) return v;
+    }
+  }
+  throw InputError("--frames", 0, 0, "expected every:K (K >= 1), all, ends or auto, got '" + s + "'");
+}
+
 void print_json(const nlohmann::json& j) { std::cout << j.dump() << "\n"; }
 
 }  // namespace tilt::cli

@@ -50,6 +50,10 @@ World load_world(const std::string& path, const WorldOptions& o);
 nlohmann::json cell_json(const World& w, std::int32_t i);
 /// Parses "X,Y" or "X,Y,Z" into a free cell's grid index; throws InputError naming `what`.
 std::int32_t parse_cell(const World& w, const std::string& text, const std::string& what);
+/// `render --frames` value: "every:K" (K >= 1, at most 9 digits) gives K, "all" 1, "ends" 0
+/// (start and end only), "auto" about eight frames for a plan of `plan_length` commands
+/// (1 for plans of at most 8); anything else throws InputError naming --frames.
+std::size_t parse_frames_every(const std::string& text, std::size_t plan_length);
 /// Prints one JSON object on stdout.
 void print_json(const nlohmann::json& j);
 

@@ -6,3 +6,8 @@ endif()
 tilt_add_cli_test(test_limits SOURCES limits_test.cpp determinism_test.cpp replay_test.cpp allocation_test.cpp
   LIBS tilt_io tilt_checkers tilt_geometry)
 target_include_directories(test_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# render --frames option values (cli::parse_frames_every, compiled from the CLI's common.cpp
+# as fuzz_options does).
+tilt_add_test(test_frames_option SOURCES frames_option_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
+  LIBS tilt_core tilt_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(test_frames_option PRIVATE ${PROJECT_SOURCE_DIR}/src)
