@@ -14,9 +14,12 @@
 //                          k = 0 beam_collect width 3,000 (stopped inside a depth), 1 shorten_plan
 //                          of the width-12 plan (stopped inside its passes), 2 beam_collect_shortened
 //                          width 3,000 (skips the wide beam, post-optimises the width-12 plan);
-//                          counters overrun_ms = seconds - limit, length (-1: no plan)
+//                          counters overrun_ms = seconds - limit (until the call returned),
+//                          stamped_overrun_ms (the result's seconds, before the buffers are
+//                          freed), length (-1: no plan)
 // Every plan is replayed by checkers::validate; a failure aborts the benchmark with an
-// error. Counters: length, seconds, cpu (process CPU seconds of the run), peak_mb.
+// error. Counters: length, seconds, cpu (process CPU seconds of the run), peak_mb,
+// validate_seconds (the validator's replay, outside `seconds`).
 // Results and the exact commands: docs/benchmarks.md "Heuristics".
 #include <benchmark/benchmark.h>
 
@@ -69,10 +72,12 @@ bool record(benchmark::State& state, const World& w, const Model& m, const plan:
   state.counters["cpu"] = cpu;
   state.counters["peak_mb"] = static_cast<double>(r.peak_memory_mb);
   state.counters["nodes"] = static_cast<double>(r.nodes_expanded);
+  const Deadline clock(0);
   if (r.has_plan && !checkers::validate(w, m, r.plan, Goal{}).ok) {
     state.SkipWithError("plan fails validation");
     return false;
   }
+  state.counters["validate_seconds"] = clock.elapsed();  // the independent replay, not in `seconds`
   return true;
 }
 
@@ -235,6 +240,8 @@ void BM_LimitOverrun(benchmark::State& state) {
     }
     const double took = clock.elapsed();
     state.counters["overrun_ms"] = (took - limit) * 1000.0;
+    // The result's own clock stops before the search frees its buffers (k = 0, 2).
+    if (state.range(0) != 1) state.counters["stamped_overrun_ms"] = (r.seconds - limit) * 1000.0;
     state.counters["cells"] = w.free_count();
     state.counters["length"] = r.has_plan ? static_cast<double>(r.plan.size()) : -1;
     if (r.has_plan && !checkers::validate(w, Model{}, r.plan, Goal{}).ok) return state.SkipWithError("plan fails validation");
