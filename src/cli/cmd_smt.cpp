@@ -2,7 +2,7 @@
 // Z3 (tilt::smt::solve_bounded). Tries horizons 0..--max-horizon and prints a shortest
 // plan (exit 10, after the independent validator accepted it), a proof that none exists
 // within the horizon (exit 20: Z3 said unsat at every horizon), or unknown (exit 30: the
-// time limit hit or Z3 gave up). --smt2-out writes the last query for any SMT solver.
+// time or memory limit hit, or Z3 gave up). --smt2-out writes the last query for any SMT solver.
 #include <fstream>
 #include <iostream>
 
@@ -24,6 +24,7 @@ struct SmtCliOptions {
   std::string target_config;
   std::uint32_t max_horizon = 30;
   double max_seconds = 0;
+  std::size_t max_memory_mb = 0;
   bool json = false;
   bool no_prune = false;
   std::string smt2_out;
@@ -85,6 +86,7 @@ int run_smt(const SmtCliOptions& o) {
   so.designated = w.designated();
   so.max_horizon = o.max_horizon;
   so.max_seconds = o.max_seconds;
+  so.max_memory_mb = o.max_memory_mb;
   so.prune_repeats = !o.no_prune;
   so.want_smt2 = !o.smt2_out.empty();
   const smt::SmtAnswer a = smt::solve_bounded(w, so);
@@ -124,6 +126,7 @@ int run_smt(const SmtCliOptions& o) {
     }
     j["verified"] = verified;
     j["seconds"] = a.seconds;
+    j["peak_memory_mb"] = a.peak_memory_mb;
     if (!a.reason_unknown.empty()) j["reason"] = a.reason_unknown;
     j["variables"] = a.variables;
     j["clauses"] = a.clauses;
@@ -185,6 +188,10 @@ void add_smt(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--max-seconds", o->max_seconds, "Stop after this many wall-clock seconds (0 = no limit); answers unknown")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-memory-mb", o->max_memory_mb,
+                  "Memory limit in MiB for the encoding and Z3 together (0 = no limit); answers unknown")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 24))
       ->capture_default_str();
   add_model_options(cmd, o->model);
   cmd->add_flag("--json", o->json, "Print one JSON object");

@@ -3,6 +3,9 @@
 // signal) with "limit reached" and its best bounds: with a plan -> exit 0 and optimal
 // false; without one -> exit 30. Peak memory is measured separately by
 // scripts/limits_rss.sh (docs/reliability.md); these tests do not time themselves.
+#include <fstream>
+#include <unistd.h>
+
 #include "limits/limits_support.hpp"
 #include "support/test_support.hpp"
 
@@ -103,6 +106,45 @@ TEST(Limits, SmtTimeLimitLargeHorizon) {
   EXPECT_TRUE(j["plan"].is_null());
   EXPECT_GE(j["proven_none_up_to"].get<int>(), 0);
   EXPECT_LT(j["horizon"].get<int>(), 5000);
+}
+
+// Z3 under a memory limit: maze512-1-0 (131,071 cells; without a limit the encoding and Z3
+// pass 4 GiB within 40 s) with 256 MiB, or without the shared data the 400-cell polyomino
+// with 24 MiB. Must stop by itself with unknown / "memory limit" and exit 30; when
+// /usr/bin/time exists, its peak RSS must stay within the documented margin
+// (docs/reliability.md: limit + 10 % + the loaded world and program, 64 MiB here).
+TEST(Limits, SmtMemoryLimit) {
+  std::vector<std::string> args{"smt"};
+  std::string mb = "256";
+  if (const auto maze = shared_path("worlds/movingai/maze512-1-0.map")) {
+    args.push_back(maze->string());
+  } else {
+    args.push_back(poly400());
+    mb = "24";
+  }
+  args.insert(args.end(), {"--max-horizon", "5000", "--max-memory-mb", mb, "--json"});
+  const bool have_time = access("/usr/bin/time", X_OK) == 0;
+  const auto rss_file = (scratch() / "smt_rss.txt").string();
+  if (have_time) args.insert(args.begin(), {"/usr/bin/time", "-f", "%M", "-o", rss_file, TILTLAB_EXE});
+  const auto r = have_time ? run_program(args, 300) : tiltlab(args);
+  expect_stopped_by_itself(r);
+  ASSERT_EQ(r.exit_code, 30) << r.out << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["result"], "unknown");
+  EXPECT_EQ(j["reason"], "memory limit");
+  EXPECT_TRUE(j["plan"].is_null());
+  EXPECT_LT(j["horizon"].get<int>(), 5000);
+  EXPECT_GT(j["peak_memory_mb"].get<double>(), 0);
+  if (have_time) {
+    // The last line is %M ("Command exited with non-zero status 30" comes before it).
+    std::ifstream in(rss_file);
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    ASSERT_FALSE(last.empty()) << "no RSS from /usr/bin/time in " << rss_file;
+    const double kb = std::stod(last);
+    EXPECT_LE(kb / 1024, std::stod(mb) * 1.1 + 64) << "peak RSS " << kb / 1024 << " MiB for a " << mb << " MiB limit";
+  }
 }
 
 }  // namespace

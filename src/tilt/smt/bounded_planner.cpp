@@ -3,6 +3,15 @@
 // assumption of its goal literal, so "unsat" at k means no plan of exactly k commands,
 // and the first sat horizon is the optimum. A found plan is replayed by the fast engine
 // here; the CLI and the tests replay it again with the independent validator.
+//
+// Limits. Time: Z3's timeout per query plus a watchdog that interrupts the context at the
+// deadline; a horizon is not started when encoding it (as long as the last one took) would
+// end past the deadline. Memory: the accounted bytes are the CnfBuilder's and Encoding's
+// stores, the Z3 expressions of the variables, and Z3_get_estimated_alloc_size() (Z3's own
+// allocator); a horizon is not started when the last horizon's growth would take them over
+// the limit, and during copying and solving Z3's global memory_max_size is set to the limit
+// minus tiltlab's own bytes (Z3 then throws, caught here as "memory limit"); it is reset to
+// 0 (none) before anything else calls into Z3.
 #include "tilt/smt/bounded_planner.hpp"
 
 #include <z3++.h>
@@ -34,6 +43,22 @@ double now_seconds() {
   static const auto t0 = clock::now();
   return std::chrono::duration<double>(clock::now() - t0).count();
 }
+
+// Z3's global memory_max_size (MiB) for the lifetime of the object, 0 (none) afterwards.
+class Z3MemoryCap {
+ public:
+  explicit Z3MemoryCap(std::size_t mb) : active_(mb > 0) {
+    if (active_) z3::set_param("memory_max_size", static_cast<int>(std::min<std::size_t>(mb, 1u << 30)));
+  }
+  ~Z3MemoryCap() {
+    if (active_) z3::set_param("memory_max_size", 0);
+  }
+  Z3MemoryCap(const Z3MemoryCap&) = delete;
+  Z3MemoryCap& operator=(const Z3MemoryCap&) = delete;
+
+ private:
+  bool active_;
+};
 
 std::string snake(std::string s) {
   for (char& c : s)
@@ -139,65 +164,111 @@ SmtAnswer solve_bounded(const World& world, const SmtOptions& o) {
     }
   };
 
+  const std::size_t mib = std::size_t{1} << 20;
+  const std::size_t limit_bytes = o.max_memory_mb * mib;
+  auto own_bytes = [&] { return cnf.memory_bytes() + enc.memory_bytes() + vars.capacity() * sizeof(z3::expr); };
+  auto used_bytes = [&] { return own_bytes() + static_cast<std::size_t>(Z3_get_estimated_alloc_size()); };
+  std::size_t peak_bytes = 0, used_before_step = 0;
+  double last_encode_seconds = 0;
+  auto stop_unknown = [&](std::uint32_t k, const char* why) {
+    ans.status = SmtStatus::Unknown;
+    ans.horizon = k;
+    ans.reason_unknown = why;
+  };
+
   Lit last_goal = lit_false;
   bool stopped = false;
   for (std::uint32_t k = 0; k <= o.max_horizon; ++k) {
     const double t_k = now_seconds();
-    if (o.max_seconds > 0 && t_k - t_begin >= o.max_seconds) {
-      ans.status = SmtStatus::Unknown;
-      ans.horizon = k;
-      ans.reason_unknown = "time limit";
+    // Predicted from the last horizon: its encoding time and its memory growth.
+    if (o.max_seconds > 0 && t_k - t_begin + (k > 0 ? last_encode_seconds : 0) >= o.max_seconds) {
+      stop_unknown(k, "time limit");
       stopped = true;
       break;
     }
-    if (k > 0) enc.add_step();
-    const Lit g = enc.goal_literal();
-    last_goal = g;
-    sync();
-    z3::check_result r;
-    if (g == lit_false) {
-      r = z3::unsat;
-    } else {
-      if (o.max_seconds > 0) {
-        const double left = std::max(0.001, o.max_seconds - (now_seconds() - t_begin));
-        z3::params p(ctx);
-        p.set("timeout", static_cast<unsigned>(std::min(4.0e9, std::ceil(left * 1000.0))));
-        solver.set(p);
-      }
-      z3::expr_vector assumptions(ctx);
-      if (g != lit_true) assumptions.push_back(z3lit(g));
-      if (o.max_seconds > 0) {
-        // Z3's own timeout is not always honoured promptly (preprocessing of a large
-        // increment); a watchdog interrupts the context at the deadline as well.
-        const double deadline = t_begin + o.max_seconds;
-        std::mutex mu;
-        std::condition_variable cv;
-        bool done = false;
-        std::thread watchdog([&] {
-          std::unique_lock<std::mutex> lock(mu);
-          while (!done) {
-            const double left = deadline - now_seconds();
-            if (left <= 0) {
-              ctx.interrupt();
-              return;
-            }
-            cv.wait_for(lock, std::chrono::duration<double>(std::min(left, 0.05)));
-          }
-        });
-        try {
-          r = solver.check(assumptions);
-        } catch (const z3::exception&) {
-          r = z3::unknown;  // interrupted
-        }
-        {
-          std::lock_guard<std::mutex> lock(mu);
-          done = true;
-        }
-        cv.notify_all();
-        watchdog.join();
+    const std::size_t used = used_bytes();
+    peak_bytes = std::max(peak_bytes, used);
+    if (limit_bytes > 0 && k > 0 && used + (used > used_before_step ? used - used_before_step : 0) > limit_bytes) {
+      stop_unknown(k, "memory limit");
+      stopped = true;
+      break;
+    }
+    used_before_step = used;
+    z3::check_result r = z3::unknown;
+    Lit g = lit_false;
+    bool memory_out = false;
+    try {
+      if (k > 0) enc.add_step();
+      g = enc.goal_literal();
+      last_goal = g;
+      // Z3 may use what tiltlab's own stores leave of the limit (they do not grow below).
+      const std::size_t own = own_bytes() + (cnf.variables() - vars.size()) * sizeof(z3::expr);
+      Z3MemoryCap cap(limit_bytes == 0 ? 0 : std::max<std::size_t>(1, (limit_bytes - std::min(limit_bytes, own)) / mib));
+      sync();
+      last_encode_seconds = now_seconds() - t_k;
+      if (g == lit_false) {
+        r = z3::unsat;
       } else {
-        r = solver.check(assumptions);
+        if (o.max_seconds > 0) {
+          const double left = std::max(0.001, o.max_seconds - (now_seconds() - t_begin));
+          z3::params p(ctx);
+          p.set("timeout", static_cast<unsigned>(std::min(4.0e9, std::ceil(left * 1000.0))));
+          solver.set(p);
+        }
+        z3::expr_vector assumptions(ctx);
+        if (g != lit_true) assumptions.push_back(z3lit(g));
+        if (o.max_seconds > 0) {
+          // Z3's own timeout is not always honoured promptly (preprocessing of a large
+          // increment); a watchdog interrupts the context at the deadline as well.
+          const double deadline = t_begin + o.max_seconds;
+          std::mutex mu;
+          std::condition_variable cv;
+          bool done = false;
+          std::thread watchdog([&] {
+            std::unique_lock<std::mutex> lock(mu);
+            while (!done) {
+              const double left = deadline - now_seconds();
+              if (left <= 0) {
+                ctx.interrupt();
+                return;
+              }
+              cv.wait_for(lock, std::chrono::duration<double>(std::min(left, 0.05)));
+            }
+          });
+          try {
+            r = solver.check(assumptions);
+          } catch (const z3::exception&) {
+            r = z3::unknown;  // interrupted, or over the memory cap
+            memory_out = limit_bytes > 0 && used_bytes() + mib >= limit_bytes;
+          }
+          {
+            std::lock_guard<std::mutex> lock(mu);
+            done = true;
+          }
+          cv.notify_all();
+          watchdog.join();
+        } else {
+          r = solver.check(assumptions);
+        }
       }
+    } catch (const z3::exception&) {
+      // Only the memory cap makes Z3 throw while clauses are copied or checked.
+      if (limit_bytes == 0) throw;
+      r = z3::unknown;
+      memory_out = true;
+    }
+    peak_bytes = std::max(peak_bytes, used_bytes());
+    if (memory_out) {
+      HorizonRecord rec;
+      rec.horizon = k;
+      rec.answer = "unknown";
+      rec.seconds = now_seconds() - t_k;
+      rec.variables = cnf.variables();
+      rec.clauses = cnf.clause_count();
+      ans.horizons.push_back(rec);
+      stop_unknown(k, "memory limit");
+      stopped = true;
+      break;
     }
     HorizonRecord rec;
     rec.horizon = k;
@@ -227,6 +298,8 @@ SmtAnswer solve_bounded(const World& world, const SmtOptions& o) {
       ans.status = SmtStatus::Unknown;
       ans.reason_unknown = solver.reason_unknown();
       if (o.max_seconds > 0 && now_seconds() - t_begin >= o.max_seconds * 0.999) ans.reason_unknown = "time limit";
+      if (ans.reason_unknown == "max. memory exceeded" || ans.reason_unknown.find("memory") != std::string::npos)
+        ans.reason_unknown = "memory limit";
     }
     stopped = true;
     break;
@@ -249,6 +322,7 @@ SmtAnswer solve_bounded(const World& world, const SmtOptions& o) {
   ans.clauses = cnf.clause_count();
   if (o.want_smt2) ans.smt2 = smt2_text(cnf, last_goal, ans.horizon);
   ans.seconds = now_seconds() - t_begin;
+  ans.peak_memory_mb = static_cast<double>(std::max(peak_bytes, used_bytes())) / static_cast<double>(mib);
   return ans;
 }
 

@@ -21,7 +21,7 @@ namespace tilt::smt {
 enum class SmtStatus {
   Found,              ///< a plan of minimal length (every shorter horizon was unsat)
   NoneWithinHorizon,  ///< unsat at every horizon 0..max_horizon: a proof
-  Unknown             ///< the time limit hit or Z3 answered unknown
+  Unknown             ///< a time or memory limit hit, or Z3 answered unknown
 };
 
 /// "found" / "none_within_horizon" / "unknown".
@@ -34,6 +34,10 @@ struct SmtOptions {
   std::optional<std::int32_t> designated;  ///< deliver: tracked particle (default: world's)
   std::uint32_t max_horizon = 30;          ///< largest horizon tried
   double max_seconds = 0;                  ///< wall-clock limit for the whole run, 0 = none
+  /// Memory limit in MiB for the encoding's own stores plus Z3's allocator, 0 = none: no
+  /// new horizon is encoded when the last step's growth would pass it, and Z3 runs under
+  /// its global memory_max_size set to what is left (it then stops with unknown).
+  std::size_t max_memory_mb = 0;
   bool prune_repeats = true;               ///< maximal moves: no command twice in a row
   bool want_smt2 = false;                  ///< keep the last query as SMT-LIB 2 text
 };
@@ -61,7 +65,8 @@ struct SmtAnswer {
   int variables = 0;              ///< final formula size
   std::size_t clauses = 0;
   double seconds = 0;             ///< wall-clock total
-  std::string reason_unknown;     ///< Unknown: why
+  double peak_memory_mb = 0;      ///< largest accounted memory (own stores + Z3's allocator), MiB
+  std::string reason_unknown;     ///< Unknown: why ("time limit", "memory limit", or Z3's reason)
   std::string smt2;               ///< want_smt2: the last query (SMT-LIB 2, QF_UF Booleans)
   bool engine_replay_ok = false;  ///< Found: the fast engine's replay meets the goal
 };

@@ -14,7 +14,17 @@ Lit CnfBuilder::new_var(const std::string& name) {
   } else {
     names_.push_back(name);
   }
+  if (names_.back().capacity() > 15) name_heap_bytes_ += names_.back().capacity() + 1;
   return static_cast<Lit>(names_.size());
+}
+
+std::size_t CnfBuilder::memory_bytes() const {
+  // Hash and tree nodes: the value, the links, and the allocator's 16-byte header.
+  constexpr std::size_t hash_node = sizeof(void*) + sizeof(std::pair<const std::uint64_t, Lit>) + 16;
+  constexpr std::size_t tree_node = 4 * sizeof(void*) + sizeof(std::pair<const std::vector<Lit>, Lit>) + 16;
+  return names_.capacity() * sizeof(std::string) + name_heap_bytes_ + lits_.capacity() * sizeof(Lit) +
+         begin_.capacity() * sizeof(std::size_t) + and2_cache_.size() * hash_node +
+         and2_cache_.bucket_count() * sizeof(void*) + andn_cache_.size() * tree_node + andn_key_bytes_ * sizeof(Lit);
 }
 
 void CnfBuilder::add(std::vector<Lit> clause) {
@@ -74,6 +84,7 @@ Lit CnfBuilder::and_n(std::vector<Lit> in) {
     big.push_back(-a);
   }
   add(big);
+  andn_key_bytes_ += xs.size();
   andn_cache_.emplace(xs, v);
   return v;
 }

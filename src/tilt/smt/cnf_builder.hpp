@@ -32,6 +32,9 @@ class CnfBuilder {
   std::size_t clause_count() const { return begin_.size(); }
   /// Total literal occurrences stored so far.
   std::size_t literal_count() const { return lits_.size(); }
+  /// Bytes held by the store (vector capacities, name strings, gate caches with their
+  /// nodes), an estimate within a few percent used by the memory limit of solve_bounded.
+  std::size_t memory_bytes() const;
 
   /// Adds a clause: false literals are dropped, a clause with a true literal is dropped,
   /// duplicate literals are merged and tautologies dropped; an empty result is stored
@@ -61,6 +64,8 @@ class CnfBuilder {
   std::vector<std::size_t> begin_;
   std::unordered_map<std::uint64_t, Lit> and2_cache_;
   std::map<std::vector<Lit>, Lit> andn_cache_;
+  std::size_t name_heap_bytes_ = 0;  // names longer than the short-string buffer
+  std::size_t andn_key_bytes_ = 0;   // literals held by andn_cache_'s keys
 };
 
 }  // namespace tilt::smt::detail

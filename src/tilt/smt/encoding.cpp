@@ -353,4 +353,14 @@ Lit Encoding::goal_literal() {
   return lit_false;
 }
 
+std::size_t Encoding::memory_bytes() const {
+  std::size_t b = 0;
+  for (const auto* table : {&occ_, &pos_, &cmd_})
+    for (const auto& v : *table) b += sizeof(v) + v.capacity() * sizeof(Lit);
+  for (const auto* table : {&pre_, &seg_})
+    for (const auto& per_dir : *table)
+      for (const auto& v : per_dir) b += sizeof(v) + v.capacity() * sizeof(std::int32_t);
+  return b + del_.capacity() * sizeof(Lit) + target_.size() / 8;
+}
+
 }  // namespace tilt::smt::detail

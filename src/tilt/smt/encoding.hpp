@@ -35,6 +35,8 @@ class Encoding {
   Lit command(int t, std::size_t dir) const { return cmd_[static_cast<std::size_t>(t)][dir]; }
   /// The available commands, in the order of command().
   const std::vector<Direction>& directions() const { return dirs_; }
+  /// Bytes of the per-step literal tables and move tables (not the CnfBuilder's).
+  std::size_t memory_bytes() const;
   /// The model in force (sticky resolved as by Engine).
   const Model& model() const { return model_; }
   /// Occupancy literal of dense free cell c at step t.
