@@ -5,6 +5,9 @@
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
 # FUZZ_RUNS=N stops each target after N executions (SECONDS stays the cap); FUZZ_MAX_LEN=B
 # caps the input size (default 65536; 4096 runs several times more executions per second).
+# FUZZ_TIMEOUT=S is libFuzzer's per-input timeout (default 10 s). It is wall-clock time: under
+# `nice -n 19` on a loaded machine a 0.3 s input can pass 10 s, so re-run any timeout alone
+# (build-fuzz/fuzz/TARGET -runs=20 FILE) before calling it a hang.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -33,7 +36,7 @@ for t in "${targets[@]}"; do
   esac
   log=build-fuzz/$t.log
   set +e
-  "build-fuzz/fuzz/$t" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="${FUZZ_MAX_LEN:-65536}" \
+  "build-fuzz/fuzz/$t" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -max_len="${FUZZ_MAX_LEN:-65536}" \
     -artifact_prefix=build-fuzz/findings/$t- "$corpus" >"$log" 2>&1
   rc=$?
   set -e

@@ -20,9 +20,13 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 read -r -a fast_targets <<<"${FAST_TARGETS:-test_core test_io test_bounds test_reductions}"
 if [[ $mode == fast ]]; then
   present=()
+  # The target list is read once: `cmake ... | grep -q` would fail under pipefail when grep
+  # stops reading early (SIGPIPE), silently dropping targets.
+  help=$(cmake --build build-asan --target help)
   for t in "${fast_targets[@]}"; do
-    cmake --build build-asan --target help | grep -q "^$t:" && present+=("$t")
+    grep -q "^$t:" <<<"$help" && present+=("$t")
   done
+  ((${#present[@]} > 0)) || { echo "sanitize: none of the targets exist: ${fast_targets[*]}" >&2; exit 1; }
   cmake --build build-asan --target "${present[@]}" -j "$jobs"
   regex=$(IFS='|'; echo "${present[*]}")
   # gtest_discover_tests names tests Suite.Case; select them by executable via -R on the

@@ -63,6 +63,22 @@ inline std::uint64_t tri(std::uint32_t i, std::uint32_t j) {
 
 enum class BfsOutcome { Done, Overflow, Limit };
 
+// dist.assign(count, value) in chunks of 8 M entries with a deadline check between them:
+// filling a table of hundreds of MiB takes seconds (page faults), which a single assign
+// spent past the deadline (analyze --max-seconds 1 on a 150 x 150 room took 3.6 s).
+template <class T>
+bool fill_checked(std::vector<T>& dist, std::uint64_t count, T value, const Deadline& deadline) {
+  constexpr std::uint64_t chunk = std::uint64_t{1} << 23;
+  dist.clear();
+  dist.reserve(count);
+  while (dist.size() < count) {
+    const auto add = std::min<std::uint64_t>(chunk, count - dist.size());
+    dist.insert(dist.end(), add, value);
+    if (deadline.expired()) return false;
+  }
+  return true;
+}
+
 // Runs the BFS into `dist` (entries of type T, `unreached` = max). Returns Overflow when a
 // distance does not fit T, Limit when the deadline or memory limit stops it.
 template <class T>
@@ -165,7 +181,7 @@ std::optional<PairGraph> build_pair_graph(const World& world, MoveKind move, con
   std::int32_t max_level = 0;
   BfsOutcome out;
   try {
-    g.d16_.assign(g.pairs_, PairGraph::unreached16);
+    if (!fill_checked(g.d16_, g.pairs_, PairGraph::unreached16, deadline)) return std::nullopt;
     out = backward_bfs(g.d16_, pre, n, deadline, cap, max_level, g.scanned_levels_);
     if (out == BfsOutcome::Overflow) {
       g.d16_.clear();
@@ -173,7 +189,7 @@ std::optional<PairGraph> build_pair_graph(const World& world, MoveKind move, con
       if (budget && 4 * g.pairs_ > budget) return std::nullopt;
       g.wide_ = true;
       g.scanned_levels_ = 0;
-      g.d32_.assign(g.pairs_, PairGraph::unreached32);
+      if (!fill_checked(g.d32_, g.pairs_, PairGraph::unreached32, deadline)) return std::nullopt;
       out = backward_bfs(g.d32_, pre, n, deadline, cap, max_level, g.scanned_levels_);
     }
   } catch (const std::bad_alloc&) {
@@ -196,6 +212,7 @@ std::optional<PairGraph> build_pair_graph(const World& world, MoveKind move, con
         ++bad;
       }
     }
+    if ((j & 0xFF) == 0 && deadline.expired()) return std::nullopt;
   }
   g.mergeable_pairs_ = mergeable;
   g.unmergeable_same_component_ = bad;
