@@ -10,8 +10,10 @@
 // particles are left far apart (long plateaus); backwards, the preimage of a cell grows
 // steadily as the basin it drains, and its size is an informative, cheap (bit-parallel)
 // score. On the 8,493-cell leaf it finds plans of 836 moves with width 100, 764 with
-// 1,000 and 731 with 3,000 (docs/benchmarks.md). Both directions need no pair
-// graph. A plan found here is always re-checked forwards with the Engine.
+// 1,000 and 731 with 3,000 (6 CPU s; docs/benchmarks.md). Both directions need no pair
+// graph. A plan found here is always re-checked forwards with the Engine. Each expansion
+// is two passes over the grid's words: the preimage, then its size, covered start cells,
+// change flag and hash together.
 #include <cstddef>
 #include <optional>
 
@@ -44,13 +46,14 @@ struct BeamOptions {
 /// Found with the plan (never claimed optimal); LimitReached when a limit (max_seconds,
 /// max_memory_mb, max_horizon, max_nodes = sets expanded) or max_depth stops it, or when
 /// the beam dies out (every preimage empty or already seen) — a heuristic failure, not a
-/// proof. Never returns Infeasible. The clock is read before every expansion on grids of
-/// 16,384 cells or more (every 64 expansions below), so a time limit stops it within about
-/// one expansion (well under a millisecond; docs/benchmarks.md).
+/// proof. Never returns Infeasible. The clock is read while setting up, before every
+/// expansion on grids of 16,384 cells or more (every 64 expansions below) and after the
+/// expansions of each depth, so a time limit stops the search within milliseconds
+/// (docs/benchmarks.md, "Time limits").
 PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits,
                         const BeamOptions& options = {});
 
-/// Default width of the fast heuristic (`tiltlab collect --algorithm greedy`).
+/// Width of the fast heuristic on large grids, and of the narrow run the thorough one makes first.
 inline constexpr std::size_t greedy_beam_width = 12;
 /// greedy_width() keeps width x grid words per depth near this (width 12 on the leaf's 308 words).
 inline constexpr std::size_t greedy_word_budget = 12 * 320;
@@ -63,15 +66,18 @@ std::size_t greedy_width(const World& world);
 /// Default width of the thorough heuristic (`tiltlab collect --algorithm beam`).
 inline constexpr std::size_t thorough_beam_width = 3000;
 
-/// beam_collect followed by shorten_plan (skipped when options.cell is set; a lighter
-/// pass — window 96, 2 passes, segments up to 3 — for the fast heuristic, see
-/// BeamOptions::fast); the limits cover the whole run. algorithm "greedy" (strategy
-/// "backward") for the fast heuristic, else "beam". The thorough one first runs the width-greedy_beam_width one
-/// and keeps its plan as the fallback: when a limit stops the wide search (it then gets
-/// 90 % of the time, the rest goes to post-optimisation) or the wide plan is longer, that
-/// plan is used. Status: Found when nothing was cut short; LimitReached with `has_plan`
-/// (the best verified plan so far, note saying which limit) when a limit stopped the wide
-/// search or the post-optimisation; LimitReached without a plan when no beam finished.
+/// beam_collect followed by shorten_plan (skipped when options.cell is set); the limits
+/// cover the whole run. The fast heuristic (BeamOptions::fast): algorithm "greedy",
+/// strategy "backward", a light post-optimisation (window 96, 2 passes, segments up to 3).
+/// The thorough one ("beam"): first the width-greedy_beam_width beam, whose plan is the
+/// fallback (used when a limit stops the wide search, which then gets 90 % of the time
+/// left, or when it is shorter), then the wide beam and the full post-optimisation. Under
+/// a time limit the wide beam is skipped when the narrow run's time x width ratio x 0.5
+/// exceeds the time left; the narrow plan is then post-optimised with all of it. Status:
+/// Found when nothing was cut short; LimitReached with `has_plan` (the best verified plan
+/// so far; the note says which limit and where) when a limit stopped or skipped the wide
+/// search or stopped the post-optimisation; LimitReached without a plan when no beam
+/// finished.
 PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, const Limits& limits,
                                   const BeamOptions& options);
 
