@@ -197,6 +197,12 @@ ChildStats child_stats(const std::uint64_t* c, const std::uint64_t* p, const std
 // 1,209); the skip rule in beam_collect_shortened uses it to estimate the wide run's time.
 constexpr double wide_depth_share = 0.5;
 
+// The fast heuristic's cap on one deletion trial of the post-optimisation (cells stepped):
+// same plans on the leaf, the 21 paper maps, Boston, bootybay, den312d, warehouse and
+// maze512 as without it, maze512's post-optimisation ~1.4x and bootybay's ~2x faster
+// (2^14 cost maze512 9 moves).
+constexpr std::size_t fast_trial_work = std::size_t{1} << 16;
+
 }  // namespace
 
 PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits, const BeamOptions& options) {
@@ -478,6 +484,7 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
       so.window = 96;  // shortening; window 48 with segments up to 6 gave 1,157, the full pass 1,121 in 1.5 s)
       so.max_passes = 2;
       so.max_segment = 3;
+      so.max_trial_work = fast_trial_work;
     }
     ShortenReport report;
     r.plan = shorten_plan(engine, start, r.plan, until(1.0), so, &report);

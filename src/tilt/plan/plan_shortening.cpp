@@ -204,6 +204,7 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
         // Try plan' = plan[0, i) + plan[i + len, L): proved when the shortened run's
         // configuration is a subset of the original one at the same suffix.
         bool ok = false;
+        std::size_t spent = 0;
         t = prefix[i];
         std::size_t j = i + len;
         for (std::size_t steps = 0;; ++steps) {
@@ -217,6 +218,7 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
             break;
           }
           if (steps >= options.window) break;
+          if (options.max_trial_work && (spent += t.work()) > options.max_trial_work) break;
           t.step(engine, plan[j++], scratch);
         }
         if (ok) {

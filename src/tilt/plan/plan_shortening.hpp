@@ -25,6 +25,10 @@ struct ShortenOptions {
   std::size_t max_segment = 6;   ///< longest segment tried for deletion
   std::size_t window = 96;       ///< small particles: steps to look for the subset proof
   std::size_t max_passes = 4;    ///< repeat while a pass improves
+  /// Small particles: give up a deletion trial after this much work (cells stepped; a
+  /// dense configuration counts its words), so long plans over big swarms do not pay the
+  /// whole window at every position (0 = no limit).
+  std::size_t max_trial_work = 0;
   const analysis::PairGraph* pairs = nullptr;  ///< enables the two-cell tail replacement
   Progress* progress = nullptr;  ///< optional live line: pass, position, current length
 };
