@@ -173,6 +173,19 @@ TEST(ExactSearch, MatchesBruteForceWithQuadruplesFirst) {
   EXPECT_GT(used, cs.count / 2);  // the quadruple table was really in force
 }
 
+TEST(ExactSearch, MatchesBruteForceWithoutAxisBounds) {
+  // The plain merge-distance bounds alone (the axis letter counts are on everywhere else).
+  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 60};
+  cs.opt.max_width = 5;
+  cs.opt.max_height = 5;
+  cs.opt.obstacle_density = 0.25;
+  plan::ExactOptions eo;
+  eo.axis_bounds = false;
+  int with_axes = 0;
+  run_differential(cs, 23, false, eo, "+axes", &with_axes);
+  EXPECT_EQ(with_axes, 0);
+}
+
 TEST(ExactSearch, MatchesBruteForceAfterQuadrupleRestart) {
   for (auto mk : {MoveKind::Discrete, MoveKind::Maximal}) {
     Case cs{Model{mk, ParticleSize::Small, false}, {}, 60};

@@ -5,4 +5,4 @@ add_library(tilt_plan
   bfs.cpp exact_search.cpp
 )
 target_include_directories(tilt_plan PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tilt_plan PUBLIC tilt_core tilt_analysis)
+target_link_libraries(tilt_plan PUBLIC tilt_core tilt_analysis Threads::Threads)

@@ -22,9 +22,13 @@
 #include "tilt/plan/exact_search.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tilt/plan/exact_store.hpp"
@@ -37,31 +41,63 @@ constexpr std::uint64_t no_bound = std::numeric_limits<std::uint64_t>::max();
 
 std::uint64_t mib(std::uint64_t bytes) { return (bytes + (1u << 20) - 1) >> 20; }
 
-// The small-particle automaton over dense free-cell indices, with pair distances.
-struct Automaton {
-  int n = 0;                          // free cells
-  int letters = 0;                    // commands
-  std::vector<Direction> dirs;        // letter -> command
-  std::vector<std::int32_t> next;     // next[a * n + c]
-  std::vector<std::int32_t> pre_begin, pre;  // CSR preimages: letter a, cell t
-  std::vector<std::uint16_t> pair;    // n x n merge distances (symmetric), inf16 = never
+// Triangular indices of sorted tuples: i < j < k (< l).
+constexpr std::uint64_t tri2(std::uint64_t j) { return j * (j - (j > 0)) / 2; }
+constexpr std::uint64_t tri3(std::uint64_t k) { return k >= 3 ? k * (k - 1) * (k - 2) / 6 : 0; }
+
+// Merge distances of small sub-configurations for one letter cost: the plain distances
+// (every letter costs one) or the letter counts of one axis (its letters cost one, the
+// others nothing; see axis_bound). D(S) = the least cost of a word that maps S into one
+// cell.
+struct MergeTables {
+  std::uint32_t cost_mask = 0;       // bit a: letter a costs one
+  std::size_t n = 0, words = 1;
+  std::vector<std::uint16_t> pair;   // n x n (symmetric), inf16 = never
   bool has_pairs = false;
-  // Triple merge distances (uint8, 254 = "254 or more", 255 = never), triangular index
-  // b3[k] + b2[j] + i for i < j < k.
+  // Triples (uint8, 254 = "254 or more", 255 = never), index tri3(k) + tri2(j) + i.
   std::vector<std::uint8_t> triple;
-  std::vector<std::uint64_t> b2, b3;
   bool has_triples = false;
-  // Triple index for the full triple bound: for each pair i < j and level t, the bitset
-  // of the cells c with D3(i, j, c) > t (third[((b2[j] + i) * levels + t) * words ...]);
-  // pmax[i * n + j] = max over c of D3(i, j, c); far[(i * levels + t) * words ...] =
-  // bitset of the cells j with pmax(i, j) > t.
+  bool saturated = false;
+  // Triple index for the exact maximum over all triples: for each pair i < j and level t,
+  // the bitset of the cells c with D3(i, j, c) > t (third[((tri2(j) + i) * levels + t) *
+  // words ...]); pmax[i * n + j] = max over c of D3(i, j, c); far[(i * levels + t) *
+  // words ...] = bitset of the cells j with pmax(i, j) > t.
   std::vector<std::uint64_t> third;
   std::vector<std::uint8_t> pmax;
   std::vector<std::uint64_t> far;
   int levels = 0;
-  std::size_t words = 1;
-  bool saturated = false;
-  // Quadruple merge distances (same encoding as triples), index b4[l] + b3[k] + b2[j] + i.
+  // Pair index (axis tables, which keep no triples): pair_far[(t * n + i) * words ...] =
+  // bitset of the cells j with D(i, j) > t, for t < pair_levels.
+  std::vector<std::uint64_t> pair_far;
+  int pair_levels = 0;
+
+  std::uint16_t d(std::int32_t i, std::int32_t j) const {
+    return pair[static_cast<std::size_t>(i) * n + static_cast<std::size_t>(j)];
+  }
+  std::uint32_t t3(std::int32_t i, std::int32_t j, std::int32_t k) const {  // any order, distinct
+    if (i > j) std::swap(i, j);
+    if (j > k) std::swap(j, k);
+    if (i > j) std::swap(i, j);
+    return triple[tri3(static_cast<std::uint64_t>(k)) + tri2(static_cast<std::uint64_t>(j)) + static_cast<std::size_t>(i)];
+  }
+  std::uint64_t memory_bytes() const {
+    return pair.capacity() * 2 + triple.capacity() + third.capacity() * 8 + pmax.capacity() + far.capacity() * 8 +
+           pair_far.capacity() * 8;
+  }
+};
+
+// The small-particle automaton over dense free-cell indices, with merge distances.
+struct Automaton {
+  int n = 0;                          // free cells
+  int letters = 0;                    // commands
+  std::size_t words = 1;              // 64-bit words of a configuration
+  std::vector<Direction> dirs;        // letter -> command
+  std::vector<std::int32_t> next;     // next[a * n + c]
+  std::vector<std::int32_t> pre_begin, pre;  // CSR preimages: letter a, cell t
+  MergeTables all;                    // plain merge distances
+  // Per axis (u/d, l/r, f/b): the fewest letters of that axis in a merging word.
+  std::vector<MergeTables> axes;
+  // Quadruple merge distances (same encoding as triples), index b4[l] + tri3(k) + tri2(j) + i.
   std::vector<std::uint8_t> quad;
   std::vector<std::uint64_t> b4;
   bool has_quads = false;
@@ -70,13 +106,11 @@ struct Automaton {
   std::int32_t cell = -1;              // dense index of the asked cell, or -1
 
   std::int32_t step(int a, std::int32_t c) const { return next[static_cast<std::size_t>(a) * n + c]; }
-  std::uint16_t d(std::int32_t i, std::int32_t j) const {
-    return pair[static_cast<std::size_t>(i) * n + static_cast<std::size_t>(j)];
-  }
   std::uint64_t memory_bytes() const {
-    return next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 +
-           pair.capacity() * 2 + to_cell.capacity() * 2 + triple.capacity() + b2.capacity() * 8 + b3.capacity() * 8 +
-           third.capacity() * 8 + pmax.capacity() + far.capacity() * 8 + quad.capacity() + b4.capacity() * 8;
+    std::uint64_t b = next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 + to_cell.capacity() * 2 +
+                      quad.capacity() + b4.capacity() * 8 + all.memory_bytes();
+    for (const auto& t : axes) b += t.memory_bytes();
+    return b;
   }
   std::uint32_t q4(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) const {  // distinct
     if (a > b) std::swap(a, b);
@@ -84,18 +118,12 @@ struct Automaton {
     if (a > c) std::swap(a, c);
     if (b > d) std::swap(b, d);
     if (b > c) std::swap(b, c);
-    return quad[b4[static_cast<std::size_t>(d)] + b3[static_cast<std::size_t>(c)] + b2[static_cast<std::size_t>(b)] +
-                static_cast<std::size_t>(a)];
-  }
-  std::uint32_t t3(std::int32_t i, std::int32_t j, std::int32_t k) const {  // any order, distinct
-    if (i > j) std::swap(i, j);
-    if (j > k) std::swap(j, k);
-    if (i > j) std::swap(i, j);
-    return triple[b3[static_cast<std::size_t>(k)] + b2[static_cast<std::size_t>(j)] + static_cast<std::size_t>(i)];
+    return quad[b4[static_cast<std::size_t>(d)] + tri3(static_cast<std::uint64_t>(c)) +
+                tri2(static_cast<std::uint64_t>(b)) + static_cast<std::size_t>(a)];
   }
 };
 
-Automaton build_automaton(const Engine& engine, std::uint64_t memory_limit) {
+Automaton build_automaton(const Engine& engine) {
   const World& w = engine.world();
   Automaton A;
   A.n = w.free_count();
@@ -103,6 +131,7 @@ Automaton build_automaton(const Engine& engine, std::uint64_t memory_limit) {
   A.dirs.assign(dirs.begin(), dirs.end());
   A.letters = static_cast<int>(A.dirs.size());
   const auto n = static_cast<std::size_t>(A.n);
+  A.words = n ? (n + 63) / 64 : 1;
   A.next.resize(n * A.letters);
   for (int a = 0; a < A.letters; ++a)
     for (std::size_t c = 0; c < n; ++c) {
@@ -131,68 +160,71 @@ Automaton build_automaton(const Engine& engine, std::uint64_t memory_limit) {
       A.pre[fill[a * n + static_cast<std::size_t>(A.next[k])]++] = static_cast<std::int32_t>(c);
     }
   }
-  // Pair distances by one backward BFS from the merged pairs, when the table fits.
-  const std::uint64_t table = static_cast<std::uint64_t>(n) * n * 2 + static_cast<std::uint64_t>(n) * n * 4;
-  // Without a memory limit the table is still capped (n <= 9000: the 8,493-cell leaf's
-  // table and BFS queue take ~0.4 GiB); with one it must fit the limit.
-  const bool fits = memory_limit ? A.memory_bytes() + table <= memory_limit && n <= 40000 : n <= 9000;
-  if (n >= 2 && fits) {
-    A.pair.assign(n * n, inf16);
-    for (std::size_t i = 0; i < n; ++i) A.pair[i * n + i] = 0;
-    std::vector<std::uint32_t> queue;  // pairs i * n + j, i < j
-    auto pre_range = [&](int a, std::int32_t t) {
-      const std::size_t k = static_cast<std::size_t>(a) * n + static_cast<std::size_t>(t);
-      return std::pair<const std::int32_t*, const std::int32_t*>(A.pre.data() + A.pre_begin[k],
-                                                                 A.pre.data() + A.pre_begin[k + 1]);
-    };
-    auto visit = [&](std::int32_t p, std::int32_t q, std::uint16_t dist) {
-      if (p == q) return;
-      if (p > q) std::swap(p, q);
-      auto& e = A.pair[static_cast<std::size_t>(p) * n + q];
-      if (e != inf16) return;
-      e = dist;
-      A.pair[static_cast<std::size_t>(q) * n + p] = dist;
-      queue.push_back(static_cast<std::uint32_t>(p) * static_cast<std::uint32_t>(n) + static_cast<std::uint32_t>(q));
-    };
-    for (int a = 0; a < A.letters; ++a)
-      for (std::size_t t = 0; t < n; ++t) {
-        auto [b, e] = pre_range(a, static_cast<std::int32_t>(t));
-        for (auto x = b; x != e; ++x)
-          for (auto y = x + 1; y != e; ++y) visit(*x, *y, 1);
-      }
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const auto x = static_cast<std::int32_t>(queue[head] / n), y = static_cast<std::int32_t>(queue[head] % n);
-      const std::uint16_t dist = A.pair[static_cast<std::size_t>(x) * n + y];
-      if (dist + 1 >= inf16) continue;
-      for (int a = 0; a < A.letters; ++a) {
-        auto [bx, ex] = pre_range(a, x);
-        auto [by, ey] = pre_range(a, y);
-        for (auto p = bx; p != ex; ++p)
-          for (auto q = by; q != ey; ++q) visit(*p, *q, static_cast<std::uint16_t>(dist + 1));
-      }
-    }
-    A.has_pairs = true;
-  }
   return A;
 }
 
-// Triple merge distances: D3(S) = 1 + min over letters of D(image of S), where the image
-// is a triple (D3), a pair (pair distance) or a single cell (0). Seeds are the triples one
-// command maps onto a pair or a cell; then a bucketed backward BFS over preimage triples.
-// Only built when the table and its buckets fit the memory budget.
-void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds) {
-  if (!A.has_pairs || A.n < 3) return;
+// Pair merge distances under T.cost_mask: a 0-1 breadth-first search backward from the
+// merged pairs (a plain BFS when every letter costs one). Only when the table and the
+// search's lists fit `budget` bytes (0 = no limit: then n <= 9000, the 8,493-cell leaf's
+// table and lists take ~0.4 GiB).
+void build_pairs(const Automaton& A, MergeTables& T, std::uint64_t budget) {
+  const auto n = static_cast<std::size_t>(A.n);
+  T.n = n;
+  T.words = A.words;
+  const std::uint64_t table = static_cast<std::uint64_t>(n) * n * 2 + static_cast<std::uint64_t>(n) * n * 4;
+  const bool fits = budget ? table <= budget && n <= 40000 : n <= 9000;
+  if (n < 2 || !fits) return;
+  T.pair.assign(n * n, inf16);
+  std::vector<std::uint32_t> level_now, level_next;  // pairs x * n + y, x <= y (x == y: merged)
+  for (std::size_t c = 0; c < n; ++c) {
+    T.pair[c * n + c] = 0;
+    level_now.push_back(static_cast<std::uint32_t>(c * n + c));
+  }
+  std::uint32_t level = 0;
+  while (!level_now.empty() || !level_next.empty()) {
+    if (level_now.empty()) {
+      level_now.swap(level_next);
+      ++level;
+      if (level + 1 >= inf16) break;
+      continue;
+    }
+    const std::uint32_t code = level_now.back();
+    level_now.pop_back();
+    const std::size_t x = code / n, y = code % n;
+    if (T.pair[code] != level) continue;  // settled lower already
+    for (int a = 0; a < A.letters; ++a) {
+      const std::uint32_t cost = T.cost_mask >> a & 1u;
+      const std::size_t base = static_cast<std::size_t>(a) * n;
+      for (auto p = A.pre_begin[base + x]; p < A.pre_begin[base + x + 1]; ++p)
+        for (auto q = (x == y ? p + 1 : A.pre_begin[base + y]); q < A.pre_begin[base + y + 1]; ++q) {
+          auto u = static_cast<std::size_t>(A.pre[static_cast<std::size_t>(p)]),
+               v = static_cast<std::size_t>(A.pre[static_cast<std::size_t>(q)]);
+          if (u == v) continue;
+          if (u > v) std::swap(u, v);
+          const auto nd = static_cast<std::uint16_t>(level + cost);
+          auto& slot = T.pair[u * n + v];
+          if (nd >= slot) continue;
+          slot = nd;
+          T.pair[v * n + u] = nd;
+          (cost ? level_next : level_now).push_back(static_cast<std::uint32_t>(u * n + v));
+        }
+    }
+  }
+  T.has_pairs = true;
+}
+
+// Triple merge distances: D3(S) = min over letters a of cost(a) + D(a(S)), where the
+// image a(S) is a triple (D3), a pair (pair distance) or a single cell (0). Seeds are the
+// triples one command maps onto a pair or a cell; then a bucketed backward search over
+// preimage triples (a zero-cost step stays in its bucket). Only built when the table and
+// its buckets fit the budget; then the triple index, when it fits too.
+void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, const Deadline& clock, double seconds) {
+  if (!T.has_pairs || A.n < 3) return;
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t count = n * (n - 1) * (n - 2) / 6;
   const std::uint64_t bytes = count * (1 + 16);  // table + bucket entries (estimate)
-  if (count > 20'000'000 || (memory_limit && A.memory_bytes() + bytes > memory_limit)) return;
-  A.b2.resize(n + 1);
-  A.b3.resize(n + 1);
-  for (std::uint64_t k = 0; k <= n; ++k) {
-    A.b2[k] = k * (k - (k > 0)) / 2;
-    A.b3[k] = k >= 3 ? k * (k - 1) * (k - 2) / 6 : 0;
-  }
-  A.triple.assign(count, 255);
+  if (count > 20'000'000 || (budget && bytes > budget)) return;
+  T.triple.assign(count, 255);
   std::vector<std::vector<std::uint64_t>> bucket(256);
   auto pack = [](std::uint64_t i, std::uint64_t j, std::uint64_t k) { return i | (j << 21) | (k << 42); };
   for (std::int32_t k = 2; k < A.n; ++k)
@@ -202,29 +234,33 @@ void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
         for (int a = 0; a < A.letters; ++a) {
           const std::int32_t x = A.step(a, i), y = A.step(a, j), z = A.step(a, k);
           std::uint32_t v;
-          if (x == y && y == z) v = 1;
-          else if (x == y || x == z) v = 1u + A.d(y == x ? x : y, y == x ? z : x);
-          else if (y == z) v = 1u + A.d(x, y);
+          if (x == y && y == z) v = 0;
+          else if (x == y || x == z) v = T.d(y == x ? x : y, y == x ? z : x);
+          else if (y == z) v = T.d(x, y);
           else continue;
+          if (v == inf16) continue;  // that pair of the image never merges
+          v += T.cost_mask >> a & 1u;
           if (v < best) best = v;
         }
-        if (best >= inf16) continue;  // some pair of the image never merges
+        if (best >= inf16) continue;  // never merges (or only through other triples)
         if (best > 254) best = 254;
-        A.triple[A.b3[k] + A.b2[j] + i] = static_cast<std::uint8_t>(best);
+        T.triple[tri3(static_cast<std::uint64_t>(k)) + tri2(static_cast<std::uint64_t>(j)) + static_cast<std::size_t>(i)] =
+            static_cast<std::uint8_t>(best);
         bucket[best].push_back(pack(i, j, k));
       }
-  for (std::uint32_t d = 1; d < 254; ++d) {
+  for (std::uint32_t d = 0; d < 254; ++d) {
     if (seconds > 0 && clock.elapsed() > seconds) {
       // An unfinished table is not a lower bound: drop it.
-      std::vector<std::uint8_t>().swap(A.triple);
+      std::vector<std::uint8_t>().swap(T.triple);
       return;
     }
-    for (std::size_t e = 0; e < bucket[d].size(); ++e) {
+    for (std::size_t e = 0; e < bucket[d].size(); ++e) {  // zero-cost steps append to bucket[d]
       const std::uint64_t pk = bucket[d][e];
       const auto i = static_cast<std::int32_t>(pk & 0x1FFFFF), j = static_cast<std::int32_t>((pk >> 21) & 0x1FFFFF),
                  k = static_cast<std::int32_t>(pk >> 42);
-      if (A.t3(i, j, k) != d) continue;
+      if (T.t3(i, j, k) != d) continue;
       for (int a = 0; a < A.letters; ++a) {
+        const std::uint32_t nd = d + (T.cost_mask >> a & 1u);
         const std::size_t base = static_cast<std::size_t>(a) * n;
         for (auto p = A.pre_begin[base + i]; p < A.pre_begin[base + i + 1]; ++p)
           for (auto q = A.pre_begin[base + j]; q < A.pre_begin[base + j + 1]; ++q)
@@ -233,10 +269,11 @@ void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
               if (u > v) std::swap(u, v);
               if (v > w) std::swap(v, w);
               if (u > v) std::swap(u, v);
-              auto& slot = A.triple[A.b3[w] + A.b2[v] + u];
-              if (slot <= d + 1) continue;
-              slot = static_cast<std::uint8_t>(d + 1);
-              bucket[d + 1].push_back(pack(u, v, w));
+              auto& slot = T.triple[tri3(static_cast<std::uint64_t>(w)) + tri2(static_cast<std::uint64_t>(v)) +
+                                    static_cast<std::size_t>(u)];
+              if (slot <= nd) continue;
+              slot = static_cast<std::uint8_t>(nd);
+              bucket[nd].push_back(pack(u, v, w));
             }
       }
     }
@@ -244,69 +281,114 @@ void build_triples(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
   }
   // Saturated: triples never reached from below 254 are at least 254 away (or never merge).
   if (!bucket[254].empty()) {
-    A.saturated = true;
-    for (auto& v : A.triple)
+    T.saturated = true;
+    for (auto& v : T.triple)
       if (v == 255) v = 254;
   }
-  A.has_triples = true;
+  T.has_triples = true;
   // The per-pair threshold bitsets and the far bitsets (when they fit as well).
-  A.words = (n + 63) / 64;
-  A.pmax.assign(n * n, 0);
+  const std::size_t W = T.words;
+  T.pmax.assign(n * n, 0);
   for (std::int32_t j = 1; j < A.n; ++j)
     for (std::int32_t i = 0; i < j; ++i) {
       std::uint32_t head = 0;
       for (std::int32_t c = 0; c < A.n; ++c)
-        if (c != i && c != j) head = std::max(head, A.t3(i, j, c));
-      A.pmax[static_cast<std::size_t>(i) * n + j] = static_cast<std::uint8_t>(head);
-      A.pmax[static_cast<std::size_t>(j) * n + i] = static_cast<std::uint8_t>(head);
-      A.levels = std::max(A.levels, static_cast<int>(head) + 1);
+        if (c != i && c != j) head = std::max(head, T.t3(i, j, c));
+      T.pmax[static_cast<std::size_t>(i) * n + j] = static_cast<std::uint8_t>(head);
+      T.pmax[static_cast<std::size_t>(j) * n + i] = static_cast<std::uint8_t>(head);
+      T.levels = std::max(T.levels, static_cast<int>(head) + 1);
     }
-  const auto L = static_cast<std::size_t>(A.levels);
-  const std::uint64_t third_bytes = n * (n - 1) / 2 * L * A.words * 8;
+  const auto L = static_cast<std::size_t>(T.levels);
+  const std::uint64_t third_bytes = n * (n - 1) / 2 * L * W * 8;
   // Without a memory limit the bitsets are capped at 1 GiB (n ~ 350).
-  if ((memory_limit && A.memory_bytes() + third_bytes + n * L * A.words * 8 > memory_limit) ||
-      third_bytes > (memory_limit ? std::uint64_t{3} << 30 : std::uint64_t{1} << 30)) {
-    std::vector<std::uint8_t>().swap(A.pmax);
-    A.levels = 0;
+  if ((budget && third_bytes + n * L * W * 8 > budget) ||
+      third_bytes > (budget ? std::uint64_t{3} << 30 : std::uint64_t{1} << 30)) {
+    std::vector<std::uint8_t>().swap(T.pmax);
+    T.levels = 0;
     return;
   }
-  A.third.assign(n * (n - 1) / 2 * L * A.words, 0);
+  T.third.assign(n * (n - 1) / 2 * L * W, 0);
   for (std::int32_t j = 1; j < A.n; ++j) {
     if (seconds > 0 && clock.elapsed() > seconds) {  // unfinished: fall back to the scans
-      std::vector<std::uint64_t>().swap(A.third);
-      std::vector<std::uint8_t>().swap(A.pmax);
-      A.levels = 0;
+      std::vector<std::uint64_t>().swap(T.third);
+      std::vector<std::uint8_t>().swap(T.pmax);
+      T.levels = 0;
       return;
     }
     for (std::int32_t i = 0; i < j; ++i) {
       // Row t = cells c with D3(i, j, c) > t: mark c in row D3 - 1, then suffix unions.
-      std::uint64_t* base = A.third.data() + (A.b2[static_cast<std::size_t>(j)] + static_cast<std::size_t>(i)) * L * A.words;
+      std::uint64_t* base = T.third.data() + (tri2(static_cast<std::uint64_t>(j)) + static_cast<std::size_t>(i)) * L * W;
       for (std::int32_t c = 0; c < A.n; ++c) {
         if (c == i || c == j) continue;
-        const std::uint32_t v = A.t3(i, j, c);
-        if (v > 0) base[(v - 1) * A.words + (static_cast<std::size_t>(c) >> 6)] |= std::uint64_t{1} << (c & 63);
+        const std::uint32_t v = T.t3(i, j, c);
+        if (v > 0) base[(v - 1) * W + (static_cast<std::size_t>(c) >> 6)] |= std::uint64_t{1} << (c & 63);
       }
       for (std::size_t t = L - 1; t-- > 0;)
-        for (std::size_t w = 0; w < A.words; ++w) base[t * A.words + w] |= base[(t + 1) * A.words + w];
+        for (std::size_t w = 0; w < W; ++w) base[t * W + w] |= base[(t + 1) * W + w];
     }
   }
-  A.far.assign(n * static_cast<std::size_t>(A.levels) * A.words, 0);
+  T.far.assign(n * L * W, 0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
-      const int head = A.pmax[i * n + j];
+      const int head = T.pmax[i * n + j];
       for (int t = 0; t < head; ++t)
-        A.far[(i * static_cast<std::size_t>(A.levels) + static_cast<std::size_t>(t)) * A.words + (j >> 6)] |=
-            std::uint64_t{1} << (j & 63);
+        T.far[(i * L + static_cast<std::size_t>(t)) * W + (j >> 6)] |= std::uint64_t{1} << (j & 63);
     }
+}
+
+// Axis tables (see axis_bound): for each axis, its pair letter-count table and the pair
+// index, when they fit a quarter of the memory budget left. (Triples were tried too: on
+// random polyominoes their axis maxima equalled the pairs' at the root and cut the nodes
+// by under 0.1 %, for twice the time per node.)
+void build_axes(Automaton& A, std::uint64_t memory_limit) {
+  if (!A.all.has_pairs || A.n < 3 || A.n > 4000) return;
+  std::uint32_t axis_mask[3] = {0, 0, 0};
+  for (int a = 0; a < A.letters; ++a)
+    axis_mask[static_cast<std::size_t>(A.dirs[static_cast<std::size_t>(a)]) / 2] |= 1u << a;
+  int used = 0;
+  for (auto m : axis_mask) used += m != 0;
+  if (used < 2) return;
+  const auto n = static_cast<std::size_t>(A.n);
+  const std::size_t W = A.words;
+  for (auto m : axis_mask) {
+    if (!m) continue;
+    const std::uint64_t left = memory_limit ? memory_limit - std::min(memory_limit, A.memory_bytes()) : 0;
+    const std::uint64_t budget = memory_limit ? std::max<std::uint64_t>(1, left / 4) : std::uint64_t{1} << 30;
+    MergeTables T;
+    T.cost_mask = m;
+    build_pairs(A, T, budget);
+    std::uint32_t top = 0;
+    if (T.has_pairs)
+      for (std::size_t k = 0; k < n * n; ++k)
+        if (T.pair[k] != inf16) top = std::max<std::uint32_t>(top, std::min<std::uint32_t>(T.pair[k], 254));
+    const std::size_t L = top + 1;
+    if (!T.has_pairs || T.memory_bytes() + n * L * W * 8 > budget) {
+      A.axes.clear();
+      return;
+    }
+    T.pair_levels = static_cast<int>(L);
+    T.pair_far.assign(L * n * W, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::uint16_t dd = T.pair[i * n + j];
+        if (i == j || dd == inf16) continue;  // never merges: the plain bound reports it
+        for (std::size_t t = 0; t < std::min<std::size_t>(dd, 254); ++t)
+          T.pair_far[(t * n + i) * W + (j >> 6)] |= std::uint64_t{1} << (j & 63);
+      }
+    A.axes.push_back(std::move(T));
+  }
 }
 
 // Quadruple merge distances, built like the triples (seeds: quadruples that one command
 // maps onto at most three cells; then a bucketed backward BFS over preimages). Only for
-// worlds where the table and its buckets fit the memory budget.
+// worlds where the table and its buckets fit the memory budget. Both the seeding and
+// each BFS level are split over the machine's cores (up to four threads): each thread
+// seeds its own slice of the table, and the BFS updates are relaxed atomic byte stores
+// (two threads lowering the same entry both write d + 1, at worst queueing it twice).
 // `seconds`: absolute deadline on `clock` (0 = none); an unfinished table is dropped.
 void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds) {
-  if (!A.has_triples || A.n < 4) return;
+  if (!A.all.has_triples || A.n < 4) return;
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t count = n * (n - 1) * (n - 2) * (n - 3) / 24;
   const std::uint64_t bytes = count * (1 + 10);  // table + bucket entries (estimate)
@@ -314,83 +396,115 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
   A.b4.resize(n + 1);
   for (std::uint64_t k = 0; k <= n; ++k) A.b4[k] = k >= 4 ? k * (k - 1) * (k - 2) * (k - 3) / 24 : 0;
   A.quad.assign(count, 255);
-  std::vector<std::vector<std::uint64_t>> bucket(256);
+  const unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  using Buckets = std::vector<std::vector<std::uint64_t>>;
   auto pack = [](std::uint64_t i, std::uint64_t j, std::uint64_t k, std::uint64_t l) {
     return i | (j << 16) | (k << 32) | (l << 48);
   };
-  const std::uint32_t dead3 = A.saturated ? 256 : 255;
-  std::size_t idx = 0;
-  for (std::int32_t l = 3; l < A.n; ++l)
-    for (std::int32_t k = 2; k < l; ++k)
-      for (std::int32_t j = 1; j < k; ++j)
-        for (std::int32_t i = 0; i < j; ++i, ++idx) {
-          std::uint32_t best = inf16;
-          for (int a = 0; a < A.letters; ++a) {
-            std::int32_t x[4] = {A.step(a, i), A.step(a, j), A.step(a, k), A.step(a, l)};
-            if (x[0] != x[1] && x[0] != x[2] && x[0] != x[3] && x[1] != x[2] && x[1] != x[3] && x[2] != x[3]) continue;
-            std::sort(x, x + 4);
-            const int u = static_cast<int>(std::unique(x, x + 4) - x);
-            std::uint32_t v;
-            if (u == 1) v = 1;
-            else if (u == 2) v = A.d(x[0], x[1]) == inf16 ? inf16 : 1u + A.d(x[0], x[1]);
-            else if (u == 3) {
-              const std::uint32_t t = A.t3(x[0], x[1], x[2]);
-              v = t >= dead3 ? inf16 : 1u + t;
-            } else continue;
-            best = std::min(best, v);
+  auto run = [&](auto&& work) {  // work(thread index) on every thread, this one included
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0u);
+    for (auto& th : pool) th.join();
+  };
+  const std::uint32_t dead3 = A.all.saturated ? 256 : 255;
+  // Seeds: thread t takes the largest cells l with l % threads == t (interleaved, so the
+  // slices are about equal).
+  std::vector<Buckets> local(threads, Buckets(256));
+  run([&](unsigned t) {
+    for (std::int32_t l = 3 + static_cast<std::int32_t>(t); l < A.n; l += static_cast<std::int32_t>(threads)) {
+      std::size_t idx = A.b4[static_cast<std::size_t>(l)];
+      for (std::int32_t k = 2; k < l; ++k)
+        for (std::int32_t j = 1; j < k; ++j)
+          for (std::int32_t i = 0; i < j; ++i, ++idx) {
+            std::uint32_t best = inf16;
+            for (int a = 0; a < A.letters; ++a) {
+              std::int32_t x[4] = {A.step(a, i), A.step(a, j), A.step(a, k), A.step(a, l)};
+              if (x[0] != x[1] && x[0] != x[2] && x[0] != x[3] && x[1] != x[2] && x[1] != x[3] && x[2] != x[3]) continue;
+              std::sort(x, x + 4);
+              const int u = static_cast<int>(std::unique(x, x + 4) - x);
+              std::uint32_t v;
+              if (u == 1) v = 1;
+              else if (u == 2) v = A.all.d(x[0], x[1]) == inf16 ? inf16 : 1u + A.all.d(x[0], x[1]);
+              else if (u == 3) {
+                const std::uint32_t tv = A.all.t3(x[0], x[1], x[2]);
+                v = tv >= dead3 ? inf16 : 1u + tv;
+              } else continue;
+              best = std::min(best, v);
+            }
+            if (best >= inf16) continue;
+            if (best > 254) best = 254;
+            A.quad[idx] = static_cast<std::uint8_t>(best);
+            local[t][best].push_back(pack(i, j, k, l));
           }
-          if (best >= inf16) continue;
-          if (best > 254) best = 254;
-          A.quad[idx] = static_cast<std::uint8_t>(best);
-          bucket[best].push_back(pack(i, j, k, l));
-        }
+    }
+  });
+  Buckets bucket(256);
+  for (auto& lb : local)
+    for (std::size_t d = 0; d < 256; ++d) {
+      bucket[d].insert(bucket[d].end(), lb[d].begin(), lb[d].end());
+      std::vector<std::uint64_t>().swap(lb[d]);
+    }
+  auto qindex = [&](const std::int32_t* y) {
+    return A.b4[static_cast<std::size_t>(y[3])] + tri3(static_cast<std::uint64_t>(y[2])) +
+           tri2(static_cast<std::uint64_t>(y[1])) + static_cast<std::size_t>(y[0]);
+  };
+  std::vector<std::vector<std::uint64_t>> next_local(threads);
   for (std::uint32_t d = 1; d < 254; ++d) {
     if (seconds > 0 && clock.elapsed() > seconds) {
       std::vector<std::uint8_t>().swap(A.quad);
       return;
     }
-    // Chunks with software prefetching: the table is far larger than the caches and
-    // every step is a random access, so the loads of a chunk are issued together.
-    auto qindex = [&](const std::int32_t* y) { return A.b4[y[3]] + A.b3[y[2]] + A.b2[y[1]] + static_cast<std::size_t>(y[0]); };
-    constexpr std::size_t chunk = 64;
-    std::vector<std::pair<std::size_t, std::uint64_t>> pending;
-    std::size_t own[chunk];
-    auto& cur = bucket[d];
-    for (std::size_t e0 = 0; e0 < cur.size(); e0 += chunk) {
-      const std::size_t e1 = std::min(cur.size(), e0 + chunk);
-      for (std::size_t e = e0; e < e1; ++e) {
-        const std::uint64_t pk = cur[e];
-        const std::int32_t y[4] = {static_cast<std::int32_t>(pk & 0xFFFF), static_cast<std::int32_t>((pk >> 16) & 0xFFFF),
-                                   static_cast<std::int32_t>((pk >> 32) & 0xFFFF), static_cast<std::int32_t>(pk >> 48)};
-        own[e - e0] = qindex(y);
-        __builtin_prefetch(A.quad.data() + own[e - e0]);
-      }
-      pending.clear();
-      for (std::size_t e = e0; e < e1; ++e) {
-        if (A.quad[own[e - e0]] != d) continue;
-        const std::uint64_t pk = cur[e];
-        const auto i = static_cast<std::int32_t>(pk & 0xFFFF), j = static_cast<std::int32_t>((pk >> 16) & 0xFFFF),
-                   k = static_cast<std::int32_t>((pk >> 32) & 0xFFFF), l = static_cast<std::int32_t>(pk >> 48);
-        for (int a = 0; a < A.letters; ++a) {
-          const std::size_t base = static_cast<std::size_t>(a) * n;
-          for (auto p = A.pre_begin[base + i]; p < A.pre_begin[base + i + 1]; ++p)
-            for (auto q = A.pre_begin[base + j]; q < A.pre_begin[base + j + 1]; ++q)
-              for (auto r = A.pre_begin[base + k]; r < A.pre_begin[base + k + 1]; ++r)
-                for (auto t = A.pre_begin[base + l]; t < A.pre_begin[base + l + 1]; ++t) {
-                  std::int32_t y[4] = {A.pre[p], A.pre[q], A.pre[r], A.pre[t]};
-                  std::sort(y, y + 4);
-                  const std::size_t qi = qindex(y);
-                  __builtin_prefetch(A.quad.data() + qi, 1);
-                  pending.emplace_back(qi, pack(y[0], y[1], y[2], y[3]));
-                }
+    const auto& cur = bucket[d];
+    const std::size_t per = (cur.size() + threads - 1) / threads;
+    run([&](unsigned t) {
+      // Chunks with software prefetching: the table is far larger than the caches and
+      // every step is a random access, so the loads of a chunk are issued together.
+      constexpr std::size_t chunk = 64;
+      std::vector<std::pair<std::size_t, std::uint64_t>> pending;
+      std::size_t own[chunk];
+      auto& out = next_local[t];
+      const std::size_t lo = std::min(cur.size(), t * per), hi = std::min(cur.size(), lo + per);
+      for (std::size_t e0 = lo; e0 < hi; e0 += chunk) {
+        const std::size_t e1 = std::min(hi, e0 + chunk);
+        for (std::size_t e = e0; e < e1; ++e) {
+          const std::uint64_t pk = cur[e];
+          const std::int32_t y[4] = {static_cast<std::int32_t>(pk & 0xFFFF), static_cast<std::int32_t>((pk >> 16) & 0xFFFF),
+                                     static_cast<std::int32_t>((pk >> 32) & 0xFFFF), static_cast<std::int32_t>(pk >> 48)};
+          own[e - e0] = qindex(y);
+          __builtin_prefetch(A.quad.data() + own[e - e0]);
+        }
+        pending.clear();
+        for (std::size_t e = e0; e < e1; ++e) {
+          if (std::atomic_ref<std::uint8_t>(A.quad[own[e - e0]]).load(std::memory_order_relaxed) != d) continue;
+          const std::uint64_t pk = cur[e];
+          const auto i = static_cast<std::int32_t>(pk & 0xFFFF), j = static_cast<std::int32_t>((pk >> 16) & 0xFFFF),
+                     k = static_cast<std::int32_t>((pk >> 32) & 0xFFFF), l = static_cast<std::int32_t>(pk >> 48);
+          for (int a = 0; a < A.letters; ++a) {
+            const std::size_t base = static_cast<std::size_t>(a) * n;
+            for (auto p = A.pre_begin[base + i]; p < A.pre_begin[base + i + 1]; ++p)
+              for (auto q = A.pre_begin[base + j]; q < A.pre_begin[base + j + 1]; ++q)
+                for (auto r = A.pre_begin[base + k]; r < A.pre_begin[base + k + 1]; ++r)
+                  for (auto s = A.pre_begin[base + l]; s < A.pre_begin[base + l + 1]; ++s) {
+                    std::int32_t y[4] = {A.pre[p], A.pre[q], A.pre[r], A.pre[s]};
+                    std::sort(y, y + 4);
+                    const std::size_t qi = qindex(y);
+                    __builtin_prefetch(A.quad.data() + qi, 1);
+                    pending.emplace_back(qi, pack(y[0], y[1], y[2], y[3]));
+                  }
+          }
+        }
+        for (const auto& [qi, pk] : pending) {
+          std::atomic_ref<std::uint8_t> slot(A.quad[qi]);
+          if (slot.load(std::memory_order_relaxed) <= d + 1) continue;
+          slot.store(static_cast<std::uint8_t>(d + 1), std::memory_order_relaxed);
+          out.push_back(pk);
         }
       }
-      for (const auto& [qi, pk] : pending) {
-        auto& slot = A.quad[qi];
-        if (slot <= d + 1) continue;
-        slot = static_cast<std::uint8_t>(d + 1);
-        bucket[d + 1].push_back(pk);
-      }
+    });
+    for (auto& v : next_local) {
+      bucket[d + 1].insert(bucket[d + 1].end(), v.begin(), v.end());
+      v.clear();
     }
     std::vector<std::uint64_t>().swap(bucket[d]);
   }
@@ -456,41 +570,30 @@ bool is_goal(const Automaton& A, const std::uint64_t* w, std::size_t words) {
   return (w[A.cell >> 6] >> (A.cell & 63)) & 1u;
 }
 
-// Lower bound for the configuration whose cells are `cells` (ascending dense indices,
-// `bits` the same set as a bitset); `known` is a bound already known to hold (e.g. the
-// parent's bound minus one). inf16 when some pair (or triple) can never merge.
-// With the triple index: the exact maximum of D3 over all triples of the configuration
-// (for each pair whose best triple beats the bound so far, walk its sorted list to the
-// first cell of the configuration); without it, the maximum of D2 over all pairs. Any
-// maximum over merge distances of sub-configurations is admissible; max over all
-// triples is also consistent.
-std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t h,
-                         std::int32_t ti, std::int32_t tj, std::int32_t tk, const std::int32_t* witness_in,
-                         std::int32_t* witness_out);
-
-std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
-                          std::uint32_t known, const std::int32_t* witness_in = nullptr,
-                          std::int32_t* witness_out = nullptr) {
-  if (witness_out) witness_out[0] = -1;
-  std::uint32_t h = known;
-  const std::size_t m = cells.size();
-  if (A.cell >= 0)
-    for (auto c : cells) h = std::max<std::uint32_t>(h, A.to_cell[static_cast<std::size_t>(c)]);
-  if (!A.has_pairs || m < 2) return h;
+// Raises h to the maximum merge distance (under T) over the pairs and triples of the
+// configuration (`cells` ascending, `bits` the same set), or returns inf16 when one of
+// them never merges. With the triple index the maximum over all triples is exact (for
+// each pair whose worst triple beats h, the threshold bitsets say whether a third cell
+// of the configuration does); without it: every triple of a small configuration, else
+// the worst pair with every third particle; without triples, the worst pair. The pair
+// (wi, wj) of the worst triple found is reported when the index raised h (else n).
+std::uint32_t triple_scan(const MergeTables& T, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
+                          std::uint32_t h, std::size_t& wi, std::size_t& wj) {
+  const std::size_t n = T.n, m = cells.size();
+  wi = wj = n;
+  if (!T.has_pairs || m < 2) return h;
   if (m == 2) {
-    const std::uint32_t v = A.d(cells[0], cells[1]);
+    const std::uint32_t v = T.d(cells[0], cells[1]);
     return v == inf16 ? inf16 : std::max(h, v);
   }
-  const std::uint32_t dead = A.saturated ? 256 : 255;
-  if (A.has_triples && !A.third.empty()) {
-    const auto n = static_cast<std::size_t>(A.n);
-    const std::size_t W = A.words;
-    const auto L = static_cast<std::size_t>(A.levels);
-    std::size_t wi = n, wj = n;  // the pair of the worst triple found (when h was raised)
+  const std::uint32_t dead = T.saturated ? 256 : 255;
+  if (T.has_triples && !T.third.empty()) {
+    const std::size_t W = T.words;
+    const auto L = static_cast<std::size_t>(T.levels);
     for (std::size_t a = 0; a + 1 < m; ++a) {
       const auto i = static_cast<std::size_t>(cells[a]);
       if (h + 1 >= L) break;  // nothing can beat h
-      const std::uint64_t* f = A.far.data() + (i * L + h) * W;
+      const std::uint64_t* f = T.far.data() + (i * L + h) * W;
       // Candidates j > i in the configuration with pmax(i, j) > h.
       for (std::size_t w = i >> 6; w < W; ++w) {
         std::uint64_t cand = f[w] & bits[w];
@@ -498,8 +601,8 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
         while (cand) {
           const std::size_t j = (w << 6) + static_cast<std::size_t>(std::countr_zero(cand));
           cand &= cand - 1;
-          const std::size_t top = A.pmax[i * n + j];
-          const std::uint64_t* t = A.third.data() + (A.b2[j] + i) * L * W;
+          const std::size_t top = T.pmax[i * n + j];
+          const std::uint64_t* t = T.third.data() + (tri2(j) + i) * L * W;
           // Raise h while some third particle c of the configuration has D3(i, j, c) > h.
           while (h < top) {
             const std::uint64_t* row = t + h * W;
@@ -518,20 +621,28 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
         }
       }
     }
-    if (!A.has_quads || m < 4) return h;
-    std::int32_t wk = -1;
-    if (wi < n) {  // the third particle: a cell of the configuration above level h - 1
-      const std::uint64_t* row = A.third.data() + ((A.b2[wj] + wi) * L + (h - 1)) * W;
-      for (std::size_t k = 0; k < W && wk < 0; ++k)
-        if (row[k] & bits[k]) wk = static_cast<std::int32_t>((k << 6) + static_cast<std::size_t>(std::countr_zero(row[k] & bits[k])));
-    }
-    return quad_bound(A, cells, h, wk >= 0 ? static_cast<std::int32_t>(wi) : -1, static_cast<std::int32_t>(wj), wk,
-                      witness_in, witness_out);
+    // A pair that never merges has no triple above it in the index: check the pairs
+    // only when no triple was found at all (rare: then h is the pair maximum anyway).
+    return h;
+  }
+  if (!T.pair_far.empty()) {  // exact pair maximum from the pair index
+    // A cell with no partner above level t has none above any higher level either.
+    const std::size_t W = T.words;
+    const auto L = static_cast<std::size_t>(T.pair_levels);
+    for (auto c : cells)
+      while (h + 1 < L) {
+        const std::uint64_t* row = T.pair_far.data() + (h * n + static_cast<std::size_t>(c)) * W;
+        std::uint64_t any = 0;
+        for (std::size_t k = 0; k < W; ++k) any |= row[k] & bits[k];
+        if (!any) break;
+        ++h;
+      }
+    return h;
   }
   std::int32_t wa = -1, wb = -1;
   std::uint32_t hp = 0;
   for (std::size_t i = 0; i + 1 < m; ++i) {
-    const std::uint16_t* row = A.pair.data() + static_cast<std::size_t>(cells[i]) * A.n;
+    const std::uint16_t* row = T.pair.data() + static_cast<std::size_t>(cells[i]) * n;
     for (std::size_t j = i + 1; j < m; ++j) {
       const std::uint32_t v = row[cells[j]];
       if (v > hp) {
@@ -543,14 +654,12 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
     }
   }
   h = std::max(h, hp);
-  if (!A.has_triples) return h;
-  // Without the bitsets: every triple of a small configuration, else the worst pair with
-  // every third particle.
+  if (!T.has_triples) return h;
   if (m <= 14) {
     for (std::size_t i = 0; i + 2 < m; ++i)
       for (std::size_t j = i + 1; j + 1 < m; ++j)
         for (std::size_t k = j + 1; k < m; ++k) {
-          const std::uint32_t v = A.t3(cells[i], cells[j], cells[k]);
+          const std::uint32_t v = T.t3(cells[i], cells[j], cells[k]);
           if (v > h) {
             if (v >= dead) return inf16;
             h = v;
@@ -561,13 +670,72 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
   if (wa >= 0)
     for (auto c : cells) {
       if (c == wa || c == wb) continue;
-      const std::uint32_t v = A.t3(wa, wb, c);
+      const std::uint32_t v = T.t3(wa, wb, c);
       if (v > h) {
         if (v >= dead) return inf16;
         h = v;
       }
     }
   return h;
+}
+
+std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t h,
+                         std::int32_t ti, std::int32_t tj, std::int32_t tk, const std::int32_t* witness_in,
+                         std::int32_t* witness_out);
+
+// Lower bound for the configuration whose cells are `cells` (ascending dense indices,
+// `bits` the same set as a bitset); `known` is a bound already known to hold (e.g. the
+// parent's bound minus one). inf16 when some pair (or triple) can never merge.
+// The plain merge distances: the exact maximum over all triples (triple_scan), then the
+// quadruples (quad_bound) when their table exists; and, when a cell is asked for, the
+// distance of every particle to it. Any maximum over merge distances of
+// sub-configurations is admissible; the maximum over all triples is also consistent.
+std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
+                          std::uint32_t known, const std::int32_t* witness_in = nullptr,
+                          std::int32_t* witness_out = nullptr) {
+  if (witness_out) witness_out[0] = -1;
+  std::uint32_t h = known;
+  if (A.cell >= 0)
+    for (auto c : cells) h = std::max<std::uint32_t>(h, A.to_cell[static_cast<std::size_t>(c)]);
+  std::size_t wi, wj;
+  h = triple_scan(A.all, cells, bits, h, wi, wj);
+  if (h == inf16 || !A.has_quads || cells.size() < 4) return h;
+  std::int32_t wk = -1;
+  if (wi < A.all.n) {  // the third particle: a cell of the configuration above level h - 1
+    const auto L = static_cast<std::size_t>(A.all.levels);
+    const std::size_t W = A.words;
+    const std::uint64_t* row = A.all.third.data() + ((tri2(wj) + wi) * L + (h - 1)) * W;
+    for (std::size_t k = 0; k < W && wk < 0; ++k)
+      if (row[k] & bits[k])
+        wk = static_cast<std::int32_t>((k << 6) + static_cast<std::size_t>(std::countr_zero(row[k] & bits[k])));
+  }
+  return quad_bound(A, cells, h, wk >= 0 ? static_cast<std::int32_t>(wi) : -1, static_cast<std::int32_t>(wj), wk,
+                    witness_in, witness_out);
+}
+
+// Axis bound. For an axis (u/d, l/r or f/b), D_X(S) is the fewest letters of that axis
+// in any word that maps S into one cell (tables built with those letters costing one and
+// the others nothing). A collecting word maps every sub-configuration into one cell, so
+// it holds at least max over triples T of the configuration of D_X(T) letters of axis X,
+// and its length is at least the sum of these maxima over the axes. Example (discrete
+// moves): one pair needing 20 vertical moves and another needing 15 horizontal ones force
+// 35 commands, while each pair alone merges in about 25. (Every other partition of the
+// letters was tried on random polyominoes; the axis partition gave the maximum in all
+// but a handful of configurations.) Consistent: a command lowers its own axis's maximum
+// by at most one and the others' not at all. `floor` holds per-axis values known to hold
+// (the parent's, minus one for the command's axis; null: none); the maxima go to `out`.
+std::uint32_t axis_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
+                         const std::uint8_t* floor, std::uint8_t* out) {
+  std::uint32_t sum = 0;
+  for (std::size_t x = 0; x < A.axes.size(); ++x) {
+    std::size_t wi, wj;
+    std::uint32_t v = triple_scan(A.axes[x], cells, bits, floor ? floor[x] : 0, wi, wj);
+    if (v == inf16) v = 0;  // never merges: the plain bound reports it
+    v = std::min<std::uint32_t>(v, 254);
+    out[x] = static_cast<std::uint8_t>(v);
+    sum += v;
+  }
+  return sum;
 }
 
 // The quadruple part of the bound: all quadruples of a small configuration; otherwise the
@@ -609,7 +777,7 @@ std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& ce
 // it, repeat), then walk to the asked cell. Empty optional when impossible or too long.
 std::optional<std::vector<int>> greedy_letters(const Automaton& A, const std::uint64_t* start, std::size_t words,
                                                const Deadline& clock, double seconds_budget) {
-  if (!A.has_pairs) return std::nullopt;
+  if (!A.all.has_pairs) return std::nullopt;
   std::vector<std::uint64_t> cur(start, start + words), tmp(words);
   std::vector<int> out;
   std::vector<std::int32_t> cells;
@@ -622,7 +790,7 @@ std::optional<std::vector<int>> greedy_letters(const Automaton& A, const std::ui
     std::int32_t bx = -1, by = -1;
     for (std::size_t i = 0; i + 1 < cells.size() && best > 1; ++i)
       for (std::size_t j = i + 1; j < cells.size(); ++j) {
-        const std::uint32_t v = A.d(cells[i], cells[j]);
+        const std::uint32_t v = A.all.d(cells[i], cells[j]);
         if (v < best) {
           best = v;
           bx = cells[i];
@@ -632,10 +800,10 @@ std::optional<std::vector<int>> greedy_letters(const Automaton& A, const std::ui
       }
     if (best == inf16) return std::nullopt;
     while (bx != by) {
-      const std::uint32_t dxy = A.d(bx, by);
+      const std::uint32_t dxy = A.all.d(bx, by);
       int chosen = -1;
       for (int a = 0; a < A.letters && chosen < 0; ++a)
-        if (std::uint32_t{A.d(A.step(a, bx), A.step(a, by))} + 1 == dxy) chosen = a;
+        if (std::uint32_t{A.all.d(A.step(a, bx), A.step(a, by))} + 1 == dxy) chosen = a;
       if (chosen < 0) return std::nullopt;  // cannot happen with a correct table
       out.push_back(chosen);
       bx = A.step(chosen, bx);
@@ -660,14 +828,23 @@ std::optional<std::vector<int>> greedy_letters(const Automaton& A, const std::ui
 }
 
 PlanResult search_small(const Engine& engine, const Bitset& start, const Limits& limits,
-                        const ExactOptions& options, Deadline& clock) {
+                        const ExactOptions& options_in, Deadline& clock) {
+  ExactOptions options = options_in;
+  if (const char* q = std::getenv("TILT_DEV_QUADS_AFTER")) options.quadruples_after = std::strtoull(q, nullptr, 10);
+  if (std::getenv("TILT_DEV_NO_LETTERS")) options.axis_bounds = false;
   PlanResult r;
   r.algorithm = "exact";
   r.strategy = "astar-pairs";
   const World& world = engine.world();
   const std::uint64_t memory_limit = limits.max_memory_mb * 1024 * 1024;
-  Automaton A = build_automaton(engine, memory_limit);
-  const std::size_t words = (static_cast<std::size_t>(A.n) + 63) / 64 ? (static_cast<std::size_t>(A.n) + 63) / 64 : 1;
+  Automaton A = build_automaton(engine);
+  const std::size_t words = A.words;
+  // What the tables may still take (0 = no limit; at least one byte when the limit is spent).
+  auto budget_left = [&]() -> std::uint64_t {
+    return memory_limit ? std::max<std::uint64_t>(1, memory_limit - std::min(memory_limit, A.memory_bytes())) : 0;
+  };
+  A.all.cost_mask = (1u << A.letters) - 1;
+  build_pairs(A, A.all, budget_left());
   if (options.cell) {
     const std::int32_t dc = world.dense(*options.cell);
     if (dc == no_cell) {
@@ -677,12 +854,19 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     }
     set_target(A, dc);
   }
-  build_triples(A, memory_limit, clock, limits.max_seconds > 0 ? limits.max_seconds / 4 : 0);
+  build_triples(A, A.all, budget_left(), clock, limits.max_seconds > 0 ? limits.max_seconds / 4 : 0);
+  if (options.axis_bounds) build_axes(A, memory_limit);
+  const std::size_t nb = A.axes.size();
+  if (std::getenv("TILT_EXACT_TRACE"))
+    for (const auto& T : A.axes)
+      std::fprintf(stderr, "axis %x pairs %d triples %d index %d levels %d at %.2f s\n", T.cost_mask, T.has_pairs, T.has_triples,
+                   !T.third.empty(), T.levels, clock.elapsed());
   auto name_strategy = [&]() {
-    if (!A.has_pairs) r.strategy = "astar-no-pair-table";
+    if (!A.all.has_pairs) r.strategy = "astar-no-pair-table";
     else if (A.has_quads) r.strategy = "astar-quadruples";
-    else if (A.has_triples) r.strategy = "astar-triples";
+    else if (A.all.has_triples) r.strategy = "astar-triples";
     else r.strategy = "astar-pairs";
+    if (nb) r.strategy += "+axes";
   };
   if (options.quadruples && options.quadruples_after && *options.quadruples_after == 0)
     build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
@@ -705,7 +889,21 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     for (int a : ls) p.push_back(A.dirs[static_cast<std::size_t>(a)]);
     return p;
   };
+  static const bool trace = std::getenv("TILT_EXACT_TRACE") != nullptr;
+  static std::vector<std::vector<std::uint64_t>> trace_gh(256, std::vector<std::uint64_t>(256)), trace_gm = trace_gh;
   auto finish = [&](Status st, std::string note) {
+    if (trace) {
+      for (int g = 0; g < 256; ++g) {
+        std::uint64_t tot = 0;
+        for (auto v : trace_gh[g]) tot += v;
+        if (!tot) continue;
+        std::fprintf(stderr, "g=%d n=%llu h:", g, (unsigned long long)tot);
+        for (int h = 0; h < 256; ++h) if (trace_gh[g][h]) std::fprintf(stderr, " %d:%llu", h, (unsigned long long)trace_gh[g][h]);
+        std::fprintf(stderr, "\n   m:");
+        for (int h = 0; h < 256; ++h) if (trace_gm[g][h]) std::fprintf(stderr, " %d:%llu", h, (unsigned long long)trace_gm[g][h]);
+        std::fprintf(stderr, "\n");
+      }
+    }
     r.status = st;
     r.note = std::move(note);
     r.seconds = clock.elapsed();
@@ -718,7 +916,11 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     return finish(Status::Found, "start is already collected");
   }
   std::int32_t w0[4] = {-1, -1, -1, -1};
-  const std::uint32_t h0 = lower_bound(A, cells, s.data(), 0, nullptr, w0);
+  std::vector<std::uint8_t> b0(nb);
+  const std::uint32_t hl0 = nb ? axis_bound(A, cells, s.data(), nullptr, b0.data()) : 0;
+  std::uint32_t h0 = lower_bound(A, cells, s.data(), 0, nullptr, w0);
+  if (h0 != inf16) h0 = std::max(h0, hl0);
+  if (std::getenv("TILT_EXACT_TRACE")) std::fprintf(stderr, "root: letter %u, with triples %u, plain %u\n", hl0, h0, lower_bound(A, cells, s.data(), 0, nullptr, nullptr));
   if (h0 == inf16) return finish(Status::Infeasible, "two particles can never be merged (pair graph)");
   r.lower_bound = h0;
 
@@ -738,7 +940,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       note = "incumbent ignored: it does not collect; ";
     }
   }
-  if (options.greedy_incumbent && A.has_pairs) {
+  if (options.greedy_incumbent && A.all.has_pairs) {
     // Until the overall deadline (absolute on `clock`): the tables may have used time.
     auto g = greedy_letters(A, s.data(), words, clock, limits.max_seconds);
     if (g && g->size() < best_len) {
@@ -766,6 +968,13 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   detail::ConfigStore store(words);
   std::vector<std::uint16_t> gval;
   std::vector<std::uint16_t> hval;  // the node's lower bound (kept for re-opened nodes)
+  std::vector<std::uint8_t> bval;   // the node's axis maxima (nb per node)
+  // Lazy bounds: a new node is pushed with its cheap bound (the parent's minus one, the
+  // axis bound); the merge-distance scan runs when it is popped (pending = 1), from the
+  // path bound kval, and the node is pushed again if its f grew. Most generated nodes are
+  // never popped before the search ends, so most scans are saved.
+  std::vector<std::uint16_t> kval;
+  std::vector<std::uint8_t> pending;
   // The node's worst quadruple (4 x 16 bits; all ones = none), carried to its children.
   std::vector<std::uint64_t> wit;
   auto pack_witness = [](const std::int32_t* w) {
@@ -785,7 +994,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   // per node, i.e. C(n,4)/30 nodes, at least 200,000), build that table and restart
   // with the stronger bound.
   std::uint64_t phase_budget = 0, phase_nodes = 0;
-  if (options.quadruples && A.has_triples && !A.has_quads && A.n >= 4) {
+  if (options.quadruples && A.all.has_triples && !A.has_quads && A.n >= 4) {
     const auto n = static_cast<std::uint64_t>(A.n);
     const std::uint64_t quads = n * (n - 1) * (n - 2) * (n - 3) / 24;
     if (quads <= 80'000'000)
@@ -795,12 +1004,18 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     store = detail::ConfigStore(words);
     gval.clear();
     hval.clear();
+    bval.clear();
+    kval.clear();
+    pending.clear();
     wit.clear();
     open.clear();
     open_entries = 0;
     store.insert(s.data(), detail::ConfigStore::no_node, Direction::Up);
     gval.push_back(0);
     hval.push_back(static_cast<std::uint16_t>(h_root));
+    bval.insert(bval.end(), b0.begin(), b0.end());
+    kval.push_back(static_cast<std::uint16_t>(h_root));
+    pending.push_back(0);
     if (A.has_quads) wit.push_back(pack_witness(w_root));
     push(0, h_root);
   };
@@ -811,7 +1026,8 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::uint32_t goal_parent = detail::ConfigStore::no_node;
   int goal_letter = -1;
   auto memory_now = [&]() {
-    std::uint64_t b = A.memory_bytes() + store.memory_bytes() + gval.capacity() * 2 + hval.capacity() * 2 + wit.capacity() * 8 + open_entries * 4 +
+    std::uint64_t b = A.memory_bytes() + store.memory_bytes() + gval.capacity() * 2 + hval.capacity() * 2 +
+                      bval.capacity() + kval.capacity() * 2 + pending.capacity() + wit.capacity() * 8 + open_entries * 4 +
                       open.capacity() * sizeof(std::vector<std::uint32_t>);
     return b;
   };
@@ -848,16 +1064,37 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       cells.clear();
       for_each_bit(store.config(id), words, [&](std::int32_t c) { cells.push_back(c); });
     }
+    if (pending[id]) {  // the full bound, now that the node is popped
+      pending[id] = 0;
+      std::int32_t win[4] = {-1, -1, -1, -1}, wout[4] = {-1, -1, -1, -1};
+      if (A.has_quads && wit[id] != ~std::uint64_t{0})
+        for (int k = 0; k < 4; ++k) win[k] = static_cast<std::int32_t>((wit[id] >> (16 * k)) & 0xFFFF);
+      std::uint32_t hf = lower_bound(A, cells, store.config(id), kval[id], win[0] >= 0 ? win : nullptr, wout);
+      if (A.has_quads) wit[id] = pack_witness(wout);
+      if (hf == inf16) continue;  // some pair or triple never merges: a dead end
+      hf = std::max<std::uint32_t>(hf, hval[id]);
+      hval[id] = static_cast<std::uint16_t>(hf);
+      if (g + hf >= ub) {
+        if (best_len == no_bound) cut_by_cap = true;
+        continue;
+      }
+      if (g + hf > fmin) {
+        push(id, g + hf);
+        continue;
+      }
+    }
     if (phase_budget && ++phase_nodes > phase_budget) {
       phase_budget = 0;
       // The build may use the rest of the time limit (the deadline is absolute).
+      const double t_q = clock.elapsed();
       build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
                   limits.max_seconds);
+      if (trace) std::fprintf(stderr, "quads built at %.2f s in %.2f s\n", t_q, clock.elapsed() - t_q);
       if (A.has_quads) {
         name_strategy();
         r.strategy += " (after " + std::to_string(r.nodes_expanded) + " nodes with triples)";
         std::int32_t w1[4] = {-1, -1, -1, -1};
-        const std::uint32_t h1 = std::max<std::uint32_t>(lower_bound(A, cells0, s.data(), 0, nullptr, w1),
+        const std::uint32_t h1 = std::max<std::uint32_t>(std::max(lower_bound(A, cells0, s.data(), 0, nullptr, w1), hl0),
                                                          static_cast<std::uint32_t>(r.lower_bound));
         best_plan_into_result();
         cut_by_cap = false;  // a fresh, complete search starts
@@ -877,6 +1114,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (A.has_quads && wit[id] != ~std::uint64_t{0})
       for (int k = 0; k < 4; ++k) pw[k] = static_cast<std::int32_t>((wit[id] >> (16 * k)) & 0xFFFF);
     ++r.nodes_expanded;
+    if (trace) { static FILE* dump = std::fopen("/tmp/exact_dump.bin", "wb"); std::uint64_t gg = g; std::fwrite(&gg, 8, 1, dump); std::fwrite(store.config(id), 8, words, dump); ++trace_gh[g][hp]; ++trace_gm[g][cells.size() < 255 ? cells.size() : 255]; }
     if (limits.max_nodes && r.nodes_expanded > limits.max_nodes) {
       best_plan_into_result();
       return finish(Status::LimitReached, note + "node limit reached");
@@ -931,16 +1169,30 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         child_cells.clear();
         for_each_bit(child.data(), words, [&](std::int32_t c) { child_cells.push_back(c); });
         // One command lowers the true distance by at most one: hp - 1 is a valid start.
-        std::int32_t win[4] = {-1, -1, -1, -1}, wout[4] = {-1, -1, -1, -1};
+        std::int32_t win[4] = {-1, -1, -1, -1};
         if (pw[0] >= 0) {
           for (int k = 0; k < 4; ++k) win[k] = A.step(a, pw[k]);
           for (int x = 0; x < 4; ++x)
             for (int y = x + 1; y < 4; ++y)
               if (win[x] == win[y]) win[0] = -1;  // merged: no longer a quadruple
         }
-        h = lower_bound(A, child_cells, child.data(), hp > 0 ? hp - 1 : 0, win[0] >= 0 ? win : nullptr, wout);
+        const std::uint32_t known = hp > 0 ? hp - 1 : 0;
+        std::uint32_t hl = 0;
+        if (nb) {
+          std::uint8_t floor[64], out[64];
+          const std::uint8_t* pb = bval.data() + static_cast<std::size_t>(id) * nb;
+          for (std::size_t b = 0; b < nb; ++b)
+            floor[b] = static_cast<std::uint8_t>(pb[b] - ((A.axes[b].cost_mask >> a & 1u) && pb[b] > 0 ? 1 : 0));
+          hl = axis_bound(A, child_cells, child.data(), floor, out);
+          bval.insert(bval.end(), out, out + nb);
+        }
+        // The scan (when popped) starts from the path bound, not from hl: the worst triple
+        // it finds seeds the quadruple bound.
+        h = std::max(known, hl);
         hval.push_back(static_cast<std::uint16_t>(h));
-        if (A.has_quads) wit.push_back(pack_witness(wout));
+        kval.push_back(static_cast<std::uint16_t>(known));
+        pending.push_back(1);
+        if (A.has_quads) wit.push_back(pack_witness(win));
       }
       if (h == inf16) continue;  // some pair or triple never merges: a dead end
       if (gc + h >= ub) {

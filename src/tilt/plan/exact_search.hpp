@@ -32,6 +32,9 @@ struct ExactOptions {
   /// search restarts with it; 0 builds it first. Unset: max(200000, C(n,4)/30) (about
   /// when the table's build time is earned back), so easy instances never pay for it.
   std::optional<std::uint64_t> quadruples_after;
+  /// Small particles: also bound by the axis letter counts (the fewest u/d, l/r (f/b)
+  /// commands that merge each pair and triple, summed over the axes).
+  bool axis_bounds = true;
   /// Live progress line (nodes, depth, bounds); may be null.
   Progress* progress = nullptr;
 };
