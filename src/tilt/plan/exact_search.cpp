@@ -24,8 +24,6 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <string>
 #include <thread>
@@ -380,6 +378,21 @@ void build_axes(Automaton& A, std::uint64_t memory_limit) {
   }
 }
 
+// Sorts four values with a five-comparator network (branch-free min/max: the quadruple
+// BFS sorts every preimage it generates, hundreds of millions for 150 cells).
+inline void sort4(std::int32_t* y) {
+  auto cs = [&](int a, int b) {
+    const std::int32_t lo = std::min(y[a], y[b]), hi = std::max(y[a], y[b]);
+    y[a] = lo;
+    y[b] = hi;
+  };
+  cs(0, 1);
+  cs(2, 3);
+  cs(0, 2);
+  cs(1, 3);
+  cs(1, 2);
+}
+
 // Quadruple merge distances, built like the triples (seeds: quadruples that one command
 // maps onto at most three cells; then a bucketed backward BFS over preimages). Only for
 // worlds where the table and its buckets fit the memory budget. Both the seeding and
@@ -487,7 +500,7 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
                 for (auto r = A.pre_begin[base + k]; r < A.pre_begin[base + k + 1]; ++r)
                   for (auto s = A.pre_begin[base + l]; s < A.pre_begin[base + l + 1]; ++s) {
                     std::int32_t y[4] = {A.pre[p], A.pre[q], A.pre[r], A.pre[s]};
-                    std::sort(y, y + 4);
+                    sort4(y);
                     const std::size_t qi = qindex(y);
                     __builtin_prefetch(A.quad.data() + qi, 1);
                     pending.emplace_back(qi, pack(y[0], y[1], y[2], y[3]));
@@ -685,26 +698,32 @@ std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& ce
 
 // Lower bound for the configuration whose cells are `cells` (ascending dense indices,
 // `bits` the same set as a bitset); `known` is a bound already known to hold (e.g. the
-// parent's bound minus one). inf16 when some pair (or triple) can never merge.
+// parent's bound minus one), `triple_floor` one for the triple maximum alone; the triple
+// maximum goes to `triple_out`. inf16 when some pair (or triple) can never merge.
 // The plain merge distances: the exact maximum over all triples (triple_scan), then the
 // quadruples (quad_bound) when their table exists; and, when a cell is asked for, the
 // distance of every particle to it. Any maximum over merge distances of
 // sub-configurations is admissible; the maximum over all triples is also consistent.
 std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
-                          std::uint32_t known, const std::int32_t* witness_in = nullptr,
-                          std::int32_t* witness_out = nullptr) {
+                          std::uint32_t triple_floor, std::uint32_t known, const std::int32_t* witness_in,
+                          std::int32_t* witness_out, std::uint32_t* triple_out) {
   if (witness_out) witness_out[0] = -1;
-  std::uint32_t h = known;
+  std::size_t wi, wj;
+  // The triple scan starts from its own floor (the parent's triple maximum minus one),
+  // not from `known`: started higher it would often raise nothing and so find no worst
+  // triple to seed the quadruple bound (measured: 2-3 times more nodes).
+  const std::uint32_t t = triple_scan(A.all, cells, bits, triple_floor, wi, wj);
+  if (triple_out) *triple_out = t;
+  if (t == inf16) return inf16;
+  std::uint32_t h = std::max(known, t);
   if (A.cell >= 0)
     for (auto c : cells) h = std::max<std::uint32_t>(h, A.to_cell[static_cast<std::size_t>(c)]);
-  std::size_t wi, wj;
-  h = triple_scan(A.all, cells, bits, h, wi, wj);
-  if (h == inf16 || !A.has_quads || cells.size() < 4) return h;
+  if (!A.has_quads || cells.size() < 4) return h;
   std::int32_t wk = -1;
-  if (wi < A.all.n) {  // the third particle: a cell of the configuration above level h - 1
+  if (wi < A.all.n && t > 0) {  // the third particle: a cell of the configuration above level t - 1
     const auto L = static_cast<std::size_t>(A.all.levels);
     const std::size_t W = A.words;
-    const std::uint64_t* row = A.all.third.data() + ((tri2(wj) + wi) * L + (h - 1)) * W;
+    const std::uint64_t* row = A.all.third.data() + ((tri2(wj) + wi) * L + (t - 1)) * W;
     for (std::size_t k = 0; k < W && wk < 0; ++k)
       if (row[k] & bits[k])
         wk = static_cast<std::int32_t>((k << 6) + static_cast<std::size_t>(std::countr_zero(row[k] & bits[k])));
@@ -828,10 +847,7 @@ std::optional<std::vector<int>> greedy_letters(const Automaton& A, const std::ui
 }
 
 PlanResult search_small(const Engine& engine, const Bitset& start, const Limits& limits,
-                        const ExactOptions& options_in, Deadline& clock) {
-  ExactOptions options = options_in;
-  if (const char* q = std::getenv("TILT_DEV_QUADS_AFTER")) options.quadruples_after = std::strtoull(q, nullptr, 10);
-  if (std::getenv("TILT_DEV_NO_LETTERS")) options.axis_bounds = false;
+                        const ExactOptions& options, Deadline& clock) {
   PlanResult r;
   r.algorithm = "exact";
   r.strategy = "astar-pairs";
@@ -857,10 +873,6 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   build_triples(A, A.all, budget_left(), clock, limits.max_seconds > 0 ? limits.max_seconds / 4 : 0);
   if (options.axis_bounds) build_axes(A, memory_limit);
   const std::size_t nb = A.axes.size();
-  if (std::getenv("TILT_EXACT_TRACE"))
-    for (const auto& T : A.axes)
-      std::fprintf(stderr, "axis %x pairs %d triples %d index %d levels %d at %.2f s\n", T.cost_mask, T.has_pairs, T.has_triples,
-                   !T.third.empty(), T.levels, clock.elapsed());
   auto name_strategy = [&]() {
     if (!A.all.has_pairs) r.strategy = "astar-no-pair-table";
     else if (A.has_quads) r.strategy = "astar-quadruples";
@@ -889,21 +901,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     for (int a : ls) p.push_back(A.dirs[static_cast<std::size_t>(a)]);
     return p;
   };
-  static const bool trace = std::getenv("TILT_EXACT_TRACE") != nullptr;
-  static std::vector<std::vector<std::uint64_t>> trace_gh(256, std::vector<std::uint64_t>(256)), trace_gm = trace_gh;
   auto finish = [&](Status st, std::string note) {
-    if (trace) {
-      for (int g = 0; g < 256; ++g) {
-        std::uint64_t tot = 0;
-        for (auto v : trace_gh[g]) tot += v;
-        if (!tot) continue;
-        std::fprintf(stderr, "g=%d n=%llu h:", g, (unsigned long long)tot);
-        for (int h = 0; h < 256; ++h) if (trace_gh[g][h]) std::fprintf(stderr, " %d:%llu", h, (unsigned long long)trace_gh[g][h]);
-        std::fprintf(stderr, "\n   m:");
-        for (int h = 0; h < 256; ++h) if (trace_gm[g][h]) std::fprintf(stderr, " %d:%llu", h, (unsigned long long)trace_gm[g][h]);
-        std::fprintf(stderr, "\n");
-      }
-    }
     r.status = st;
     r.note = std::move(note);
     r.seconds = clock.elapsed();
@@ -918,9 +916,9 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::int32_t w0[4] = {-1, -1, -1, -1};
   std::vector<std::uint8_t> b0(nb);
   const std::uint32_t hl0 = nb ? axis_bound(A, cells, s.data(), nullptr, b0.data()) : 0;
-  std::uint32_t h0 = lower_bound(A, cells, s.data(), 0, nullptr, w0);
+  std::uint32_t t0 = 0;
+  std::uint32_t h0 = lower_bound(A, cells, s.data(), 0, 0, nullptr, w0, &t0);
   if (h0 != inf16) h0 = std::max(h0, hl0);
-  if (std::getenv("TILT_EXACT_TRACE")) std::fprintf(stderr, "root: letter %u, with triples %u, plain %u\n", hl0, h0, lower_bound(A, cells, s.data(), 0, nullptr, nullptr));
   if (h0 == inf16) return finish(Status::Infeasible, "two particles can never be merged (pair graph)");
   r.lower_bound = h0;
 
@@ -974,6 +972,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   // path bound kval, and the node is pushed again if its f grew. Most generated nodes are
   // never popped before the search ends, so most scans are saved.
   std::vector<std::uint16_t> kval;
+  std::vector<std::uint16_t> tval;  // triple maximum (pending: its floor, the parent's minus one)
   std::vector<std::uint8_t> pending;
   // The node's worst quadruple (4 x 16 bits; all ones = none), carried to its children.
   std::vector<std::uint64_t> wit;
@@ -989,16 +988,19 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     open[f].push_back(id);
     ++open_entries;
   };
-  // Phases: A* with the triple bound first; when it has not finished within about the
-  // time the quadruple table takes to build (measured: ~250 ns per quadruple vs ~8 us
-  // per node, i.e. C(n,4)/30 nodes, at least 200,000), build that table and restart
-  // with the stronger bound.
+  // Phases: A* with the triple (and axis) bounds first; when it has not finished after
+  // max(10,000, C(n,4)/2,000) nodes, build the quadruple table and restart with it. The
+  // table costs ~140 ns of CPU per quadruple (2.8 s for 150 cells; on two threads about
+  // half of that in wall time), a node of the first phase 5-10 us, so the first phase
+  // costs a few percent of the build, and instances that finish within it (many 100-cell
+  // ones, some 150-cell ones) never pay for the table. On random 150-cell polyominoes the
+  // quadruples cut the nodes of the harder instances 5-25 times.
   std::uint64_t phase_budget = 0, phase_nodes = 0;
   if (options.quadruples && A.all.has_triples && !A.has_quads && A.n >= 4) {
     const auto n = static_cast<std::uint64_t>(A.n);
     const std::uint64_t quads = n * (n - 1) * (n - 2) * (n - 3) / 24;
     if (quads <= 80'000'000)
-      phase_budget = options.quadruples_after ? *options.quadruples_after : std::max<std::uint64_t>(200'000, quads / 30);
+      phase_budget = options.quadruples_after ? *options.quadruples_after : std::max<std::uint64_t>(10'000, quads / 2000);
   }
   auto init_search = [&](std::uint32_t h_root, const std::int32_t* w_root) {
     store = detail::ConfigStore(words);
@@ -1006,6 +1008,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     hval.clear();
     bval.clear();
     kval.clear();
+    tval.clear();
     pending.clear();
     wit.clear();
     open.clear();
@@ -1015,6 +1018,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     hval.push_back(static_cast<std::uint16_t>(h_root));
     bval.insert(bval.end(), b0.begin(), b0.end());
     kval.push_back(static_cast<std::uint16_t>(h_root));
+    tval.push_back(static_cast<std::uint16_t>(t0));
     pending.push_back(0);
     if (A.has_quads) wit.push_back(pack_witness(w_root));
     push(0, h_root);
@@ -1027,7 +1031,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   int goal_letter = -1;
   auto memory_now = [&]() {
     std::uint64_t b = A.memory_bytes() + store.memory_bytes() + gval.capacity() * 2 + hval.capacity() * 2 +
-                      bval.capacity() + kval.capacity() * 2 + pending.capacity() + wit.capacity() * 8 + open_entries * 4 +
+                      bval.capacity() + kval.capacity() * 2 + tval.capacity() * 2 + pending.capacity() + wit.capacity() * 8 + open_entries * 4 +
                       open.capacity() * sizeof(std::vector<std::uint32_t>);
     return b;
   };
@@ -1069,7 +1073,10 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       std::int32_t win[4] = {-1, -1, -1, -1}, wout[4] = {-1, -1, -1, -1};
       if (A.has_quads && wit[id] != ~std::uint64_t{0})
         for (int k = 0; k < 4; ++k) win[k] = static_cast<std::int32_t>((wit[id] >> (16 * k)) & 0xFFFF);
-      std::uint32_t hf = lower_bound(A, cells, store.config(id), kval[id], win[0] >= 0 ? win : nullptr, wout);
+      std::uint32_t tf = 0;
+      std::uint32_t hf =
+          lower_bound(A, cells, store.config(id), tval[id], kval[id], win[0] >= 0 ? win : nullptr, wout, &tf);
+      tval[id] = static_cast<std::uint16_t>(std::min<std::uint32_t>(tf, inf16 - 1));
       if (A.has_quads) wit[id] = pack_witness(wout);
       if (hf == inf16) continue;  // some pair or triple never merges: a dead end
       hf = std::max<std::uint32_t>(hf, hval[id]);
@@ -1086,15 +1093,13 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (phase_budget && ++phase_nodes > phase_budget) {
       phase_budget = 0;
       // The build may use the rest of the time limit (the deadline is absolute).
-      const double t_q = clock.elapsed();
       build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
                   limits.max_seconds);
-      if (trace) std::fprintf(stderr, "quads built at %.2f s in %.2f s\n", t_q, clock.elapsed() - t_q);
       if (A.has_quads) {
         name_strategy();
         r.strategy += " (after " + std::to_string(r.nodes_expanded) + " nodes with triples)";
         std::int32_t w1[4] = {-1, -1, -1, -1};
-        const std::uint32_t h1 = std::max<std::uint32_t>(std::max(lower_bound(A, cells0, s.data(), 0, nullptr, w1), hl0),
+        const std::uint32_t h1 = std::max<std::uint32_t>(std::max(lower_bound(A, cells0, s.data(), 0, 0, nullptr, w1, &t0), hl0),
                                                          static_cast<std::uint32_t>(r.lower_bound));
         best_plan_into_result();
         cut_by_cap = false;  // a fresh, complete search starts
@@ -1114,7 +1119,6 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (A.has_quads && wit[id] != ~std::uint64_t{0})
       for (int k = 0; k < 4; ++k) pw[k] = static_cast<std::int32_t>((wit[id] >> (16 * k)) & 0xFFFF);
     ++r.nodes_expanded;
-    if (trace) { static FILE* dump = std::fopen("/tmp/exact_dump.bin", "wb"); std::uint64_t gg = g; std::fwrite(&gg, 8, 1, dump); std::fwrite(store.config(id), 8, words, dump); ++trace_gh[g][hp]; ++trace_gm[g][cells.size() < 255 ? cells.size() : 255]; }
     if (limits.max_nodes && r.nodes_expanded > limits.max_nodes) {
       best_plan_into_result();
       return finish(Status::LimitReached, note + "node limit reached");
@@ -1191,6 +1195,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         h = std::max(known, hl);
         hval.push_back(static_cast<std::uint16_t>(h));
         kval.push_back(static_cast<std::uint16_t>(known));
+        tval.push_back(static_cast<std::uint16_t>(tval[id] > 0 ? tval[id] - 1 : 0));
         pending.push_back(1);
         if (A.has_quads) wit.push_back(pack_witness(win));
       }

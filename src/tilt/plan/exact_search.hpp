@@ -29,8 +29,8 @@ struct ExactOptions {
   /// when the table fits half the memory limit (n <= ~190 free cells).
   bool quadruples = true;
   /// Nodes expanded with the triple bound before the quadruple table is built and the
-  /// search restarts with it; 0 builds it first. Unset: max(200000, C(n,4)/30) (about
-  /// when the table's build time is earned back), so easy instances never pay for it.
+  /// search restarts with it; 0 builds it first. Unset: max(10000, C(n,4)/2000) (a
+  /// fraction of the table's build time), so easy instances never pay for it.
   std::optional<std::uint64_t> quadruples_after;
   /// Small particles: also bound by the axis letter counts (the fewest u/d, l/r (f/b)
   /// commands that merge each pair and triple, summed over the axes).
