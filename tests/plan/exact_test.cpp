@@ -195,6 +195,7 @@ TEST(ExactSearch, MatchesBruteForceAfterQuadrupleRestart) {
     cs.opt.particle_density = mk == MoveKind::Discrete ? 1.0 : 0.6;
     plan::ExactOptions eo;
     eo.quadruples_after = 1;  // restart after one node with the triple bound
+    eo.beam_width = 0;        // the beam's plan is often optimal here and would end the search first
     int restarted = 0;
     run_differential(cs, mk == MoveKind::Discrete ? 20 : 22, false, eo, "after 1 nodes", &restarted);
     // Maximal moves usually finish within a node or two; discrete ones restart often.
@@ -319,7 +320,9 @@ TEST(ExactSearch, LimitsGiveHonestBounds) {
     ASSERT_EQ(full.status, plan::Status::Found);
     Limits lim;
     lim.max_nodes = 5;
-    auto r = plan::exact_search(e, e.start(), lim);
+    plan::ExactOptions no_beam;  // the beam's plan is often optimal here: the search would end first
+    no_beam.beam_width = 0;
+    auto r = plan::exact_search(e, e.start(), lim, no_beam);
     if (r.status == plan::Status::LimitReached) {
       ++stopped;
       EXPECT_FALSE(r.optimal);

@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "tilt/plan/beam.hpp"
 #include "tilt/plan/exact_store.hpp"
 
 namespace tilt::plan {
@@ -945,6 +946,30 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       r.plan = letters_to_plan(*g);
       r.has_plan = true;
       best_len = g->size();
+    }
+  }
+  if (options.greedy_incumbent && options.beam_width > 0) {
+    // The backward beam is near-optimal on these worlds (within a few commands) and far
+    // cheaper than the search; a tight upper bound keeps nodes with f >= ub out of the
+    // open list and, when it is optimal, ends the search as soon as the lower bound
+    // reaches it. A tenth of the time left at most.
+    Limits bl;
+    bl.max_memory_mb = limits.max_memory_mb;
+    bl.max_seconds = limits.max_seconds > 0 ? std::max(0.01, (limits.max_seconds - clock.elapsed()) / 10) : 0;
+    BeamOptions bo;
+    bo.width = options.beam_width;
+    bo.cell = options.cell;
+    const PlanResult b = beam_collect_shortened(engine, start, bl, bo);
+    if (b.has_plan && b.plan.size() < best_len) {
+      Bitset check = start;
+      engine.apply(check, b.plan);
+      bool ok = engine.collected(check);
+      if (ok && options.cell) ok = check.count() == 0 || (check.count() == 1 && check.test(static_cast<std::size_t>(*options.cell)));
+      if (ok) {
+        r.plan = b.plan;
+        r.has_plan = true;
+        best_len = r.plan.size();
+      }
     }
   }
   // The search looks for plans shorter than `ub` (also capped by the horizon).

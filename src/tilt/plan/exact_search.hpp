@@ -23,8 +23,10 @@ struct ExactOptions {
   /// Small particles only: collect in this grid cell (SPEC.md "a command may ask for a
   /// given cell"). Ignored for large particles.
   std::optional<std::int32_t> cell;
-  /// Compute a quick greedy upper bound (pair merging) when no incumbent is given.
+  /// Compute quick upper bounds: greedy pair merging and (small particles, beam_width >
+  /// 0) the backward beam of that width; the shortest plan known is the incumbent.
   bool greedy_incumbent = true;
+  std::size_t beam_width = 1000;
   /// Small particles: also tabulate quadruple merge distances (a stronger lower bound)
   /// when the table fits half the memory limit (n <= ~190 free cells).
   bool quadruples = true;
