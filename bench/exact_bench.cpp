@@ -60,6 +60,18 @@ double env_or(const char* name, double fallback) {
   return v ? std::atof(v) : fallback;
 }
 
+// Search options from the environment, for side-by-side runs: TILT_EXACT_QUADS_AFTER=N,
+// TILT_EXACT_AXES=0 (no axis bound), TILT_EXACT_BEAM=W and TILT_EXACT_FORWARD_BEAM=W
+// (widths of the backward and forward beams of the upper bound; 0 = none).
+plan::ExactOptions options_from_env() {
+  plan::ExactOptions opt;
+  if (const char* q = std::getenv("TILT_EXACT_QUADS_AFTER")) opt.quadruples_after = std::strtoull(q, nullptr, 10);
+  if (const char* a = std::getenv("TILT_EXACT_AXES")) opt.axis_bounds = std::atoi(a) != 0;
+  if (const char* b = std::getenv("TILT_EXACT_BEAM")) opt.beam_width = std::strtoull(b, nullptr, 10);
+  if (const char* b = std::getenv("TILT_EXACT_FORWARD_BEAM")) opt.forward_beam_width = std::strtoull(b, nullptr, 10);
+  return opt;
+}
+
 void report(benchmark::State& state, const plan::PlanResult& r, int cells) {
   state.counters["cells"] = cells;
   state.counters["length"] = r.has_plan ? static_cast<double>(r.plan.size()) : -1;
@@ -103,7 +115,8 @@ void BM_Exact(benchmark::State& state) {
   lim.max_seconds = env_or("TILT_EXACT_SECONDS", 300);
   lim.max_memory_mb = static_cast<std::uint64_t>(env_or("TILT_EXACT_MEMORY_MB", 4096));
   plan::PlanResult r;
-  for (auto _ : state) r = plan::exact_search(e, e.start(), lim);
+  const plan::ExactOptions opt = options_from_env();
+  for (auto _ : state) r = plan::exact_search(e, e.start(), lim, opt);
   report(state, r, w->free_count());
   state.counters["paper_length"] = paper.at(id).first;
 }
@@ -116,8 +129,7 @@ void BM_ExactPolyomino(benchmark::State& state) {
   Limits lim;
   lim.max_seconds = env_or("TILT_EXACT_SECONDS", 300);
   lim.max_memory_mb = static_cast<std::uint64_t>(env_or("TILT_EXACT_MEMORY_MB", 4096));
-  plan::ExactOptions opt;
-  if (const char* q = std::getenv("TILT_EXACT_QUADS_AFTER")) opt.quadruples_after = std::strtoull(q, nullptr, 10);
+  plan::ExactOptions opt = options_from_env();
   plan::PlanResult r;
   for (auto _ : state) r = plan::exact_search(e, e.start(), lim, opt);
   report(state, r, w.free_count());

@@ -3,16 +3,24 @@
 // Small particles: the world is the deterministic automaton whose states are the free
 // cells (dense indices) and whose letters are the commands. A configuration is a bitset
 // over the free cells (not the grid), stored compactly in a ConfigStore. The search is
-// A* over configurations with
-//   h(C) = max over pairs {a, b} of C of the pair merge distance D(a, b)
-// (and, when a cell is asked for, max over a in C of the single-cell distance to it).
-// h is admissible and consistent (one command lowers any pair's distance by at most one),
-// so the first time the smallest f on the open list reaches the best plan length known,
-// that plan is optimal. The open list is a bucket queue on f, LIFO inside a bucket (the
-// deepest nodes first, which finds plans of length f quickly). A greedy pair-merging
-// plan (or the caller's incumbent) gives the upper bound from the start: nodes with
-// f >= upper bound are never stored in the open list, so the search only ever looks for
-// strictly shorter plans. A pair that can never merge proves infeasibility at once.
+// A* over configurations with the lower bound h(C) = the largest of
+//   - the merge distance of every triple of C (exact maximum via a bitset index), and of
+//     some quadruples (the image of the parent's worst one, the worst triple with every
+//     fourth particle) once the quadruple table is built;
+//   - the axis bound: per axis, the fewest commands of that axis that merge some pair of
+//     C, summed over the axes (see axis_bound);
+//   - when a cell is asked for, the distance of every particle to it;
+//   - the parent's h minus one.
+// Each part is admissible and consistent, so the first time the smallest f on the open
+// list reaches the best plan length known, that plan is optimal. Bounds are lazy: a new
+// node enters the open list with the cheap parts (axis bound, parent's h minus one) and
+// the merge-distance scan runs only when it is popped (then it is pushed again if its f
+// grew). The open list is a bucket queue on f, LIFO inside a bucket (the deepest nodes
+// first, which finds plans of length f quickly). Upper bound from the start: the
+// caller's incumbent, greedy pair merging and the backward beam (the shortest that
+// collects); nodes with f >= upper bound are never stored in the open list, so the
+// search only ever looks for strictly shorter plans. A pair that can never merge proves
+// infeasibility at once.
 //
 // Large particles: breadth-first search over reachable configurations (grid bitsets,
 // Engine::apply, Engine::collected), Infeasible when the reachable set is exhausted.
@@ -847,6 +855,119 @@ std::optional<std::vector<int>> greedy_letters(const Automaton& A, const std::ui
   return out;
 }
 
+// Forward beam guided by the search's own bounds: from the start, keep per depth the
+// `width` children with the smallest lower bound (then the fewest particles), until a
+// collected configuration appears. Used for the upper bound once the quadruple table
+// exists: the exact bounds steer it far better than the backward beam's set sizes, and
+// on the hard instances the last A* bucket (f = the optimum) is mostly spent looking for
+// a plan of that length when the incumbent is one command longer. Returns the letters
+// of a plan shorter than `below`, or nothing.
+std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint64_t* start, std::size_t width,
+                                             std::uint64_t below, const Deadline& clock, double seconds) {
+  const std::size_t W = A.words, nb = A.axes.size();
+  struct Node {
+    std::uint32_t parent;
+    int letter;
+    std::uint32_t h, t;
+    std::size_t particles;
+    std::uint64_t witness;
+  };
+  auto pack = [](const std::int32_t* w) {
+    if (w[0] < 0) return ~std::uint64_t{0};
+    return static_cast<std::uint64_t>(w[0]) | static_cast<std::uint64_t>(w[1]) << 16 |
+           static_cast<std::uint64_t>(w[2]) << 32 | static_cast<std::uint64_t>(w[3]) << 48;
+  };
+  std::vector<std::vector<Node>> levels(1);
+  std::vector<std::vector<std::uint64_t>> configs(1, std::vector<std::uint64_t>(start, start + W));
+  std::vector<std::vector<std::uint8_t>> axes(1, std::vector<std::uint8_t>(nb));
+  std::vector<std::int32_t> cells;
+  auto cells_of = [&](const std::uint64_t* w) {
+    cells.clear();
+    for_each_bit(w, W, [&](std::int32_t c) { cells.push_back(c); });
+  };
+  cells_of(start);
+  std::int32_t w0[4] = {-1, -1, -1, -1};
+  std::uint32_t t0 = 0;
+  const std::uint32_t h0 = std::max(lower_bound(A, cells, start, 0, 0, nullptr, w0, &t0),
+                                    nb ? axis_bound(A, cells, start, nullptr, axes[0].data()) : 0u);
+  levels[0].push_back({0, -1, h0, t0, cells.size(), pack(w0)});
+  std::vector<std::uint64_t> child(W);
+  for (std::uint64_t depth = 0; depth + 1 < below; ++depth) {
+    if (seconds > 0 && clock.elapsed() > seconds) return std::nullopt;
+    const auto& cur = levels[depth];
+    const auto& cur_cfg = configs[depth];
+    const auto& cur_ax = axes[depth];
+    std::vector<Node> next;
+    std::vector<std::uint64_t> next_cfg;
+    std::vector<std::uint8_t> next_ax;
+    detail::ConfigStore seen(W);  // duplicates within the level
+    for (std::uint32_t b = 0; b < cur.size(); ++b) {
+      const std::uint64_t* pc = cur_cfg.data() + std::size_t{b} * W;
+      for (int a = 0; a < A.letters; ++a) {
+        image(A, a, pc, child.data(), W);
+        if (std::equal(child.begin(), child.end(), pc)) continue;
+        if (is_goal(A, child.data(), W)) {  // walk the parents back
+          std::vector<int> out = {a};
+          std::uint32_t p = b;
+          for (std::uint64_t d = depth; d > 0; --d) {
+            out.push_back(levels[d][p].letter);
+            p = levels[d][p].parent;
+          }
+          return std::vector<int>(out.rbegin(), out.rend());
+        }
+        if (!seen.insert(child.data(), 0, Direction::Up).second) continue;
+        cells_of(child.data());
+        std::int32_t win[4] = {-1, -1, -1, -1}, wout[4] = {-1, -1, -1, -1};
+        if (cur[b].witness != ~std::uint64_t{0}) {
+          for (int k = 0; k < 4; ++k) win[k] = A.step(a, static_cast<std::int32_t>((cur[b].witness >> (16 * k)) & 0xFFFF));
+          for (int x = 0; x < 4; ++x)
+            for (int y = x + 1; y < 4; ++y)
+              if (win[x] == win[y]) win[0] = -1;
+        }
+        std::uint32_t t = 0;
+        std::uint32_t h = lower_bound(A, cells, child.data(), cur[b].t > 0 ? cur[b].t - 1 : 0, cur[b].h > 0 ? cur[b].h - 1 : 0,
+                                      win[0] >= 0 ? win : nullptr, wout, &t);
+        if (h == inf16) continue;
+        std::uint8_t floor[8], out[8];
+        for (std::size_t x = 0; x < nb; ++x) {
+          const std::uint8_t v = cur_ax[std::size_t{b} * nb + x];
+          floor[x] = static_cast<std::uint8_t>(v - ((A.axes[x].cost_mask >> a & 1u) && v > 0 ? 1 : 0));
+        }
+        if (nb) h = std::max(h, axis_bound(A, cells, child.data(), floor, out));
+        if (depth + 1 + h >= below) continue;
+        next.push_back({b, a, h, t, cells.size(), pack(wout)});
+        next_cfg.insert(next_cfg.end(), child.begin(), child.end());
+        next_ax.insert(next_ax.end(), out, out + nb);
+      }
+    }
+    if (next.empty()) return std::nullopt;
+    // Keep the `width` best: smallest bound, then fewest particles.
+    std::vector<std::uint32_t> order(next.size());
+    for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+    auto better = [&](std::uint32_t x, std::uint32_t y) {
+      return next[x].h != next[y].h ? next[x].h < next[y].h : next[x].particles < next[y].particles;
+    };
+    if (order.size() > width) {
+      std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(width), order.end(), better);
+      order.resize(width);
+    }
+    std::vector<Node> keep;
+    std::vector<std::uint64_t> keep_cfg;
+    std::vector<std::uint8_t> keep_ax;
+    for (auto k : order) {
+      keep.push_back(next[k]);
+      keep_cfg.insert(keep_cfg.end(), next_cfg.begin() + static_cast<std::ptrdiff_t>(std::size_t{k} * W),
+                      next_cfg.begin() + static_cast<std::ptrdiff_t>(std::size_t{k} * W + W));
+      keep_ax.insert(keep_ax.end(), next_ax.begin() + static_cast<std::ptrdiff_t>(std::size_t{k} * nb),
+                     next_ax.begin() + static_cast<std::ptrdiff_t>(std::size_t{k} * nb + nb));
+    }
+    levels.push_back(std::move(keep));
+    configs.push_back(std::move(keep_cfg));
+    axes.push_back(std::move(keep_ax));
+  }
+  return std::nullopt;
+}
+
 PlanResult search_small(const Engine& engine, const Bitset& start, const Limits& limits,
                         const ExactOptions& options, Deadline& clock) {
   PlanResult r;
@@ -902,9 +1023,10 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     for (int a : ls) p.push_back(A.dirs[static_cast<std::size_t>(a)]);
     return p;
   };
+  std::string bounds;  // the upper bounds computed, for the note
   auto finish = [&](Status st, std::string note) {
     r.status = st;
-    r.note = std::move(note);
+    r.note = bounds.empty() ? std::move(note) : "upper bounds: " + bounds + "; " + note;
     r.seconds = clock.elapsed();
     r.peak_memory_mb = mib(peak);
     return r;
@@ -942,6 +1064,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   if (options.greedy_incumbent && A.all.has_pairs) {
     // Until the overall deadline (absolute on `clock`): the tables may have used time.
     auto g = greedy_letters(A, s.data(), words, clock, limits.max_seconds);
+    if (g) bounds += std::string(bounds.empty() ? "" : ", ") + "greedy " + std::to_string(g->size());
     if (g && g->size() < best_len) {
       r.plan = letters_to_plan(*g);
       r.has_plan = true;
@@ -960,6 +1083,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     bo.width = options.beam_width;
     bo.cell = options.cell;
     const PlanResult b = beam_collect_shortened(engine, start, bl, bo);
+    if (b.has_plan) bounds += std::string(bounds.empty() ? "" : ", ") + "backward beam " + std::to_string(b.plan.size());
     if (b.has_plan && b.plan.size() < best_len) {
       Bitset check = start;
       engine.apply(check, b.plan);
@@ -1068,6 +1192,24 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       goal_parent = detail::ConfigStore::no_node;
     }
   };
+  // The forward beam's plan as a tighter upper bound (see forward_beam), with the
+  // quadruple table in force; at most a tenth of the time left.
+  auto run_forward_beam = [&]() {
+    if (!options.greedy_incumbent || options.forward_beam_width == 0 || !A.has_quads) return;
+    const double left = limits.max_seconds > 0 ? limits.max_seconds - clock.elapsed() : 0;
+    if (limits.max_seconds > 0 && left <= 0) return;
+    auto f = forward_beam(A, s.data(), options.forward_beam_width, best_len, clock,
+                          limits.max_seconds > 0 ? clock.elapsed() + left / 10 : 0);
+    bounds += std::string(bounds.empty() ? "" : ", ") + "forward beam " + (f ? std::to_string(f->size()) : std::string("none"));
+    if (f && f->size() < best_len) {
+      r.plan = letters_to_plan(*f);
+      r.has_plan = true;
+      best_len = f->size();
+      goal_parent = detail::ConfigStore::no_node;
+      if (best_len < ub) ub = best_len;
+    }
+  };
+  if (A.has_quads) run_forward_beam();
   while (true) {
     while (fmin < open.size() && open[fmin].empty()) ++fmin;
     if (fmin >= ub || fmin >= open.size()) {
@@ -1133,6 +1275,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
           if (best_len == no_bound) cut_by_cap = true;
           continue;
         }
+        run_forward_beam();
         init_search(h1, w1);
         fmin = h1;
         peak = std::max(peak, A.memory_bytes());

@@ -27,6 +27,9 @@ struct ExactOptions {
   /// 0) the backward beam of that width; the shortest plan known is the incumbent.
   bool greedy_incumbent = true;
   std::size_t beam_width = 1000;
+  /// Small particles, once the quadruple table exists: also the forward beam of this
+  /// width guided by the search's bounds (0 = none).
+  std::size_t forward_beam_width = 1000;
   /// Small particles: also tabulate quadruple merge distances (a stronger lower bound)
   /// when the table fits half the memory limit (n <= ~190 free cells).
   bool quadruples = true;
