@@ -173,6 +173,19 @@ TEST(ExactSearch, MatchesBruteForceWithQuadruplesFirst) {
   EXPECT_GT(used, cs.count / 2);  // the quadruple table was really in force
 }
 
+TEST(ExactSearch, MatchesBruteForceWithoutAxisBounds) {
+  // The plain merge-distance bounds alone (the axis letter counts are on everywhere else).
+  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 60};
+  cs.opt.max_width = 5;
+  cs.opt.max_height = 5;
+  cs.opt.obstacle_density = 0.25;
+  plan::ExactOptions eo;
+  eo.axis_bounds = false;
+  int with_axes = 0;
+  run_differential(cs, 23, false, eo, "+axes", &with_axes);
+  EXPECT_EQ(with_axes, 0);
+}
+
 TEST(ExactSearch, MatchesBruteForceAfterQuadrupleRestart) {
   for (auto mk : {MoveKind::Discrete, MoveKind::Maximal}) {
     Case cs{Model{mk, ParticleSize::Small, false}, {}, 60};
@@ -182,6 +195,7 @@ TEST(ExactSearch, MatchesBruteForceAfterQuadrupleRestart) {
     cs.opt.particle_density = mk == MoveKind::Discrete ? 1.0 : 0.6;
     plan::ExactOptions eo;
     eo.quadruples_after = 1;  // restart after one node with the triple bound
+    eo.beam_width = 0;        // the beam's plan is often optimal here and would end the search first
     int restarted = 0;
     run_differential(cs, mk == MoveKind::Discrete ? 20 : 22, false, eo, "after 1 nodes", &restarted);
     // Maximal moves usually finish within a node or two; discrete ones restart often.
@@ -306,7 +320,9 @@ TEST(ExactSearch, LimitsGiveHonestBounds) {
     ASSERT_EQ(full.status, plan::Status::Found);
     Limits lim;
     lim.max_nodes = 5;
-    auto r = plan::exact_search(e, e.start(), lim);
+    plan::ExactOptions no_beam;  // the beam's plan is often optimal here: the search would end first
+    no_beam.beam_width = 0;
+    auto r = plan::exact_search(e, e.start(), lim, no_beam);
     if (r.status == plan::Status::LimitReached) {
       ++stopped;
       EXPECT_FALSE(r.optimal);

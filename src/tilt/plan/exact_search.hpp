@@ -23,15 +23,23 @@ struct ExactOptions {
   /// Small particles only: collect in this grid cell (SPEC.md "a command may ask for a
   /// given cell"). Ignored for large particles.
   std::optional<std::int32_t> cell;
-  /// Compute a quick greedy upper bound (pair merging) when no incumbent is given.
+  /// Compute quick upper bounds: greedy pair merging and (small particles, beam_width >
+  /// 0) the backward beam of that width; the shortest plan known is the incumbent.
   bool greedy_incumbent = true;
+  std::size_t beam_width = 1000;
+  /// Small particles, once the quadruple table exists: also the forward beam of this
+  /// width guided by the search's bounds (0 = none).
+  std::size_t forward_beam_width = 1000;
   /// Small particles: also tabulate quadruple merge distances (a stronger lower bound)
   /// when the table fits half the memory limit (n <= ~190 free cells).
   bool quadruples = true;
   /// Nodes expanded with the triple bound before the quadruple table is built and the
-  /// search restarts with it; 0 builds it first. Unset: max(200000, C(n,4)/30) (about
-  /// when the table's build time is earned back), so easy instances never pay for it.
+  /// search restarts with it; 0 builds it first. Unset: max(10000, C(n,4)/2000) (a
+  /// fraction of the table's build time), so easy instances never pay for it.
   std::optional<std::uint64_t> quadruples_after;
+  /// Small particles: also bound by the axis letter counts (the fewest u/d, l/r (f/b)
+  /// commands that merge each pair and triple, summed over the axes).
+  bool axis_bounds = true;
   /// Live progress line (nodes, depth, bounds); may be null.
   Progress* progress = nullptr;
 };
