@@ -8,6 +8,7 @@
 //     the command line's own accepted failure, as in main),
 //   5 `render --frames` values (parse_frames_every; plan length 997 * the second byte).
 // Each must return or throw tilt::InputError (CLI::ParseError for 4); anything else is a finding.
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -93,6 +94,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       cli::WorldOptions o;
       o.crop = parts.size() > 0 ? parts[0] : "";
       o.resize = parts.size() > 1 ? parts[1] : "";
+      // --resize WxH builds the W x H grid the user asked for (up to max_grid_cells): the
+      // cost is the size requested, not a parser fault (913x4321 took 26 s here under ASan,
+      // 3 s in release). Sizes over 2^16 cells are left out so the budget goes to parsing.
+      {
+        unsigned long rw = 0, rh = 0;
+        char tail = 0;
+        if (std::sscanf(o.resize.c_str(), "%lux%lu%c", &rw, &rh, &tail) == 2 && rw * rh > (1ul << 16)) return 0;
+      }
       if (parts.size() > 2) o.resample = parts[2];
       if (parts.size() > 3) o.input_format = parts[3];
       o.threshold = (data[1] % 5) * 0.25;

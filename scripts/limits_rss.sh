@@ -37,7 +37,7 @@ run() {
   rss=$(grep 'Maximum resident set size' "$tmp/time.txt" | grep -Eo '[0-9]+$')
   wall=$(grep 'Elapsed (wall clock)' "$tmp/time.txt" | grep -Eo '[0-9:.]+$')
   local fields
-  fields=$(python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); print(" ".join(f"{k}={j[k]}" for k in ("status","reason","result","optimal","length","lower_bound","nodes_expanded","peak_memory_mb","proven_none_up_to") if k in j))' "$tmp/out.json" 2>/dev/null || echo "no JSON")
+  fields=$(python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); print(" ".join(f"{k}={j[k]}" for k in ("status","verdict","reason","result","optimal","length","lower_bound","nodes_expanded","peak_memory_mb","proven_none_up_to") if k in j))' "$tmp/out.json" 2>/dev/null || echo "no JSON")
   printf '%-34s exit=%s wall=%s peak_rss_mib=%s %s\n' "$name" "$rc" "$wall" "$((rss / 1024))" "$fields"
 }
 run "collect exact small (mem $mb, 60s)" collect "$tmp/poly400.tilt" --algorithm exact --max-memory-mb "$mb" --max-seconds 60
@@ -45,3 +45,10 @@ run "collect exact large (mem $mb, 120s)" collect "$tmp/large_room.tilt" --parti
 run "analyze large config (mem $mb, 120s)" analyze "$tmp/large_room.tilt" --particles large --max-memory-mb "$mb" --max-seconds 120
 run "analyze pairs maze512 (mem $mb)" analyze "$maze" --max-memory-mb "$mb"
 run "smt horizon 5000 (10s)" smt "$tmp/poly400.tilt" --max-horizon 5000 --max-seconds 10
+run "smt maze512 (mem $mb)" smt "$maze" --max-horizon 5000 --max-memory-mb "$mb"
+run "smt poly400 (mem 24)" smt "$tmp/poly400.tilt" --max-horizon 5000 --max-memory-mb 24
+# Time limits that used to overshoot: the pair table of a 150 x 150 room (506 M pairs,
+# 965 MiB to fill) under 1 s, and Z3 on maze512 under 10 s.
+python3 -c 'print("type octile\nheight 150\nwidth 150\nmap"); [print("." * 150) for _ in range(150)]' >"$tmp/room150.map"
+run "analyze pairs room150 (1s)" analyze "$tmp/room150.map" --max-seconds 1
+run "smt maze512 (10s)" smt "$maze" --max-horizon 5000 --max-seconds 10
