@@ -123,7 +123,12 @@ TEST(Limits, SmtMemoryLimit) {
     mb = "24";
   }
   args.insert(args.end(), {"--max-horizon", "5000", "--max-memory-mb", mb, "--json"});
+  // Under AddressSanitizer the RSS holds shadow memory and the quarantine: no RSS check.
+#if defined(__SANITIZE_ADDRESS__)
+  const bool have_time = false;
+#else
   const bool have_time = access("/usr/bin/time", X_OK) == 0;
+#endif
   const auto rss_file = (scratch() / "smt_rss.txt").string();
   if (have_time) args.insert(args.begin(), {"/usr/bin/time", "-f", "%M", "-o", rss_file, TILTLAB_EXE});
   const auto r = have_time ? run_program(args, 300) : tiltlab(args);
