@@ -460,7 +460,8 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     r.peak_memory_mb = std::max(r.peak_memory_mb, quick.peak_memory_mb);
     if (quick.has_plan && (!r.has_plan || quick.plan.size() < r.plan.size())) {
       if (!r.has_plan) {
-        limited = r.status == Status::LimitReached;
+        // A beam that died out hit no limit: the narrow plan then simply stands (Found).
+        limited = r.status == Status::LimitReached && r.note.find("limit") != std::string::npos;
         r.note += (r.note.empty() ? "" : "; ") + ("returning the plan of " + quick_name);
       } else {
         r.note += (r.note.empty() ? "" : "; ") + (quick_name + " was shorter (" + std::to_string(quick.plan.size()) +
