@@ -5,9 +5,10 @@
 # reports.
 # Usage: scripts/sanitize.sh [fast|full] [JOBS]
 #   fast (default): the library test programs of the engine and reference simulator, the
-#         world readers/writers, the bound checkers and the CNF reader/reduction (the parts
-#         that take external input or index bitsets): test_core test_io test_bounds
-#         test_reductions. Override with FAST_TARGETS="test_a test_b".
+#         world readers/writers, the bound checkers, the CNF reader/reduction (the parts
+#         that take external input or index bitsets), the analysis (pair graph, transition
+#         graph, verdicts) and the planners: test_core test_io test_bounds test_reductions
+#         test_analysis test_plan. Override with FAST_TARGETS="test_a test_b".
 #   full: the whole default suite (-LE long), including the CLI process tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +18,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTILT_SANIT
   -DTILT_BUILD_BENCH=OFF >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-read -r -a fast_targets <<<"${FAST_TARGETS:-test_core test_io test_bounds test_reductions}"
+read -r -a fast_targets <<<"${FAST_TARGETS:-test_core test_io test_bounds test_reductions test_analysis test_plan}"
 if [[ $mode == fast ]]; then
   present=()
   # The target list is read once: `cmake ... | grep -q` would fail under pipefail when grep
