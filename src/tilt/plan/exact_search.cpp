@@ -1024,12 +1024,10 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     return p;
   };
   std::string bounds;  // the upper bounds computed, for the note
-  auto finish = [&](Status st, std::string note) {
-    r.status = st;
-    r.note = bounds.empty() ? std::move(note) : "upper bounds: " + bounds + "; " + note;
-    r.seconds = clock.elapsed();
+  auto finish = [&](Status st, const std::string& remark) {
+    r.note = bounds.empty() ? "" : "upper bounds: " + bounds;
     r.peak_memory_mb = mib(peak);
-    return r;
+    return finished(r, st, remark, clock.elapsed());
   };
   if (is_goal(A, s.data(), words)) {
     r.has_plan = true;
@@ -1107,7 +1105,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (best_len != no_bound && h0 >= best_len) {
       r.optimal = true;
       r.lower_bound = best_len;
-      return finish(Status::Found, note + "upper bound meets the pair lower bound");
+      return finish(Status::Found, note + "upper bound meets the lower bound of the start");
     }
     return finish(Status::LimitReached, note + "no plan within the horizon");
   }
@@ -1401,12 +1399,9 @@ PlanResult search_large(const Engine& engine, const Bitset& start, const Limits&
       note = "incumbent ignored: it does not collect; ";
     }
   }
-  auto finish = [&](Status st, std::string n, std::uint64_t mem) {
-    r.status = st;
-    r.note = note + std::move(n);
-    r.seconds = clock.elapsed();
+  auto finish = [&](Status st, const std::string& remark, std::uint64_t mem) {
     r.peak_memory_mb = mib(mem);
-    return r;
+    return finished(r, st, note + remark, clock.elapsed());
   };
   if (engine.collected(start)) {
     r.plan.clear();
