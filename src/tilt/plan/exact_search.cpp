@@ -968,6 +968,15 @@ std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint
   return std::nullopt;
 }
 
+// Whether `plan` collects the swarm from `start` (into `cell` when one is asked for),
+// replayed with the engine: a plan from elsewhere is checked before it is trusted.
+bool collects(const Engine& engine, const Bitset& start, const Plan& plan, std::optional<std::int32_t> cell) {
+  Bitset check = start;
+  engine.apply(check, plan);
+  if (!engine.collected(check)) return false;
+  return !cell || check.count() == 0 || (check.count() == 1 && check.test(static_cast<std::size_t>(*cell)));
+}
+
 PlanResult search_small(const Engine& engine, const Bitset& start, const Limits& limits,
                         const ExactOptions& options, Deadline& clock) {
   PlanResult r;
@@ -1047,11 +1056,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::uint64_t best_len = no_bound;
   std::string note;
   if (options.incumbent) {
-    Bitset check = start;
-    engine.apply(check, *options.incumbent);
-    bool ok = engine.collected(check);
-    if (ok && options.cell) ok = check.count() == 0 || (check.count() == 1 && check.test(static_cast<std::size_t>(*options.cell)));
-    if (ok) {
+    if (collects(engine, start, *options.incumbent, options.cell)) {
       r.plan = *options.incumbent;
       r.has_plan = true;
       best_len = r.plan.size();
@@ -1083,11 +1088,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     const PlanResult b = beam_collect_shortened(engine, start, bl, bo);
     if (b.has_plan) bounds += std::string(bounds.empty() ? "" : ", ") + "backward beam " + std::to_string(b.plan.size());
     if (b.has_plan && b.plan.size() < best_len) {
-      Bitset check = start;
-      engine.apply(check, b.plan);
-      bool ok = engine.collected(check);
-      if (ok && options.cell) ok = check.count() == 0 || (check.count() == 1 && check.test(static_cast<std::size_t>(*options.cell)));
-      if (ok) {
+      if (collects(engine, start, b.plan, options.cell)) {
         r.plan = b.plan;
         r.has_plan = true;
         best_len = r.plan.size();
@@ -1389,9 +1390,7 @@ PlanResult search_large(const Engine& engine, const Bitset& start, const Limits&
   std::uint64_t best_len = no_bound;
   std::string note;
   if (options.incumbent) {
-    Bitset check = start;
-    engine.apply(check, *options.incumbent);
-    if (engine.collected(check)) {
+    if (collects(engine, start, *options.incumbent, std::nullopt)) {
       r.plan = *options.incumbent;
       r.has_plan = true;
       best_len = r.plan.size();
