@@ -16,7 +16,7 @@ struct InfoOptions {
   std::string path;
   WorldOptions world;
   bool json = false;
-  std::int64_t max_bfs_visits = 0;
+  std::int64_t max_bfs_visits = 100'000'000;  // a few seconds; open grids of millions of cells need far more
 };
 
 // Text output prints these first, in this order.
@@ -80,6 +80,7 @@ void add_info(CLI::App& app, Runner& run) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_option("--max-bfs-visits", o->max_bfs_visits,
                   "Work limit for the exact diameter, in visited cells (0 = none); when hit, bounds are reported")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   add_world_options(cmd, o->world);
   cmd->callback([o, &run] {
