@@ -643,8 +643,6 @@ std::uint32_t triple_scan(const MergeTables& T, const std::vector<std::int32_t>&
         }
       }
     }
-    // A pair that never merges has no triple above it in the index: check the pairs
-    // only when no triple was found at all (rare: then h is the pair maximum anyway).
     return h;
   }
   if (!T.pair_far.empty()) {  // exact pair maximum from the pair index
@@ -855,6 +853,33 @@ std::optional<std::vector<int>> greedy_letters(const Automaton& A, const std::ui
   return out;
 }
 
+// A witness quadruple travels packed in 64 bits (4 x 16; all ones = none).
+std::uint64_t pack_witness(const std::int32_t* w) {
+  if (w[0] < 0) return ~std::uint64_t{0};
+  return static_cast<std::uint64_t>(w[0]) | static_cast<std::uint64_t>(w[1]) << 16 |
+         static_cast<std::uint64_t>(w[2]) << 32 | static_cast<std::uint64_t>(w[3]) << 48;
+}
+
+// The image under letter a of a packed witness, unpacked; out[0] = -1 when there is none
+// or two of its cells merged (then it is no longer a quadruple).
+void witness_image(const Automaton& A, int a, std::uint64_t packed, std::int32_t* out) {
+  out[0] = out[1] = out[2] = out[3] = -1;
+  if (packed == ~std::uint64_t{0}) return;
+  for (int k = 0; k < 4; ++k) out[k] = A.step(a, static_cast<std::int32_t>((packed >> (16 * k)) & 0xFFFF));
+  for (int x = 0; x < 4; ++x)
+    for (int y = x + 1; y < 4; ++y)
+      if (out[x] == out[y]) out[0] = -1;
+}
+
+// A child's per-axis floors (axis_bound): the parent's maxima, minus one on the axis of
+// the command a.
+constexpr std::size_t max_axes = 3;  // u/d, l/r, f/b
+
+void axis_floors(const Automaton& A, const std::uint8_t* parent, int a, std::uint8_t (&floor)[max_axes]) {
+  for (std::size_t x = 0; x < max_axes && x < A.axes.size(); ++x)
+    floor[x] = static_cast<std::uint8_t>(parent[x] - ((A.axes[x].cost_mask >> a & 1u) && parent[x] > 0 ? 1 : 0));
+}
+
 // Forward beam guided by the search's own bounds: from the start, keep per depth the
 // `width` children with the smallest lower bound (then the fewest particles), until a
 // collected configuration appears. Used for the upper bound once the quadruple table
@@ -872,11 +897,6 @@ std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint
     std::size_t particles;
     std::uint64_t witness;
   };
-  auto pack = [](const std::int32_t* w) {
-    if (w[0] < 0) return ~std::uint64_t{0};
-    return static_cast<std::uint64_t>(w[0]) | static_cast<std::uint64_t>(w[1]) << 16 |
-           static_cast<std::uint64_t>(w[2]) << 32 | static_cast<std::uint64_t>(w[3]) << 48;
-  };
   std::vector<std::vector<Node>> levels(1);
   std::vector<std::vector<std::uint64_t>> configs(1, std::vector<std::uint64_t>(start, start + W));
   std::vector<std::vector<std::uint8_t>> axes(1, std::vector<std::uint8_t>(nb));
@@ -890,7 +910,7 @@ std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint
   std::uint32_t t0 = 0;
   const std::uint32_t h0 = std::max(lower_bound(A, cells, start, 0, 0, nullptr, w0, &t0),
                                     nb ? axis_bound(A, cells, start, nullptr, axes[0].data()) : 0u);
-  levels[0].push_back({0, -1, h0, t0, cells.size(), pack(w0)});
+  levels[0].push_back({0, -1, h0, t0, cells.size(), pack_witness(w0)});
   std::vector<std::uint64_t> child(W);
   for (std::uint64_t depth = 0; depth + 1 < below; ++depth) {
     if (seconds > 0 && clock.elapsed() > seconds) return std::nullopt;
@@ -917,25 +937,17 @@ std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint
         }
         if (!seen.insert(child.data(), 0, Direction::Up).second) continue;
         cells_of(child.data());
-        std::int32_t win[4] = {-1, -1, -1, -1}, wout[4] = {-1, -1, -1, -1};
-        if (cur[b].witness != ~std::uint64_t{0}) {
-          for (int k = 0; k < 4; ++k) win[k] = A.step(a, static_cast<std::int32_t>((cur[b].witness >> (16 * k)) & 0xFFFF));
-          for (int x = 0; x < 4; ++x)
-            for (int y = x + 1; y < 4; ++y)
-              if (win[x] == win[y]) win[0] = -1;
-        }
+        std::int32_t win[4], wout[4] = {-1, -1, -1, -1};
+        witness_image(A, a, cur[b].witness, win);
         std::uint32_t t = 0;
         std::uint32_t h = lower_bound(A, cells, child.data(), cur[b].t > 0 ? cur[b].t - 1 : 0, cur[b].h > 0 ? cur[b].h - 1 : 0,
                                       win[0] >= 0 ? win : nullptr, wout, &t);
         if (h == inf16) continue;
-        std::uint8_t floor[8], out[8];
-        for (std::size_t x = 0; x < nb; ++x) {
-          const std::uint8_t v = cur_ax[std::size_t{b} * nb + x];
-          floor[x] = static_cast<std::uint8_t>(v - ((A.axes[x].cost_mask >> a & 1u) && v > 0 ? 1 : 0));
-        }
+        std::uint8_t floor[max_axes], out[max_axes];
+        axis_floors(A, cur_ax.data() + std::size_t{b} * nb, a, floor);
         if (nb) h = std::max(h, axis_bound(A, cells, child.data(), floor, out));
         if (depth + 1 + h >= below) continue;
-        next.push_back({b, a, h, t, cells.size(), pack(wout)});
+        next.push_back({b, a, h, t, cells.size(), pack_witness(wout)});
         next_cfg.insert(next_cfg.end(), child.begin(), child.end());
         next_ax.insert(next_ax.end(), out, out + nb);
       }
@@ -1124,11 +1136,6 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::vector<std::uint8_t> pending;
   // The node's worst quadruple (4 x 16 bits; all ones = none), carried to its children.
   std::vector<std::uint64_t> wit;
-  auto pack_witness = [](const std::int32_t* w) {
-    if (w[0] < 0) return ~std::uint64_t{0};
-    return static_cast<std::uint64_t>(w[0]) | static_cast<std::uint64_t>(w[1]) << 16 |
-           static_cast<std::uint64_t>(w[2]) << 32 | static_cast<std::uint64_t>(w[3]) << 48;
-  };
   std::vector<std::vector<std::uint32_t>> open;  // buckets by f; LIFO inside
   std::uint64_t open_entries = 0;
   auto push = [&](std::uint32_t id, std::uint64_t f) {
@@ -1236,6 +1243,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     }
     if (pending[id]) {  // the full bound, now that the node is popped
       pending[id] = 0;
+      // wit holds the image of the parent's witness (already unpacked into cells).
       std::int32_t win[4] = {-1, -1, -1, -1}, wout[4] = {-1, -1, -1, -1};
       if (A.has_quads && wit[id] != ~std::uint64_t{0})
         for (int k = 0; k < 4; ++k) win[k] = static_cast<std::int32_t>((wit[id] >> (16 * k)) & 0xFFFF);
@@ -1282,9 +1290,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       }
     }
     const std::uint32_t hp = hval[id];
-    std::int32_t pw[4] = {-1, -1, -1, -1};
-    if (A.has_quads && wit[id] != ~std::uint64_t{0})
-      for (int k = 0; k < 4; ++k) pw[k] = static_cast<std::int32_t>((wit[id] >> (16 * k)) & 0xFFFF);
+    const std::uint64_t pw = A.has_quads ? wit[id] : ~std::uint64_t{0};  // the node's worst quadruple
     ++r.nodes_expanded;
     if (limits.max_nodes && r.nodes_expanded > limits.max_nodes) {
       best_plan_into_result();
@@ -1340,20 +1346,13 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         child_cells.clear();
         for_each_bit(child.data(), words, [&](std::int32_t c) { child_cells.push_back(c); });
         // One command lowers the true distance by at most one: hp - 1 is a valid start.
-        std::int32_t win[4] = {-1, -1, -1, -1};
-        if (pw[0] >= 0) {
-          for (int k = 0; k < 4; ++k) win[k] = A.step(a, pw[k]);
-          for (int x = 0; x < 4; ++x)
-            for (int y = x + 1; y < 4; ++y)
-              if (win[x] == win[y]) win[0] = -1;  // merged: no longer a quadruple
-        }
+        std::int32_t win[4];
+        witness_image(A, a, pw, win);
         const std::uint32_t known = hp > 0 ? hp - 1 : 0;
         std::uint32_t hl = 0;
         if (nb) {
-          std::uint8_t floor[64], out[64];
-          const std::uint8_t* pb = bval.data() + static_cast<std::size_t>(id) * nb;
-          for (std::size_t b = 0; b < nb; ++b)
-            floor[b] = static_cast<std::uint8_t>(pb[b] - ((A.axes[b].cost_mask >> a & 1u) && pb[b] > 0 ? 1 : 0));
+          std::uint8_t floor[max_axes], out[max_axes];
+          axis_floors(A, bval.data() + static_cast<std::size_t>(id) * nb, a, floor);
           hl = axis_bound(A, child_cells, child.data(), floor, out);
           bval.insert(bval.end(), out, out + nb);
         }
