@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <map>
 #include <queue>
 #include <random>
@@ -98,8 +99,10 @@ struct Case {
   int count;
 };
 
+// adjust (optional): changes the options for one world before its search.
 void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, const plan::ExactOptions& eo = {},
-                      const std::string& strategy_word = "", int* with_word_out = nullptr) {
+                      const std::string& strategy_word = "", int* with_word_out = nullptr,
+                      const std::function<void(const Engine&, plan::ExactOptions&)>& adjust = {}) {
   std::mt19937_64 rng(seed0);
   int found = 0, infeasible = 0, with_word = 0;
   for (int k = 0; k < cs.count; ++k) {
@@ -111,7 +114,9 @@ void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, con
     const auto want = oracle(w, cs.model);
     Limits lim;
     lim.max_seconds = 20;
-    auto r = plan::exact_search(e, e.start(), lim, eo);
+    plan::ExactOptions options = eo;
+    if (adjust) adjust(e, options);
+    auto r = plan::exact_search(e, e.start(), lim, options);
     if (!strategy_word.empty() && r.strategy.find(strategy_word) != std::string::npos) ++with_word;
     if (with_word_out) *with_word_out = with_word;
     if (want) {
@@ -171,6 +176,29 @@ TEST(ExactSearch, MatchesBruteForceWithQuadruplesFirst) {
   int used = 0;
   run_differential(cs, 19, false, eo, "quadruples", &used);
   EXPECT_GT(used, cs.count / 2);  // the quadruple table was really in force
+}
+
+TEST(ExactSearch, MatchesBruteForceFromAPoorUpperBound) {
+  // The only upper bound is an optimal plan padded with six commands (a collected swarm
+  // stays collected), so the search must find shorter plans itself, with every bound in
+  // force (quadruples from the start); an inadmissible bound would stop it early.
+  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 80};
+  cs.opt.max_width = 6;
+  cs.opt.max_height = 5;
+  cs.opt.obstacle_density = 0.25;
+  plan::ExactOptions eo;
+  eo.quadruples_after = 0;
+  eo.greedy_incumbent = false;
+  int used = 0;
+  run_differential(cs, 29, false, eo, "quadruples", &used, [](const Engine& e, plan::ExactOptions& o) {
+    auto best = plan::exact_search(e, e.start(), Limits{});
+    if (!best.has_plan) return;
+    Plan padded = best.plan;
+    const auto dirs = e.world().directions();
+    for (std::size_t k = 0; k < 6; ++k) padded.push_back(dirs[k % dirs.size()]);
+    o.incumbent = padded;
+  });
+  EXPECT_GT(used, cs.count / 2);
 }
 
 TEST(ExactSearch, MatchesBruteForceWithoutAxisBounds) {

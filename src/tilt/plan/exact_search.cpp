@@ -39,6 +39,7 @@
 
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/exact_store.hpp"
+#include "tilt/plan/fast_popcount.hpp"
 
 namespace tilt::plan {
 namespace {
@@ -569,12 +570,6 @@ void for_each_bit(const std::uint64_t* w, std::size_t words, F&& f) {
   }
 }
 
-std::size_t popcount(const std::uint64_t* w, std::size_t words) {
-  std::size_t c = 0;
-  for (std::size_t k = 0; k < words; ++k) c += static_cast<std::size_t>(std::popcount(w[k]));
-  return c;
-}
-
 void image(const Automaton& A, int a, const std::uint64_t* in, std::uint64_t* out, std::size_t words) {
   std::fill(out, out + words, 0);
   const std::int32_t* nx = A.next.data() + static_cast<std::size_t>(a) * A.n;
@@ -585,7 +580,7 @@ void image(const Automaton& A, int a, const std::uint64_t* in, std::uint64_t* ou
 }
 
 bool is_goal(const Automaton& A, const std::uint64_t* w, std::size_t words) {
-  const std::size_t c = popcount(w, words);
+  const std::size_t c = detail::popcount_words(w, words);
   if (c == 0) return true;
   if (c > 1) return false;
   if (A.cell < 0) return true;
