@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <thread>
@@ -876,14 +877,18 @@ void axis_floors(const Automaton& A, const std::uint8_t* parent, int a, std::uin
 }
 
 // Forward beam guided by the search's own bounds: from the start, keep per depth the
-// `width` children with the smallest lower bound (then the fewest particles), until a
-// collected configuration appears. Used for the upper bound once the quadruple table
+// `width` children with the smallest key, until a collected configuration appears. The
+// key is the lower bound h (ties: fewer particles) or, with particle_weight w > 0, h + w *
+// log2(particles) (ties: smaller h): the bound of a large configuration underestimates
+// more, and neither ranking wins everywhere (random polyominoes: the second finds the
+// optimum of 150/1 and 150/3, the first a shorter plan of 200/2). Used for the upper bound once the quadruple table
 // exists: the exact bounds steer it far better than the backward beam's set sizes, and
 // on the hard instances the last A* bucket (f = the optimum) is mostly spent looking for
 // a plan of that length when the incumbent is one command longer. Returns the letters
 // of a plan shorter than `below`, or nothing.
 std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint64_t* start, std::size_t width,
-                                             std::uint64_t below, const Deadline& clock, double seconds) {
+                                             double particle_weight, std::uint64_t below, const Deadline& clock,
+                                             double seconds) {
   const std::size_t W = A.words, nb = A.axes.size();
   struct Node {
     std::uint32_t parent;
@@ -952,6 +957,11 @@ std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint
     std::vector<std::uint32_t> order(next.size());
     for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
     auto better = [&](std::uint32_t x, std::uint32_t y) {
+      if (particle_weight > 0) {
+        const double kx = next[x].h + particle_weight * std::log2(static_cast<double>(next[x].particles)),
+                     ky = next[y].h + particle_weight * std::log2(static_cast<double>(next[y].particles));
+        if (kx != ky) return kx < ky;
+      }
       return next[x].h != next[y].h ? next[x].h < next[y].h : next[x].particles < next[y].particles;
     };
     if (order.size() > width) {
@@ -1193,22 +1203,27 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       goal_parent = detail::ConfigStore::no_node;
     }
   };
-  // The forward beam's plan as a tighter upper bound (see forward_beam), with the
-  // quadruple table in force; at most a tenth of the time left.
+  // The forward beams' plans as tighter upper bounds (see forward_beam: both rankings),
+  // with the quadruple table in force; together at most a tenth of the time left.
   auto run_forward_beam = [&]() {
     if (!options.greedy_incumbent || options.forward_beam_width == 0 || !A.has_quads) return;
     const double left = limits.max_seconds > 0 ? limits.max_seconds - clock.elapsed() : 0;
     if (limits.max_seconds > 0 && left <= 0) return;
-    auto f = forward_beam(A, s.data(), options.forward_beam_width, best_len, clock,
-                          limits.max_seconds > 0 ? clock.elapsed() + left / 10 : 0);
-    bounds += std::string(bounds.empty() ? "" : ", ") + "forward beam " + (f ? std::to_string(f->size()) : std::string("none"));
-    if (f && f->size() < best_len) {
-      r.plan = letters_to_plan(*f);
-      r.has_plan = true;
-      best_len = f->size();
-      goal_parent = detail::ConfigStore::no_node;
-      if (best_len < ub) ub = best_len;
+    std::string found;
+    const std::uint64_t below = best_len;  // each beam on its own (a tighter cut changes what a beam keeps)
+    for (const double weight : {0.0, 3.0}) {
+      auto f = forward_beam(A, s.data(), options.forward_beam_width, weight, below, clock,
+                            limits.max_seconds > 0 ? clock.elapsed() + left / 20 : 0);
+      found += std::string(found.empty() ? "" : "/") + (f ? std::to_string(f->size()) : std::string("none"));
+      if (f && f->size() < best_len) {
+        r.plan = letters_to_plan(*f);
+        r.has_plan = true;
+        best_len = f->size();
+        goal_parent = detail::ConfigStore::no_node;
+        if (best_len < ub) ub = best_len;
+      }
     }
+    bounds += std::string(bounds.empty() ? "" : ", ") + "forward beams " + found;
   };
   if (A.has_quads) run_forward_beam();
   while (true) {
