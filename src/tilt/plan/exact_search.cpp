@@ -47,6 +47,10 @@ namespace {
 
 constexpr std::uint16_t inf16 = 0xFFFF;
 constexpr std::uint64_t no_bound = std::numeric_limits<std::uint64_t>::max();
+// Largest quadruple table (entries = bytes): n <= 317 free cells. For 300 cells the build
+// took 50 s (one core free) and solved 300-cell polyominoes that the triple bound left
+// 2-18 commands apart within 300 s (docs/benchmarks.md).
+constexpr std::uint64_t max_quadruples = 400'000'000;
 
 std::uint64_t mib(std::uint64_t bytes) { return (bytes + (1u << 20) - 1) >> 20; }
 
@@ -416,7 +420,7 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t count = n * (n - 1) * (n - 2) * (n - 3) / 24;
   const std::uint64_t bytes = count * (1 + 10);  // table + bucket entries (estimate)
-  if (count > 80'000'000 || (memory_limit && A.memory_bytes() + bytes > memory_limit)) return;
+  if (count > max_quadruples || (memory_limit && A.memory_bytes() + bytes > memory_limit)) return;
   A.b4.resize(n + 1);
   for (std::uint64_t k = 0; k <= n; ++k) A.b4[k] = k >= 4 ? k * (k - 1) * (k - 2) * (k - 3) / 24 : 0;
   A.quad.assign(count, 255);
@@ -881,8 +885,9 @@ void axis_floors(const Automaton& A, const std::uint8_t* parent, int a, std::uin
 // key is the lower bound h (ties: fewer particles) or, with particle_weight w > 0, h + w *
 // log2(particles) (ties: smaller h): the bound of a large configuration underestimates
 // more, and neither ranking wins everywhere (random polyominoes: the second finds the
-// optimum of 150/1 and 150/3, the first a shorter plan of 200/2). Used for the upper bound once the quadruple table
-// exists: the exact bounds steer it far better than the backward beam's set sizes, and
+// optimum of 150/1 and 150/3, the first a shorter plan of 200/2). Used for the upper
+// bound once the quadruple table exists: the exact bounds steer it far better than the
+// backward beam's set sizes, and
 // on the hard instances the last A* bucket (f = the optimum) is mostly spent looking for
 // a plan of that length when the incumbent is one command longer. Returns the letters
 // of a plan shorter than `below`, or nothing.
@@ -1159,7 +1164,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   if (options.quadruples && A.all.has_triples && !A.has_quads && A.n >= 4) {
     const auto n = static_cast<std::uint64_t>(A.n);
     const std::uint64_t quads = n * (n - 1) * (n - 2) * (n - 3) / 24;
-    if (quads <= 80'000'000)
+    if (quads <= max_quadruples)
       phase_budget = options.quadruples_after ? *options.quadruples_after : std::max<std::uint64_t>(10'000, quads / 2000);
   }
   auto init_search = [&](std::uint32_t h_root, const std::int32_t* w_root) {
