@@ -414,17 +414,34 @@ inline void sort4(std::int32_t* y) {
 // each BFS level are split over the machine's cores (up to four threads): each thread
 // seeds its own slice of the table, and the BFS updates are relaxed atomic byte stores
 // (two threads lowering the same entry both write d + 1, at worst queueing it twice).
-// `seconds`: absolute deadline on `clock` (0 = none); an unfinished table is dropped.
-void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds) {
+// `seconds`: absolute deadline on `clock` (0 = none), checked by every thread every 64
+// entries (a level of a 300-cell table takes seconds); an unfinished table is dropped.
+// `held`: raised to the most bytes the build held at once (the table and its buckets),
+// so that the caller's peak includes a table that was dropped.
+void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds, std::uint64_t& held) {
   if (!A.all.has_triples || A.n < 4) return;
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t count = n * (n - 1) * (n - 2) * (n - 3) / 24;
   const std::uint64_t bytes = count * (1 + 10);  // table + bucket entries (estimate)
   if (count > max_quadruples || (memory_limit && A.memory_bytes() + bytes > memory_limit)) return;
+  const std::uint64_t base = A.memory_bytes();  // what the automaton held before
   A.b4.resize(n + 1);
   for (std::uint64_t k = 0; k <= n; ++k) A.b4[k] = k >= 4 ? k * (k - 1) * (k - 2) * (k - 3) / 24 : 0;
   A.quad.assign(count, 255);
   const unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  std::atomic<bool> late{false};
+  auto past = [&]() {
+    if (late.load(std::memory_order_relaxed)) return true;
+    if (seconds > 0 && clock.elapsed() > seconds) late.store(true, std::memory_order_relaxed);
+    return late.load(std::memory_order_relaxed);
+  };
+  auto drop = [&]() { std::vector<std::uint8_t>().swap(A.quad); };
+  auto note_held = [&](const auto& lists) {
+    std::uint64_t b = base + A.quad.capacity();
+    for (const auto& l : lists)
+      for (const auto& v : l) b += v.capacity() * 8;
+    held = std::max(held, b);
+  };
   using Buckets = std::vector<std::vector<std::uint64_t>>;
   auto pack = [](std::uint64_t i, std::uint64_t j, std::uint64_t k, std::uint64_t l) {
     return i | (j << 16) | (k << 32) | (l << 48);
@@ -441,6 +458,7 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
   std::vector<Buckets> local(threads, Buckets(256));
   run([&](unsigned t) {
     for (std::int32_t l = 3 + static_cast<std::int32_t>(t); l < A.n; l += static_cast<std::int32_t>(threads)) {
+      if (past()) return;
       std::size_t idx = A.b4[static_cast<std::size_t>(l)];
       for (std::int32_t k = 2; k < l; ++k)
         for (std::int32_t j = 1; j < k; ++j)
@@ -467,6 +485,8 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
           }
     }
   });
+  note_held(local);
+  if (past()) return drop();
   Buckets bucket(256);
   for (auto& lb : local)
     for (std::size_t d = 0; d < 256; ++d) {
@@ -479,10 +499,7 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
   };
   std::vector<std::vector<std::uint64_t>> next_local(threads);
   for (std::uint32_t d = 1; d < 254; ++d) {
-    if (seconds > 0 && clock.elapsed() > seconds) {
-      std::vector<std::uint8_t>().swap(A.quad);
-      return;
-    }
+    if (past()) return drop();
     const auto& cur = bucket[d];
     const std::size_t per = (cur.size() + threads - 1) / threads;
     run([&](unsigned t) {
@@ -494,6 +511,7 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
       auto& out = next_local[t];
       const std::size_t lo = std::min(cur.size(), t * per), hi = std::min(cur.size(), lo + per);
       for (std::size_t e0 = lo; e0 < hi; e0 += chunk) {
+        if (past()) return;
         const std::size_t e1 = std::min(hi, e0 + chunk);
         for (std::size_t e = e0; e < e1; ++e) {
           const std::uint64_t pk = cur[e];
@@ -530,6 +548,13 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
         }
       }
     });
+    {
+      std::uint64_t b = base + A.quad.capacity();
+      for (const auto& v : bucket) b += v.capacity() * 8;
+      for (const auto& v : next_local) b += v.capacity() * 8;
+      held = std::max(held, b);
+    }
+    if (past()) return drop();
     for (auto& v : next_local) {
       bucket[d + 1].insert(bucket[d + 1].end(), v.begin(), v.end());
       v.clear();
@@ -1033,11 +1058,12 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     else r.strategy = "astar-pairs";
     if (nb) r.strategy += "+axes";
   };
+  std::uint64_t peak = 0;  // the most bytes held at once (a dropped quadruple build included)
   if (options.quadruples && options.quadruples_after && *options.quadruples_after == 0)
     build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
-                limits.max_seconds > 0 ? limits.max_seconds / 2 : 0);
+                limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, peak);
   name_strategy();
-  std::uint64_t peak = A.memory_bytes();
+  peak = std::max(peak, A.memory_bytes());
 
   // Start configuration over dense indices.
   std::vector<std::uint64_t> s(words, 0);
@@ -1282,8 +1308,13 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (phase_budget && ++phase_nodes > phase_budget) {
       phase_budget = 0;
       // The build may use the rest of the time limit (the deadline is absolute).
-      build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
-                  limits.max_seconds);
+      {
+        std::uint64_t held = 0;  // the build's bytes on top of the search's
+        const std::uint64_t before = memory_now() - A.memory_bytes();
+        build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
+                    limits.max_seconds, held);
+        peak = std::max(peak, before + held);
+      }
       if (A.has_quads) {
         name_strategy();
         r.strategy += " (after " + std::to_string(r.nodes_expanded) + " nodes with triples)";
