@@ -148,6 +148,15 @@ void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, con
   EXPECT_GT(found, cs.count / 4);
 }
 
+// Every cell full, small particles, discrete moves, worlds of up to width x 5 cells.
+Case discrete_full(int count, int width) {
+  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, count};
+  cs.opt.max_width = width;
+  cs.opt.max_height = 5;
+  cs.opt.obstacle_density = 0.25;
+  return cs;
+}
+
 TEST(ExactSearch, MatchesBruteForceSmallDiscrete) {
   Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 160};
   cs.opt.max_width = 5;
@@ -167,10 +176,7 @@ TEST(ExactSearch, MatchesBruteForceSmallDiscretePartialStart) {
 }
 
 TEST(ExactSearch, MatchesBruteForceWithQuadruplesFirst) {
-  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 80};
-  cs.opt.max_width = 5;
-  cs.opt.max_height = 5;
-  cs.opt.obstacle_density = 0.25;
+  const Case cs = discrete_full(80, 5);
   plan::ExactOptions eo;
   eo.quadruples_after = 0;
   int used = 0;
@@ -182,10 +188,7 @@ TEST(ExactSearch, MatchesBruteForceFromAPoorUpperBound) {
   // The only upper bound is an optimal plan padded with six commands (a collected swarm
   // stays collected), so the search must find shorter plans itself, with every bound in
   // force (quadruples from the start); an inadmissible bound would stop it early.
-  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 80};
-  cs.opt.max_width = 6;
-  cs.opt.max_height = 5;
-  cs.opt.obstacle_density = 0.25;
+  const Case cs = discrete_full(80, 6);
   plan::ExactOptions eo;
   eo.quadruples_after = 0;
   eo.greedy_incumbent = false;
@@ -203,10 +206,7 @@ TEST(ExactSearch, MatchesBruteForceFromAPoorUpperBound) {
 
 TEST(ExactSearch, MatchesBruteForceWithoutAxisBounds) {
   // The plain merge-distance bounds alone (the axis letter counts are on everywhere else).
-  Case cs{Model{MoveKind::Discrete, ParticleSize::Small, false}, {}, 60};
-  cs.opt.max_width = 5;
-  cs.opt.max_height = 5;
-  cs.opt.obstacle_density = 0.25;
+  const Case cs = discrete_full(60, 5);
   plan::ExactOptions eo;
   eo.axis_bounds = false;
   int with_axes = 0;

@@ -48,8 +48,8 @@ namespace {
 constexpr std::uint16_t inf16 = 0xFFFF;
 constexpr std::uint64_t no_bound = std::numeric_limits<std::uint64_t>::max();
 // Largest quadruple table (entries = bytes): n <= 317 free cells. For 300 cells the build
-// took 50 s (one core free) and solved 300-cell polyominoes that the triple bound left
-// 2-18 commands apart within 300 s (docs/benchmarks.md).
+// took 50 s (one core free); with it two of five 300-cell polyominoes, whose triple-bound
+// runs had ended 7 and 15 commands apart, were solved within 300 s (docs/benchmarks.md).
 constexpr std::uint64_t max_quadruples = 400'000'000;
 
 std::uint64_t mib(std::uint64_t bytes) { return (bytes + (1u << 20) - 1) >> 20; }
@@ -436,13 +436,13 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
     return late.load(std::memory_order_relaxed);
   };
   auto drop = [&]() { std::vector<std::uint8_t>().swap(A.quad); };
-  auto note_held = [&](const auto& lists) {
-    std::uint64_t b = base + A.quad.capacity();
-    for (const auto& l : lists)
-      for (const auto& v : l) b += v.capacity() * 8;
-    held = std::max(held, b);
-  };
   using Buckets = std::vector<std::vector<std::uint64_t>>;
+  auto bytes_of = [](const Buckets& lists) {
+    std::uint64_t b = 0;
+    for (const auto& v : lists) b += v.capacity() * 8;
+    return b;
+  };
+  auto note_held = [&](std::uint64_t list_bytes) { held = std::max(held, base + A.quad.capacity() + list_bytes); };
   auto pack = [](std::uint64_t i, std::uint64_t j, std::uint64_t k, std::uint64_t l) {
     return i | (j << 16) | (k << 32) | (l << 48);
   };
@@ -485,7 +485,11 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
           }
     }
   });
-  note_held(local);
+  {
+    std::uint64_t b = 0;
+    for (const auto& lb : local) b += bytes_of(lb);
+    note_held(b);
+  }
   if (past()) return drop();
   Buckets bucket(256);
   for (auto& lb : local)
@@ -548,12 +552,7 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
         }
       }
     });
-    {
-      std::uint64_t b = base + A.quad.capacity();
-      for (const auto& v : bucket) b += v.capacity() * 8;
-      for (const auto& v : next_local) b += v.capacity() * 8;
-      held = std::max(held, b);
-    }
+    note_held(bytes_of(bucket) + bytes_of(next_local));
     if (past()) return drop();
     for (auto& v : next_local) {
       bucket[d + 1].insert(bucket[d + 1].end(), v.begin(), v.end());
@@ -912,10 +911,9 @@ void axis_floors(const Automaton& A, const std::uint8_t* parent, int a, std::uin
 // more, and neither ranking wins everywhere (random polyominoes: the second finds the
 // optimum of 150/1 and 150/3, the first a shorter plan of 200/2). Used for the upper
 // bound once the quadruple table exists: the exact bounds steer it far better than the
-// backward beam's set sizes, and
-// on the hard instances the last A* bucket (f = the optimum) is mostly spent looking for
-// a plan of that length when the incumbent is one command longer. Returns the letters
-// of a plan shorter than `below`, or nothing.
+// backward beam's set sizes, and on the hard instances the last A* bucket (f = the
+// optimum) is mostly spent looking for a plan of that length when the incumbent is one
+// command longer. Returns the letters of a plan shorter than `below`, or nothing.
 std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint64_t* start, std::size_t width,
                                              double particle_weight, std::uint64_t below, const Deadline& clock,
                                              double seconds) {
@@ -986,12 +984,11 @@ std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint
     // Keep the `width` best: smallest bound, then fewest particles.
     std::vector<std::uint32_t> order(next.size());
     for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::vector<double> key(particle_weight > 0 ? next.size() : 0);  // once per node, not per comparison
+    for (std::size_t k = 0; k < key.size(); ++k)
+      key[k] = next[k].h + particle_weight * std::log2(static_cast<double>(next[k].particles));
     auto better = [&](std::uint32_t x, std::uint32_t y) {
-      if (particle_weight > 0) {
-        const double kx = next[x].h + particle_weight * std::log2(static_cast<double>(next[x].particles)),
-                     ky = next[y].h + particle_weight * std::log2(static_cast<double>(next[y].particles));
-        if (kx != ky) return kx < ky;
-      }
+      if (!key.empty() && key[x] != key[y]) return key[x] < key[y];
       return next[x].h != next[y].h ? next[x].h < next[y].h : next[x].particles < next[y].particles;
     };
     if (order.size() > width) {
