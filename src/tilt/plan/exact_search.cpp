@@ -137,9 +137,10 @@ struct MergeTables {
   bool has_triples = false;
   bool saturated = false;
   // Triple index for the exact maximum over all triples: for each pair i < j and level t,
-  // the bitset of the cells c with D3(i, j, c) > t (third[((tri2(j) + i) * levels + t) *
-  // words ...]); pmax[i * n + j] = max over c of D3(i, j, c); far[(i * levels + t) *
-  // words ...] = bitset of the cells j with pmax(i, j) > t.
+  // the bitset of the cells c with D3(i, j, c) > t (third_row); pmax[i * n + j] = max over
+  // c of D3(i, j, c); far_row(i, t) = bitset of the cells j with pmax(i, j) > t. Level-major:
+  // the nodes of a search sit at a few levels, and one level of a 150-cell table (268 KB)
+  // stays in the cache where the whole table (13 MB) does not.
   std::vector<std::uint64_t> third;
   std::vector<std::uint8_t> pmax;
   std::vector<std::uint64_t> far;
@@ -149,6 +150,13 @@ struct MergeTables {
   std::vector<std::uint64_t> pair_far;
   int pair_levels = 0;
 
+  const std::uint64_t* third_row(std::size_t i, std::size_t j, std::size_t t) const {  // i < j
+    return third.data() + (t * (n * (n - 1) / 2) + tri2(j) + i) * words;
+  }
+  std::uint64_t* third_row(std::size_t i, std::size_t j, std::size_t t) {
+    return third.data() + (t * (n * (n - 1) / 2) + tri2(j) + i) * words;
+  }
+  const std::uint64_t* far_row(std::size_t i, std::size_t t) const { return far.data() + (t * n + i) * words; }
   std::uint16_t d(std::int32_t i, std::int32_t j) const {
     return pair[static_cast<std::size_t>(i) * n + static_cast<std::size_t>(j)];
   }
@@ -395,14 +403,17 @@ void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, con
     }
     for (std::int32_t i = 0; i < j; ++i) {
       // Row t = cells c with D3(i, j, c) > t: mark c in row D3 - 1, then suffix unions.
-      std::uint64_t* base = T.third.data() + (tri2(static_cast<std::uint64_t>(j)) + static_cast<std::size_t>(i)) * L * W;
+      const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
       for (std::int32_t c = 0; c < A.n; ++c) {
         if (c == i || c == j) continue;
         const std::uint32_t v = T.t3(i, j, c);
-        if (v > 0) base[(v - 1) * W + (static_cast<std::size_t>(c) >> 6)] |= std::uint64_t{1} << (c & 63);
+        if (v > 0) T.third_row(ui, uj, v - 1)[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
       }
-      for (std::size_t t = L - 1; t-- > 0;)
-        for (std::size_t w = 0; w < W; ++w) base[t * W + w] |= base[(t + 1) * W + w];
+      for (std::size_t t = L - 1; t-- > 0;) {
+        std::uint64_t* row = T.third_row(ui, uj, t);
+        const std::uint64_t* up = T.third_row(ui, uj, t + 1);
+        for (std::size_t w = 0; w < W; ++w) row[w] |= up[w];
+      }
     }
   }
   T.far.assign(n * L * W, 0);
@@ -411,7 +422,7 @@ void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, con
       if (i == j) continue;
       const int head = T.pmax[i * n + j];
       for (int t = 0; t < head; ++t)
-        T.far[(i * L + static_cast<std::size_t>(t)) * W + (j >> 6)] |= std::uint64_t{1} << (j & 63);
+        T.far[(static_cast<std::size_t>(t) * n + i) * W + (j >> 6)] |= std::uint64_t{1} << (j & 63);
     }
 }
 
@@ -704,7 +715,7 @@ std::uint32_t triple_scan(const MergeTables& T, const std::vector<std::int32_t>&
     for (std::size_t a = 0; a + 1 < m; ++a) {
       const auto i = static_cast<std::size_t>(cells[a]);
       if (h + 1 >= L) break;  // nothing can beat h
-      const std::uint64_t* f = T.far.data() + (i * L + h) * W;
+      const std::uint64_t* f = T.far_row(i, h);
       // Candidates j > i in the configuration with pmax(i, j) > h.
       for (std::size_t w = i >> 6; w < W; ++w) {
         std::uint64_t cand = f[w] & bits[w];
@@ -713,10 +724,9 @@ std::uint32_t triple_scan(const MergeTables& T, const std::vector<std::int32_t>&
           const std::size_t j = (w << 6) + static_cast<std::size_t>(std::countr_zero(cand));
           cand &= cand - 1;
           const std::size_t top = T.pmax[i * n + j];
-          const std::uint64_t* t = T.third.data() + (tri2(j) + i) * L * W;
           // Raise h while some third particle c of the configuration has D3(i, j, c) > h.
           while (h < top) {
-            const std::uint64_t* row = t + h * W;
+            const std::uint64_t* row = T.third_row(i, j, h);
             bool hit = false;
             for (std::size_t k = 0; k < W; ++k)
               if (row[k] & bits[k]) {
@@ -819,9 +829,8 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
   if (!A.has_quads || cells.size() < 4) return h;
   std::int32_t wk = -1;
   if (wi < A.all.n && t > 0) {  // the third particle: a cell of the configuration above level t - 1
-    const auto L = static_cast<std::size_t>(A.all.levels);
     const std::size_t W = A.words;
-    const std::uint64_t* row = A.all.third.data() + ((tri2(wj) + wi) * L + (t - 1)) * W;
+    const std::uint64_t* row = A.all.third_row(wi, wj, t - 1);
     for (std::size_t k = 0; k < W && wk < 0; ++k)
       if (row[k] & bits[k])
         wk = static_cast<std::int32_t>((k << 6) + static_cast<std::size_t>(std::countr_zero(row[k] & bits[k])));
