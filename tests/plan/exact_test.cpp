@@ -209,6 +209,39 @@ TEST(ExactSearch, MatchesBruteForceFromAPoorUpperBound) {
   EXPECT_GT(used, cs.count / 2);
 }
 
+TEST(ExactSearch, MatchesBruteForceWithShortOrNoFourthLists) {
+  // The local search over quadruples reads each triple's best fourth cells from a list and
+  // falls back to the table when none of them is in the configuration: lists of two cells
+  // make the fall-back frequent on these small worlds (full lists cover every cell there);
+  // without lists the triple scan seeds the quadruples. Set-up as in the test above.
+  for (int fourth_cells : {1, 0}) {
+    const Case cs = discrete_full(50, 6);
+    plan::ExactOptions eo;
+    eo.quadruples_after = 0;
+    eo.greedy_incumbent = false;
+    eo.fourth_cells = fourth_cells;
+    int used = 0;
+    run_differential(cs, 37 + static_cast<std::uint64_t>(fourth_cells), false, eo, "quadruples", &used,
+                     use_padded_optimum);
+    EXPECT_GT(used, cs.count / 2);
+  }
+}
+
+TEST(ExactSearch, FourthListsAgreeWithTheQuadrupleTable) {
+  // Every list entry against the table, and no unlisted cell above the list, on random
+  // polyominoes (full lists: 20 cells; short ones: 60 cells) and a maximal-move world.
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const World w = generate::random_polyomino(seed == 1 ? 20 : 60, seed);
+    for (auto mk : {MoveKind::Discrete, MoveKind::Maximal}) {
+      Engine e(w, Model{mk, ParticleSize::Small, false});
+      for (int cells : {42, 5}) EXPECT_EQ(plan::detail::fourth_list_errors(e, cells), 0) << "seed " << seed;
+    }
+  }
+  World tiny = generate::random_polyomino(6, 1);
+  EXPECT_EQ(plan::detail::fourth_list_errors(Engine(tiny, Model{MoveKind::Discrete, ParticleSize::Small, false}), 42),
+            -1);
+}
+
 TEST(ExactSearch, MatchesBruteForceWithoutAxisBounds) {
   // The plain merge-distance bounds alone (the axis letter counts are on everywhere else).
   const Case cs = discrete_full(60, 5);

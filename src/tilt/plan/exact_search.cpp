@@ -188,13 +188,27 @@ struct Automaton {
   std::vector<std::uint64_t> b4;
   bool has_quads = false;
   bool quad_saturated = false;
+  // Per triple a < b < c (index tri3(c) + tri2(b) + a): the fourth cells x with the largest
+  // D4({a, b, c, x}), largest first, so that the best fourth particle of a configuration
+  // is usually found in two cache lines instead of one table access per particle (with 20
+  // cells instead of 42, 13 % of the look-ups on a 150-cell polyomino fell back to the
+  // table, 1 % with 42).
+  struct alignas(128) Fourths {
+    static constexpr int size = 42;
+    std::uint16_t cell[size];
+    std::uint8_t value[size];
+    std::uint8_t count;
+    std::uint8_t unused[1];
+  };
+  static_assert(sizeof(Fourths) == 128);
+  std::vector<Fourths> fourths;
   std::vector<std::uint16_t> to_cell;  // distance of a lone particle to the asked cell
   std::int32_t cell = -1;              // dense index of the asked cell, or -1
 
   std::int32_t step(int a, std::int32_t c) const { return next[static_cast<std::size_t>(a) * n + c]; }
   std::uint64_t memory_bytes() const {
     std::uint64_t b = next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 + to_cell.capacity() * 2 +
-                      quad.capacity() + b4.capacity() * 8 + all.memory_bytes();
+                      quad.capacity() + b4.capacity() * 8 + fourths.capacity() * sizeof(Fourths) + all.memory_bytes();
     for (const auto& t : axes) b += t.memory_bytes();
     return b;
   }
@@ -494,7 +508,8 @@ inline void sort4(std::int32_t* y) {
 // entries (a level of a 300-cell table takes seconds); an unfinished table is dropped.
 // `held`: raised to the most bytes the build held at once (the table and its buckets),
 // so that the caller's peak includes a table that was dropped.
-void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds, std::uint64_t& held) {
+void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds, std::uint64_t& held,
+                 int fourth_cells) {
   if (!A.all.has_triples || A.n < 4) return;
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t count = n * (n - 1) * (n - 2) * (n - 3) / 24;
@@ -642,6 +657,58 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
       if (v == 255) v = 254;
   }
   A.has_quads = true;
+  // The fourth-cell lists, when they fit (128 bytes a triple: 70 MB for 150 cells).
+  const std::uint64_t triples = n * (n - 1) * (n - 2) / 6;
+  if (n < 8 || fourth_cells <= 0 ||
+      (memory_limit && A.memory_bytes() + triples * sizeof(Automaton::Fourths) > memory_limit))
+    return;
+  const auto list_size = static_cast<std::size_t>(std::min(fourth_cells, Automaton::Fourths::size));
+  A.fourths.resize(triples);
+  note_held(A.fourths.capacity() * sizeof(Automaton::Fourths));
+  run([&](unsigned t) {
+    // For each b < c, the values of all a < b and every fourth cell x, read in the table's
+    // order (consecutive a are consecutive entries), then the best Fourths::size per a.
+    std::vector<std::uint8_t> val;
+    std::vector<std::uint32_t> key;
+    for (std::int32_t c = 2 + static_cast<std::int32_t>(t); c < A.n; c += static_cast<std::int32_t>(threads)) {
+      if (past()) return;
+      const auto uc = static_cast<std::uint64_t>(c);
+      for (std::int32_t b = 1; b < c; ++b) {
+        const auto ub = static_cast<std::uint64_t>(b);
+        val.assign(ub * n, 0);
+        for (std::uint64_t x = 0; x < n; ++x) {
+          if (x == ub || x == uc) continue;
+          std::uint8_t* out = val.data() + x;
+          if (x > uc) {
+            const std::uint8_t* q = A.quad.data() + A.b4[x] + tri3(uc) + tri2(ub);
+            for (std::uint64_t a = 0; a < ub; ++a) out[a * n] = q[a];
+          } else if (x > ub) {
+            const std::uint8_t* q = A.quad.data() + A.b4[uc] + tri3(x) + tri2(ub);
+            for (std::uint64_t a = 0; a < ub; ++a) out[a * n] = q[a];
+          } else {  // x < b: (x, a, b, c) for a > x, (a, x, b, c) for a < x
+            const std::uint64_t top = A.b4[uc] + tri3(ub);
+            for (std::uint64_t a = 0; a < x; ++a) out[a * n] = A.quad[top + tri2(x) + a];
+            for (std::uint64_t a = x + 1; a < ub; ++a) out[a * n] = A.quad[top + tri2(a) + x];
+          }
+        }
+        for (std::uint64_t a = 0; a < ub; ++a) {
+          key.clear();
+          for (std::uint64_t x = 0; x < n; ++x)
+            if (x != a && x != ub && x != uc) key.push_back(static_cast<std::uint32_t>(val[a * n + x]) << 16 | static_cast<std::uint32_t>(x));
+          const std::size_t k = std::min(key.size(), list_size);
+          std::nth_element(key.begin(), key.begin() + static_cast<std::ptrdiff_t>(k - 1), key.end(), std::greater<>());
+          std::sort(key.begin(), key.begin() + static_cast<std::ptrdiff_t>(k), std::greater<>());
+          auto& f = A.fourths[tri3(uc) + tri2(ub) + a];
+          f.count = static_cast<std::uint8_t>(k);
+          for (std::size_t e = 0; e < k; ++e) {
+            f.cell[e] = static_cast<std::uint16_t>(key[e] & 0xFFFF);
+            f.value[e] = static_cast<std::uint8_t>(key[e] >> 16);
+          }
+        }
+      }
+    }
+  });
+  if (past()) std::vector<Automaton::Fourths>().swap(A.fourths);  // unfinished: not used
 }
 
 void set_target(Automaton& A, std::int32_t dense_cell) {
@@ -799,27 +866,35 @@ std::uint32_t triple_scan(const MergeTables& T, const std::vector<std::int32_t>&
   return h;
 }
 
-std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t h,
-                         std::int32_t ti, std::int32_t tj, std::int32_t tk, const std::int32_t* witness_in,
-                         std::int32_t* witness_out, std::uint32_t enough);
+std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
+                         std::uint32_t h, std::int32_t ti, std::int32_t tj, std::int32_t tk,
+                         const std::int32_t* witness_in, int witnesses, std::int32_t* witness_out, std::uint32_t enough);
 
 // Lower bound for the configuration whose cells are `cells` (ascending dense indices,
 // `bits` the same set as a bitset); `known` is a bound already known to hold (e.g. the
 // parent's bound minus one), `triple_floor` one for the triple maximum alone; the triple
-// maximum goes to `triple_out`. inf16 when some pair (or triple) can never merge.
-// The plain merge distances: the exact maximum over all triples (triple_scan), then the
-// quadruples (quad_bound) when their table exists; and, when a cell is asked for, the
-// distance of every particle to it. Any maximum over merge distances of
-// sub-configurations is admissible; the maximum over all triples is also consistent.
+// maximum (or the floor, when the triples were not scanned) goes to `triple_out`. inf16
+// when some pair (or triple) can never merge. `witness_in` holds `witnesses` quadruples
+// (4 cells each, the first -1 when absent) to start the quadruple part from.
+// The plain merge distances: the triple maximum (triple_scan), then the quadruples
+// (quad_bound) when their table exists; and, when a cell is asked for, the distance of
+// every particle to it. Any maximum over merge distances of sub-configurations is
+// admissible; the maximum over all triples is also consistent.
 std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
                           std::uint32_t triple_floor, std::uint32_t known, const std::int32_t* witness_in,
-                          std::int32_t* witness_out, std::uint32_t* triple_out, std::uint32_t enough = inf16) {
+                          int witnesses, std::int32_t* witness_out, std::uint32_t* triple_out,
+                          std::uint32_t enough = inf16) {
   if (witness_out) witness_out[0] = -1;
-  std::size_t wi, wj;
-  // The triple scan starts from its own floor (the parent's triple maximum minus one),
-  // not from `known`: started higher it would often raise nothing and so find no worst
-  // triple to seed the quadruple bound (measured: 2-3 times more nodes).
-  const std::uint32_t t = triple_scan(A.all, cells, bits, triple_floor, wi, wj, enough);
+  bool climb = !A.fourths.empty() && cells.size() > 8;
+  if (climb) {
+    climb = false;
+    for (int x = 0; x < witnesses; ++x) climb = climb || witness_in[4 * x] >= 0;
+  }
+  // With the fourth-cell lists and a witness to climb from, the triple scan is skipped: it
+  // raised the bound above `known` on under 8 % of the nodes (150-cell polyominoes) and was
+  // there to find a triple to start the quadruples from.
+  std::size_t wi = A.all.n, wj = A.all.n;
+  const std::uint32_t t = climb ? triple_floor : triple_scan(A.all, cells, bits, triple_floor, wi, wj, enough);
   if (triple_out) *triple_out = t;
   if (t == inf16) return inf16;
   std::uint32_t h = std::max(known, t);
@@ -827,6 +902,9 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
   if (A.cell >= 0)
     for (auto c : cells) h = std::max<std::uint32_t>(h, A.to_cell[static_cast<std::size_t>(c)]);
   if (!A.has_quads || cells.size() < 4) return h;
+  // The triple scan starts from its own floor (the parent's triple maximum minus one),
+  // not from `known`: started higher it would often raise nothing and so find no worst
+  // triple to seed the quadruple bound (measured: 2-3 times more nodes).
   std::int32_t wk = -1;
   if (wi < A.all.n && t > 0) {  // the third particle: a cell of the configuration above level t - 1
     const std::size_t W = A.words;
@@ -835,8 +913,8 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
       if (row[k] & bits[k])
         wk = static_cast<std::int32_t>((k << 6) + static_cast<std::size_t>(std::countr_zero(row[k] & bits[k])));
   }
-  return quad_bound(A, cells, h, wk >= 0 ? static_cast<std::int32_t>(wi) : -1, static_cast<std::int32_t>(wj), wk,
-                    witness_in, witness_out, enough);
+  return quad_bound(A, cells, bits, h, wk >= 0 ? static_cast<std::int32_t>(wi) : -1, static_cast<std::int32_t>(wj), wk,
+                    witness_in, witnesses, witness_out, enough);
 }
 
 // Axis bound. For an axis (u/d, l/r or f/b), D_X(S) is the fewest letters of that axis
@@ -864,20 +942,47 @@ std::uint32_t axis_bound(const Automaton& A, const std::vector<std::int32_t>& ce
   return sum;
 }
 
-// The quadruple part of the bound: all quadruples of a small configuration; otherwise the
-// caller's witness quadruple (the image of the parent's worst quadruple) and the worst
-// triple (ti, tj, tk; ti < 0 when unknown) with every fourth particle. The worst
-// quadruple found goes to witness_out.
-std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& cells, std::uint32_t h,
-                         std::int32_t ti, std::int32_t tj, std::int32_t tk, const std::int32_t* witness_in,
-                         std::int32_t* witness_out, std::uint32_t enough) {
+// The best fourth particle for the triple a < b < c of a configuration: the largest
+// D4({a, b, c, x}) over its other particles x, when it is above `floor`; {0, -1} otherwise.
+// From the triple's fourth-cell list (two cache lines) unless every listed cell is outside
+// the configuration and could still beat `floor`; then one table access per particle.
+std::pair<std::uint32_t, std::int32_t> best_fourth(const Automaton& A, const std::vector<std::int32_t>& cells,
+                                                   const std::uint64_t* bits, const std::int32_t* t,
+                                                   std::uint32_t floor) {
+  const auto& f = A.fourths[tri3(static_cast<std::uint64_t>(t[2])) + tri2(static_cast<std::uint64_t>(t[1])) +
+                            static_cast<std::size_t>(t[0])];
+  for (int e = 0; e < f.count; ++e) {
+    if (f.value[e] <= floor) return {0, -1};
+    const std::int32_t x = f.cell[e];
+    if ((bits[x >> 6] >> (x & 63)) & 1u) return {f.value[e], x};
+  }
+  if (f.count + 3 == A.n) return {0, -1};  // the list holds every other cell
+  std::pair<std::uint32_t, std::int32_t> best{0, -1};
+  for (auto x : cells) {
+    if (x == t[0] || x == t[1] || x == t[2]) continue;
+    const std::uint32_t v = A.q4(t[0], t[1], t[2], x);
+    if (v > floor && v > best.first) best = {v, x};
+  }
+  return best;
+}
+
+// The quadruple part of the bound: all quadruples of a small configuration. Otherwise,
+// with the fourth-cell lists, a local search from each witness quadruple and from the
+// worst triple (ti, tj, tk; ti < 0 when unknown) with its best fourth particle: replace
+// one cell of the quadruple by the best fourth particle of the other three while that
+// raises its distance. Without the lists: the witnesses, and the worst triple with every
+// fourth particle. The worst quadruple found goes to witness_out.
+std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& cells, const std::uint64_t* bits,
+                         std::uint32_t h, std::int32_t ti, std::int32_t tj, std::int32_t tk,
+                         const std::int32_t* witness_in, int witnesses, std::int32_t* witness_out, std::uint32_t enough) {
   const std::uint32_t dead = A.quad_saturated ? 256 : 255;
   const std::size_t m = cells.size();
-  auto take = [&](std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) {
-    const std::uint32_t v = A.q4(a, b, c, d);
-    if (v > h || (witness_out && witness_out[0] < 0)) {
-      if (v > h) h = v;
-      if (witness_out) {
+  std::uint32_t worst = 0;  // the distance of the worst quadruple found
+  auto take = [&](std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d, std::uint32_t v) {
+    h = std::max(h, v);
+    if (witness_out && (v > worst || witness_out[0] < 0)) {
+      worst = v;
+      {
         witness_out[0] = a;
         witness_out[1] = b;
         witness_out[2] = c;
@@ -889,14 +994,58 @@ std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& ce
     for (std::size_t a = 0; a + 3 < m; ++a)
       for (std::size_t b = a + 1; b + 2 < m; ++b)
         for (std::size_t c = b + 1; c + 1 < m; ++c)
-          for (std::size_t d = c + 1; d < m; ++d) take(cells[a], cells[b], cells[c], cells[d]);
+          for (std::size_t d = c + 1; d < m; ++d)
+            take(cells[a], cells[b], cells[c], cells[d], A.q4(cells[a], cells[b], cells[c], cells[d]));
     return h >= dead ? inf16 : h;
   }
-  if (witness_in && witness_in[0] >= 0) take(witness_in[0], witness_in[1], witness_in[2], witness_in[3]);
+  if (!A.fourths.empty()) {
+    auto climb = [&](std::int32_t* q, std::uint32_t v) {
+      take(q[0], q[1], q[2], q[3], v);
+      for (int round = 0; round < 8 && h < enough && v < dead; ++round) {
+        std::uint32_t best = v;
+        std::int32_t next[4];
+        for (int drop = 0; drop < 4; ++drop) {
+          std::int32_t t[3];
+          for (int y = 0, z = 0; y < 4; ++y)
+            if (y != drop) t[z++] = q[y];
+          std::sort(t, t + 3);
+          const auto [u, x] = best_fourth(A, cells, bits, t, best);
+          if (x < 0) continue;
+          best = u;
+          std::copy(t, t + 3, next);
+          next[3] = x;
+        }
+        if (best == v) break;
+        std::copy(next, next + 4, q);
+        v = best;
+        take(q[0], q[1], q[2], q[3], v);
+      }
+    };
+    for (int w = 0; w < witnesses && h < enough; ++w) {
+      if (witness_in[4 * w] < 0) continue;
+      std::int32_t q[4];
+      std::copy(witness_in + 4 * w, witness_in + 4 * w + 4, q);
+      climb(q, A.q4(q[0], q[1], q[2], q[3]));
+    }
+    if (ti >= 0 && h < enough) {
+      std::int32_t q[4] = {ti, tj, tk, -1};
+      std::sort(q, q + 3);
+      const auto [u, x] = best_fourth(A, cells, bits, q, 0);
+      if (x >= 0) {
+        q[3] = x;
+        climb(q, u);
+      }
+    }
+    return h >= dead ? inf16 : h;
+  }
+  for (int w = 0; w < witnesses; ++w) {
+    const std::int32_t* q = witness_in + 4 * w;
+    if (q[0] >= 0) take(q[0], q[1], q[2], q[3], A.q4(q[0], q[1], q[2], q[3]));
+  }
   if (ti >= 0)
     for (auto x : cells) {
       if (h >= enough) break;
-      if (x != ti && x != tj && x != tk) take(ti, tj, tk, x);
+      if (x != ti && x != tj && x != tk) take(ti, tj, tk, x, A.q4(ti, tj, tk, x));
     }
   return h >= dead ? inf16 : h;
 }
@@ -1005,7 +1154,7 @@ Scan full_scan(const Automaton& A, const std::vector<std::int32_t>& cells, const
                std::uint32_t triple_floor, std::uint32_t known, const std::int32_t* win, std::uint32_t enough) {
   Scan sc;
   sc.done = true;
-  sc.h = lower_bound(A, cells, bits, triple_floor, known, win[0] >= 0 ? win : nullptr, sc.worst, &sc.t, enough);
+  sc.h = lower_bound(A, cells, bits, triple_floor, known, win, 2, sc.worst, &sc.t, enough);
   second_witness(A, win, sc.worst, sc.kept);
   return sc;
 }
@@ -1062,7 +1211,7 @@ std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint
   cells_of(start);
   std::int32_t w0[4] = {-1, -1, -1, -1};
   std::uint32_t t0 = 0;
-  const std::uint32_t h0 = std::max(lower_bound(A, cells, start, 0, 0, nullptr, w0, &t0),
+  const std::uint32_t h0 = std::max(lower_bound(A, cells, start, 0, 0, nullptr, 0, w0, &t0),
                                     nb ? axis_bound(A, cells, start, nullptr, axes[0].data()) : 0u);
   levels[0].push_back({0, -1, h0, t0, cells.size(), pack_witness(w0)});
   std::vector<std::uint64_t> child(W);
@@ -1095,7 +1244,7 @@ std::optional<std::vector<int>> forward_beam(const Automaton& A, const std::uint
         witness_image(A, a, cur[b].witness, win);
         std::uint32_t t = 0;
         std::uint32_t h = lower_bound(A, cells, child.data(), cur[b].t > 0 ? cur[b].t - 1 : 0, cur[b].h > 0 ? cur[b].h - 1 : 0,
-                                      win[0] >= 0 ? win : nullptr, wout, &t);
+                                      win, 1, wout, &t);
         if (h == inf16) continue;
         std::uint8_t floor[max_axes], out[max_axes];
         axis_floors(A, cur_ax.data() + std::size_t{b} * nb, a, floor);
@@ -1184,7 +1333,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::uint64_t peak = 0;  // the most bytes held at once (a dropped quadruple build included)
   if (options.quadruples && options.quadruples_after && *options.quadruples_after == 0)
     build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
-                limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, peak);
+                limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, peak, options.fourth_cells);
   name_strategy();
   peak = std::max(peak, A.memory_bytes());
 
@@ -1218,7 +1367,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::vector<std::uint8_t> b0(nb);
   const std::uint32_t hl0 = nb ? axis_bound(A, cells, s.data(), nullptr, b0.data()) : 0;
   std::uint32_t t0 = 0;
-  std::uint32_t h0 = lower_bound(A, cells, s.data(), 0, 0, nullptr, w0, &t0);
+  std::uint32_t h0 = lower_bound(A, cells, s.data(), 0, 0, nullptr, 0, w0, &t0);
   if (h0 != inf16) h0 = std::max(h0, hl0);
   if (h0 == inf16) return finish(Status::Infeasible, "two particles can never be merged (pair graph)");
   r.lower_bound = h0;
@@ -1494,7 +1643,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
           std::uint64_t held = 0;  // the build's bytes on top of the search's
           const std::uint64_t before = memory_now() - A.memory_bytes();
           build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
-                      limits.max_seconds, held);
+                      limits.max_seconds, held, options.fourth_cells);
           peak = std::max(peak, before + held);
         }
         if (A.has_quads) {
@@ -1502,7 +1651,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
           r.strategy += " (after " + std::to_string(r.nodes_expanded) + " nodes with triples)";
           std::int32_t w1[4] = {-1, -1, -1, -1};
           const std::uint32_t h1 = std::max<std::uint32_t>(
-              std::max(lower_bound(A, cells0, s.data(), 0, 0, nullptr, w1, &t0), hl0), static_cast<std::uint32_t>(r.lower_bound));
+              std::max(lower_bound(A, cells0, s.data(), 0, 0, nullptr, 0, w1, &t0), hl0), static_cast<std::uint32_t>(r.lower_bound));
           best_plan_into_result();
           cut_by_cap = false;  // a fresh, complete search starts
           restarted = true;
@@ -1758,6 +1907,41 @@ PlanResult search_large(const Engine& engine, const Bitset& start, const Limits&
 }
 
 }  // namespace
+
+long detail::fourth_list_errors(const Engine& engine, int fourth_cells) {
+  if (engine.model().size != ParticleSize::Small) return -1;
+  Automaton A = build_automaton(engine);
+  A.all.cost_mask = (1u << A.letters) - 1;
+  build_pairs(A, A.all, 0);
+  const Deadline clock(0);
+  build_triples(A, A.all, 0, clock, 0);
+  std::uint64_t held = 0;
+  build_quads(A, 0, clock, 0, held, fourth_cells);
+  if (A.fourths.empty()) return -1;
+  long errors = 0;
+  for (std::int32_t c = 2; c < A.n; ++c)
+    for (std::int32_t b = 1; b < c; ++b)
+      for (std::int32_t a = 0; a < b; ++a) {
+        const auto& f = A.fourths[tri3(static_cast<std::uint64_t>(c)) + tri2(static_cast<std::uint64_t>(b)) +
+                                  static_cast<std::size_t>(a)];
+        const int want = std::min(std::min(fourth_cells, Automaton::Fourths::size), A.n - 3);
+        if (f.count != want) ++errors;
+        std::vector<bool> listed(static_cast<std::size_t>(A.n), false);
+        for (int e = 0; e < f.count; ++e) {
+          const std::int32_t x = f.cell[e];
+          if (x == a || x == b || x == c || x >= A.n || listed[static_cast<std::size_t>(x)]) {
+            ++errors;
+            continue;
+          }
+          listed[static_cast<std::size_t>(x)] = true;
+          if (f.value[e] != A.q4(a, b, c, x) || (e > 0 && f.value[e] > f.value[e - 1])) ++errors;
+        }
+        const std::uint32_t last = f.count ? f.value[f.count - 1] : 0;
+        for (std::int32_t x = 0; x < A.n; ++x)  // no unlisted cell beats the list
+          if (x != a && x != b && x != c && !listed[static_cast<std::size_t>(x)] && A.q4(a, b, c, x) > last) ++errors;
+      }
+  return errors;
+}
 
 PlanResult exact_search(const Engine& engine, const Bitset& start, const Limits& limits, const ExactOptions& options) {
   Deadline clock(limits.max_seconds);

@@ -37,6 +37,10 @@ struct ExactOptions {
   /// search restarts with it; 0 builds it first. Unset: max(10000, C(n,4)/2000) (a
   /// fraction of the table's build time), so easy instances never pay for it.
   std::optional<std::uint64_t> quadruples_after;
+  /// With the quadruple table: for each triple, the `fourth_cells` fourth cells that raise
+  /// its distance most (at most 42; 0 = none), for a local search over the quadruples of
+  /// a configuration in place of the triple scan. Fewer only to test the fall-back.
+  int fourth_cells = 42;
   /// Small particles: also bound by the axis letter counts (the fewest u/d, l/r (f/b)
   /// commands that merge each pair and triple, summed over the axes).
   bool axis_bounds = true;
@@ -56,5 +60,14 @@ struct ExactOptions {
 /// LimitReached with the best plan known (if any) and the proven lower bound otherwise.
 PlanResult exact_search(const Engine& engine, const Bitset& start, const Limits& limits,
                         const ExactOptions& options = {});
+
+namespace detail {
+/// Test hook (small particles): builds the merge-distance tables and the fourth-cell lists
+/// of ExactOptions::fourth_cells for the engine's world and counts list entries that
+/// disagree with the quadruple table (wrong cell or value, out of order, a wrong length,
+/// or an unlisted cell with a larger value than the last listed); -1 when no lists were
+/// built (large particles, fewer than 8 free cells).
+long fourth_list_errors(const Engine& engine, int fourth_cells);
+}  // namespace detail
 
 }  // namespace tilt::plan
