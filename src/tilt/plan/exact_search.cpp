@@ -508,8 +508,7 @@ inline void sort4(std::int32_t* y) {
 // entries (a level of a 300-cell table takes seconds); an unfinished table is dropped.
 // `held`: raised to the most bytes the build held at once (the table and its buckets),
 // so that the caller's peak includes a table that was dropped.
-void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds, std::uint64_t& held,
-                 int fourth_cells) {
+void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds, std::uint64_t& held) {
   if (!A.all.has_triples || A.n < 4) return;
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t count = n * (n - 1) * (n - 2) * (n - 3) / 24;
@@ -657,21 +656,29 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
       if (v == 255) v = 254;
   }
   A.has_quads = true;
-  // The fourth-cell lists, when they fit (128 bytes a triple: 70 MB for 150 cells).
+}
+
+
+// The fourth-cell lists (Automaton::fourths) once the quadruple table exists, when they
+// fit `memory_limit` (128 bytes a triple: 70 MB for 150 cells, 570 MB for 300), on up to
+// four threads; dropped when the deadline passes before they are complete.
+void build_fourths(Automaton& A, std::uint64_t memory_limit, const Deadline& clock, double seconds, int fourth_cells) {
+  const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t triples = n * (n - 1) * (n - 2) / 6;
-  if (n < 8 || fourth_cells <= 0 ||
+  if (!A.has_quads || n < 8 || fourth_cells <= 0 ||
       (memory_limit && A.memory_bytes() + triples * sizeof(Automaton::Fourths) > memory_limit))
     return;
   const auto list_size = static_cast<std::size_t>(std::min(fourth_cells, Automaton::Fourths::size));
   A.fourths.resize(triples);
-  note_held(A.fourths.capacity() * sizeof(Automaton::Fourths));
-  run([&](unsigned t) {
+  const unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  std::atomic<bool> late{false};
+  auto work = [&](unsigned t) {
     // For each b < c, the values of all a < b and every fourth cell x, read in the table's
     // order (consecutive a are consecutive entries), then the best Fourths::size per a.
     std::vector<std::uint8_t> val;
-    std::vector<std::uint32_t> key;
     for (std::int32_t c = 2 + static_cast<std::int32_t>(t); c < A.n; c += static_cast<std::int32_t>(threads)) {
-      if (past()) return;
+      if (seconds > 0 && clock.elapsed() > seconds) late = true;
+      if (late) return;
       const auto uc = static_cast<std::uint64_t>(c);
       for (std::int32_t b = 1; b < c; ++b) {
         const auto ub = static_cast<std::uint64_t>(b);
@@ -692,23 +699,38 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
           }
         }
         for (std::uint64_t a = 0; a < ub; ++a) {
-          key.clear();
+          // Counting selection: the k largest values, ties to the larger cell (best_fourth's
+          // fall-back breaks ties the same way), in value order.
+          const std::uint8_t* v = val.data() + a * n;
+          std::uint32_t hist[256] = {};
           for (std::uint64_t x = 0; x < n; ++x)
-            if (x != a && x != ub && x != uc) key.push_back(static_cast<std::uint32_t>(val[a * n + x]) << 16 | static_cast<std::uint32_t>(x));
-          const std::size_t k = std::min(key.size(), list_size);
-          std::nth_element(key.begin(), key.begin() + static_cast<std::ptrdiff_t>(k - 1), key.end(), std::greater<>());
-          std::sort(key.begin(), key.begin() + static_cast<std::ptrdiff_t>(k), std::greater<>());
+            if (x != a && x != ub && x != uc) ++hist[v[x]];
+          const std::size_t k = std::min<std::size_t>(n - 3, list_size);
+          std::uint32_t offset[256];
+          std::size_t above = 0;
+          int cut = 255;  // the smallest value listed
+          for (; cut > 0 && above + hist[cut] < k; --cut) {
+            offset[cut] = static_cast<std::uint32_t>(above);
+            above += hist[cut];
+          }
+          offset[cut] = static_cast<std::uint32_t>(above);
           auto& f = A.fourths[tri3(uc) + tri2(ub) + a];
           f.count = static_cast<std::uint8_t>(k);
-          for (std::size_t e = 0; e < k; ++e) {
-            f.cell[e] = static_cast<std::uint16_t>(key[e] & 0xFFFF);
-            f.value[e] = static_cast<std::uint8_t>(key[e] >> 16);
+          for (std::uint64_t x = n; x-- > 0;) {
+            if (x == a || x == ub || x == uc || v[x] < cut || offset[v[x]] >= k) continue;
+            const std::uint32_t e = offset[v[x]]++;
+            f.cell[e] = static_cast<std::uint16_t>(x);
+            f.value[e] = v[x];
           }
         }
       }
     }
-  });
-  if (past()) std::vector<Automaton::Fourths>().swap(A.fourths);  // unfinished: not used
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0u);
+  for (auto& th : pool) th.join();
+  if (late) std::vector<Automaton::Fourths>().swap(A.fourths);  // unfinished: not used
 }
 
 void set_target(Automaton& A, std::int32_t dense_cell) {
@@ -958,10 +980,10 @@ std::pair<std::uint32_t, std::int32_t> best_fourth(const Automaton& A, const std
   }
   if (f.count + 3 == A.n) return {0, -1};  // the list holds every other cell
   std::pair<std::uint32_t, std::int32_t> best{0, -1};
-  for (auto x : cells) {
+  for (auto x : cells) {  // ties to the larger cell, as in the lists
     if (x == t[0] || x == t[1] || x == t[2]) continue;
     const std::uint32_t v = A.q4(t[0], t[1], t[2], x);
-    if (v > floor && v > best.first) best = {v, x};
+    if (v > floor && v >= best.first) best = {v, x};
   }
   return best;
 }
@@ -1332,8 +1354,12 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   };
   std::uint64_t peak = 0;  // the most bytes held at once (a dropped quadruple build included)
   if (options.quadruples && options.quadruples_after && *options.quadruples_after == 0)
+  {
     build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
-                limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, peak, options.fourth_cells);
+                limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, peak);
+    build_fourths(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
+                  limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, options.fourth_cells);
+  }
   name_strategy();
   peak = std::max(peak, A.memory_bytes());
 
@@ -1467,6 +1493,10 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (quads <= max_quadruples)
       phase_budget = options.quadruples_after ? *options.quadruples_after : std::max<std::uint64_t>(10'000, quads / 2000);
   }
+  // The fourth-cell lists come after as many nodes again with the quadruples (no restart:
+  // they change how bounds are found, not what they are worth), so that the instances the
+  // quadruples finish at once do not pay for them (150/1: 0.5 s of 3.5).
+  std::uint64_t fourth_budget = 0, fourth_nodes = 0;
   auto init_search = [&](std::uint32_t h_root, const std::int32_t* w_root) {
     store = detail::ConfigStore(words);
     gval.clear();
@@ -1636,14 +1666,21 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
           continue;
         }
       }
+      if (fourth_budget && ++fourth_nodes > fourth_budget) {
+        fourth_budget = 0;
+        build_fourths(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
+                      limits.max_seconds, options.fourth_cells);
+        peak = std::max(peak, memory_now());
+      }
       if (phase_budget && ++phase_nodes > phase_budget) {
+        fourth_budget = phase_budget;
         phase_budget = 0;
         // The build may use the rest of the time limit (the deadline is absolute).
         {
           std::uint64_t held = 0;  // the build's bytes on top of the search's
           const std::uint64_t before = memory_now() - A.memory_bytes();
           build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
-                      limits.max_seconds, held, options.fourth_cells);
+                      limits.max_seconds, held);
           peak = std::max(peak, before + held);
         }
         if (A.has_quads) {
@@ -1916,7 +1953,8 @@ long detail::fourth_list_errors(const Engine& engine, int fourth_cells) {
   const Deadline clock(0);
   build_triples(A, A.all, 0, clock, 0);
   std::uint64_t held = 0;
-  build_quads(A, 0, clock, 0, held, fourth_cells);
+  build_quads(A, 0, clock, 0, held);
+  build_fourths(A, 0, clock, 0, fourth_cells);
   if (A.fourths.empty()) return -1;
   long errors = 0;
   for (std::int32_t c = 2; c < A.n; ++c)
@@ -1934,11 +1972,17 @@ long detail::fourth_list_errors(const Engine& engine, int fourth_cells) {
             continue;
           }
           listed[static_cast<std::size_t>(x)] = true;
-          if (f.value[e] != A.q4(a, b, c, x) || (e > 0 && f.value[e] > f.value[e - 1])) ++errors;
+          if (f.value[e] != A.q4(a, b, c, x)) ++errors;
+          if (e > 0 && (f.value[e] > f.value[e - 1] || (f.value[e] == f.value[e - 1] && x > f.cell[e - 1]))) ++errors;
         }
+        // No unlisted cell beats the list, nor ties with its last value from a larger cell.
         const std::uint32_t last = f.count ? f.value[f.count - 1] : 0;
-        for (std::int32_t x = 0; x < A.n; ++x)  // no unlisted cell beats the list
-          if (x != a && x != b && x != c && !listed[static_cast<std::size_t>(x)] && A.q4(a, b, c, x) > last) ++errors;
+        const std::int32_t last_cell = f.count ? f.cell[f.count - 1] : -1;
+        for (std::int32_t x = 0; x < A.n; ++x) {
+          if (x == a || x == b || x == c || listed[static_cast<std::size_t>(x)]) continue;
+          const std::uint32_t v = A.q4(a, b, c, x);
+          if (v > last || (v == last && x > last_cell)) ++errors;
+        }
       }
   return errors;
 }

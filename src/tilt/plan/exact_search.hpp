@@ -64,8 +64,9 @@ PlanResult exact_search(const Engine& engine, const Bitset& start, const Limits&
 namespace detail {
 /// Test hook (small particles): builds the merge-distance tables and the fourth-cell lists
 /// of ExactOptions::fourth_cells for the engine's world and counts list entries that
-/// disagree with the quadruple table (wrong cell or value, out of order, a wrong length,
-/// or an unlisted cell with a larger value than the last listed); -1 when no lists were
+/// disagree with the quadruple table (wrong cell or value, out of order — by value, then
+/// larger cell first —, a wrong length, or an unlisted cell that should have been listed
+/// before the last one); -1 when no lists were
 /// built (large particles, fewer than 8 free cells).
 long fourth_list_errors(const Engine& engine, int fourth_cells);
 }  // namespace detail
