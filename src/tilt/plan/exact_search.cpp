@@ -1493,10 +1493,6 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (quads <= max_quadruples)
       phase_budget = options.quadruples_after ? *options.quadruples_after : std::max<std::uint64_t>(10'000, quads / 2000);
   }
-  // The fourth-cell lists come after as many nodes again with the quadruples (no restart:
-  // they change how bounds are found, not what they are worth), so that the instances the
-  // quadruples finish at once do not pay for them (150/1: 0.5 s of 3.5).
-  std::uint64_t fourth_budget = 0, fourth_nodes = 0;
   auto init_search = [&](std::uint32_t h_root, const std::int32_t* w_root) {
     store = detail::ConfigStore(words);
     gval.clear();
@@ -1666,14 +1662,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
           continue;
         }
       }
-      if (fourth_budget && ++fourth_nodes > fourth_budget) {
-        fourth_budget = 0;
-        build_fourths(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
-                      limits.max_seconds, options.fourth_cells);
-        peak = std::max(peak, memory_now());
-      }
       if (phase_budget && ++phase_nodes > phase_budget) {
-        fourth_budget = phase_budget;
         phase_budget = 0;
         // The build may use the rest of the time limit (the deadline is absolute).
         {
@@ -1682,6 +1671,11 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
           build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
                       limits.max_seconds, held);
           peak = std::max(peak, before + held);
+          // Before the forward beams: with the lists' bounds they find better plans (200/3:
+          // 47 instead of 48, and the search 868 k nodes instead of 5.0 M).
+          build_fourths(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
+                        limits.max_seconds, options.fourth_cells);
+          peak = std::max(peak, memory_now());
         }
         if (A.has_quads) {
           name_strategy();
