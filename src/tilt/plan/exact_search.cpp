@@ -658,7 +658,6 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
   A.has_quads = true;
 }
 
-
 // The fourth-cell lists (Automaton::fourths) once the quadruple table exists, when they
 // fit `memory_limit` (128 bytes a triple: 70 MB for 150 cells, 570 MB for 300), on up to
 // four threads; dropped when the deadline passes before they are complete.
@@ -674,7 +673,7 @@ void build_fourths(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
   std::atomic<bool> late{false};
   auto work = [&](unsigned t) {
     // For each b < c, the values of all a < b and every fourth cell x, read in the table's
-    // order (consecutive a are consecutive entries), then the best Fourths::size per a.
+    // order (consecutive a are consecutive entries), then the best list_size per a.
     std::vector<std::uint8_t> val;
     for (std::int32_t c = 2 + static_cast<std::int32_t>(t); c < A.n; c += static_cast<std::int32_t>(threads)) {
       if (seconds > 0 && clock.elapsed() > seconds) late = true;
