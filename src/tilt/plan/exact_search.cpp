@@ -913,7 +913,10 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
   }
   // With the fourth-cell lists and a witness to climb from, the triple scan is skipped: it
   // raised the bound above `known` on under 8 % of the nodes (150-cell polyominoes) and was
-  // there to find a triple to start the quadruples from.
+  // there to find a triple to start the quadruples from. Otherwise it starts from its own
+  // floor (the parent's triple maximum minus one), not from `known`: started higher it
+  // would often raise nothing and so find no worst triple to seed the quadruple bound
+  // (measured: 2-3 times more nodes).
   std::size_t wi = A.all.n, wj = A.all.n;
   const std::uint32_t t = climb ? triple_floor : triple_scan(A.all, cells, bits, triple_floor, wi, wj, enough);
   if (triple_out) *triple_out = t;
@@ -923,9 +926,6 @@ std::uint32_t lower_bound(const Automaton& A, const std::vector<std::int32_t>& c
   if (A.cell >= 0)
     for (auto c : cells) h = std::max<std::uint32_t>(h, A.to_cell[static_cast<std::size_t>(c)]);
   if (!A.has_quads || cells.size() < 4) return h;
-  // The triple scan starts from its own floor (the parent's triple maximum minus one),
-  // not from `known`: started higher it would often raise nothing and so find no worst
-  // triple to seed the quadruple bound (measured: 2-3 times more nodes).
   std::int32_t wk = -1;
   if (wi < A.all.n && t > 0) {  // the third particle: a cell of the configuration above level t - 1
     const std::size_t W = A.words;
@@ -1003,12 +1003,10 @@ std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& ce
     h = std::max(h, v);
     if (witness_out && (v > worst || witness_out[0] < 0)) {
       worst = v;
-      {
-        witness_out[0] = a;
-        witness_out[1] = b;
-        witness_out[2] = c;
-        witness_out[3] = d;
-      }
+      witness_out[0] = a;
+      witness_out[1] = b;
+      witness_out[2] = c;
+      witness_out[3] = d;
     }
   };
   if (m <= 8) {
@@ -1352,8 +1350,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     if (nb) r.strategy += "+axes";
   };
   std::uint64_t peak = 0;  // the most bytes held at once (a dropped quadruple build included)
-  if (options.quadruples && options.quadruples_after && *options.quadruples_after == 0)
-  {
+  if (options.quadruples && options.quadruples_after && *options.quadruples_after == 0) {
     build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
                 limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, peak);
     build_fourths(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
