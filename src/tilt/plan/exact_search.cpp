@@ -45,6 +45,7 @@
 
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/exact_store.hpp"
+#include "tilt/plan/huge_pages.hpp"
 #include "tilt/plan/fast_popcount.hpp"
 
 namespace tilt::plan {
@@ -133,7 +134,7 @@ struct MergeTables {
   std::vector<std::uint16_t> pair;   // n x n (symmetric), inf16 = never
   bool has_pairs = false;
   // Triples (uint8, 254 = "254 or more", 255 = never), index tri3(k) + tri2(j) + i.
-  std::vector<std::uint8_t> triple;
+  detail::HugeVector<std::uint8_t> triple;
   bool has_triples = false;
   bool saturated = false;
   // Triple index for the exact maximum over all triples: for each pair i < j and level t,
@@ -141,13 +142,14 @@ struct MergeTables {
   // c of D3(i, j, c); far_row(i, t) = bitset of the cells j with pmax(i, j) > t. Level-major:
   // the nodes of a search sit at a few levels, and one level of a 150-cell table (268 KB)
   // stays in the cache where the whole table (13 MB) does not.
-  std::vector<std::uint64_t> third;
+  detail::HugeVector<std::uint64_t> third;
   std::vector<std::uint8_t> pmax;
   std::vector<std::uint64_t> far;
   int levels = 0;
   // Pair index (axis tables, which keep no triples): pair_far[(t * n + i) * words ...] =
-  // bitset of the cells j with D(i, j) > t, for t < pair_levels.
-  std::vector<std::uint64_t> pair_far;
+  // bitset of the cells j with D(i, j) > t, for t < pair_levels; pair_hot[t * words ...] =
+  // the cells i with such a partner j (the scan tests only those: a few of a configuration).
+  std::vector<std::uint64_t> pair_far, pair_hot;
   int pair_levels = 0;
 
   const std::uint64_t* third_row(std::size_t i, std::size_t j, std::size_t t) const {  // i < j
@@ -168,7 +170,7 @@ struct MergeTables {
   }
   std::uint64_t memory_bytes() const {
     return pair.capacity() * 2 + triple.capacity() + third.capacity() * 8 + pmax.capacity() + far.capacity() * 8 +
-           pair_far.capacity() * 8;
+           pair_far.capacity() * 8 + pair_hot.capacity() * 8;
   }
 };
 
@@ -184,7 +186,7 @@ struct Automaton {
   // Per axis (u/d, l/r, f/b): the fewest letters of that axis in a merging word.
   std::vector<MergeTables> axes;
   // Quadruple merge distances (same encoding as triples), index b4[l] + tri3(k) + tri2(j) + i.
-  std::vector<std::uint8_t> quad;
+  detail::HugeVector<std::uint8_t> quad;
   std::vector<std::uint64_t> b4;
   bool has_quads = false;
   bool quad_saturated = false;
@@ -201,7 +203,7 @@ struct Automaton {
     std::uint8_t unused[1];
   };
   static_assert(sizeof(Fourths) == 128);
-  std::vector<Fourths> fourths;
+  detail::HugeVector<Fourths> fourths;
   std::vector<std::uint16_t> to_cell;  // distance of a lone particle to the asked cell
   std::int32_t cell = -1;              // dense index of the asked cell, or -1
 
@@ -351,7 +353,7 @@ void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, con
   for (std::uint32_t d = 0; d < 254; ++d) {
     if (seconds > 0 && clock.elapsed() > seconds) {
       // An unfinished table is not a lower bound: drop it.
-      std::vector<std::uint8_t>().swap(T.triple);
+      decltype(T.triple)().swap(T.triple);
       return;
     }
     for (std::size_t e = 0; e < bucket[d].size(); ++e) {  // zero-cost steps append to bucket[d]
@@ -410,7 +412,7 @@ void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, con
   T.third.assign(n * (n - 1) / 2 * L * W, 0);
   for (std::int32_t j = 1; j < A.n; ++j) {
     if (seconds > 0 && clock.elapsed() > seconds) {  // unfinished: fall back to the scans
-      std::vector<std::uint64_t>().swap(T.third);
+      decltype(T.third)().swap(T.third);
       std::vector<std::uint8_t>().swap(T.pmax);
       T.levels = 0;
       return;
@@ -466,18 +468,21 @@ void build_axes(Automaton& A, std::uint64_t memory_limit) {
       for (std::size_t k = 0; k < n * n; ++k)
         if (T.pair[k] != inf16) top = std::max<std::uint32_t>(top, std::min<std::uint32_t>(T.pair[k], 254));
     const std::size_t L = top + 1;
-    if (!T.has_pairs || T.memory_bytes() + n * L * W * 8 > budget) {
+    if (!T.has_pairs || T.memory_bytes() + (n + 1) * L * W * 8 > budget) {
       A.axes.clear();
       return;
     }
     T.pair_levels = static_cast<int>(L);
     T.pair_far.assign(L * n * W, 0);
+    T.pair_hot.assign(L * W, 0);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j) {
         const std::uint16_t dd = T.pair[i * n + j];
         if (i == j || dd == inf16) continue;  // never merges: the plain bound reports it
-        for (std::size_t t = 0; t < std::min<std::size_t>(dd, 254); ++t)
+        for (std::size_t t = 0; t < std::min<std::size_t>(dd, 254); ++t) {
           T.pair_far[(t * n + i) * W + (j >> 6)] |= std::uint64_t{1} << (j & 63);
+          T.pair_hot[t * W + (i >> 6)] |= std::uint64_t{1} << (i & 63);
+        }
       }
     A.axes.push_back(std::move(T));
   }
@@ -525,7 +530,7 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
     if (seconds > 0 && clock.elapsed() > seconds) late.store(true, std::memory_order_relaxed);
     return late.load(std::memory_order_relaxed);
   };
-  auto drop = [&]() { std::vector<std::uint8_t>().swap(A.quad); };
+  auto drop = [&]() { decltype(A.quad)().swap(A.quad); };
   using Buckets = std::vector<std::vector<std::uint64_t>>;
   auto bytes_of = [](const Buckets& lists) {
     std::uint64_t b = 0;
@@ -729,7 +734,7 @@ void build_fourths(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
   work(0u);
   for (auto& th : pool) th.join();
-  if (late) std::vector<Automaton::Fourths>().swap(A.fourths);  // unfinished: not used
+  if (late) decltype(A.fourths)().swap(A.fourths);  // unfinished: not used
 }
 
 void set_target(Automaton& A, std::int32_t dense_cell) {
@@ -837,13 +842,18 @@ std::uint32_t triple_scan(const MergeTables& T, const std::vector<std::int32_t>&
     // A cell with no partner above level t has none above any higher level either.
     const std::size_t W = T.words;
     const auto L = static_cast<std::size_t>(T.pair_levels);
-    for (auto c : cells)
-      while (h + 1 < L) {
-        const std::uint64_t* row = T.pair_far.data() + (h * n + static_cast<std::size_t>(c)) * W;
-        std::uint64_t any = 0;
-        for (std::size_t k = 0; k < W; ++k) any |= row[k] & bits[k];
-        if (!any) break;
-        ++h;
+    if (h + 1 >= L) return h;
+    const std::uint64_t* hot = T.pair_hot.data() + h * W;
+    for (std::size_t w = 0; w < W; ++w)
+      for (std::uint64_t cand = hot[w] & bits[w]; cand; cand &= cand - 1) {
+        const std::size_t c = (w << 6) + static_cast<std::size_t>(std::countr_zero(cand));
+        while (h + 1 < L) {
+          const std::uint64_t* row = T.pair_far.data() + (h * n + c) * W;
+          std::uint64_t any = 0;
+          for (std::size_t k = 0; k < W; ++k) any |= row[k] & bits[k];
+          if (!any) break;
+          ++h;
+        }
       }
     return h;
   }
@@ -1454,20 +1464,20 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   }
 
   detail::ConfigStore store(words);
-  std::vector<std::uint16_t> gval;
-  std::vector<std::uint16_t> hval;  // the node's lower bound (kept for re-opened nodes)
-  std::vector<std::uint8_t> bval;   // the node's axis maxima (nb per node)
+  detail::HugeVector<std::uint16_t> gval;
+  detail::HugeVector<std::uint16_t> hval;  // the node's lower bound (kept for re-opened nodes)
+  detail::HugeVector<std::uint8_t> bval;   // the node's axis maxima (nb per node)
   // Lazy bounds: a new node is pushed with its cheap bound (the parent's minus one, the
   // axis bound); the merge-distance scan runs when it is popped (pending = 1), from the
   // path bound kval, and the node is pushed again if its f grew. Most generated nodes are
   // never popped before the search ends, so most scans are saved.
-  std::vector<std::uint16_t> kval;
-  std::vector<std::uint16_t> tval;  // triple maximum (pending: its floor, the parent's minus one)
-  std::vector<std::uint8_t> pending;
+  detail::HugeVector<std::uint16_t> kval;
+  detail::HugeVector<std::uint16_t> tval;  // triple maximum (pending: its floor, the parent's minus one)
+  detail::HugeVector<std::uint8_t> pending;
   // Two witness quadruples per node (4 x 16 bits each; all ones = none), carried to its
   // children: the worst one its scan found and the better inherited one (full_scan;
   // before its scan, a node holds the images of its parent's two).
-  std::vector<std::uint64_t> wit;
+  detail::HugeVector<std::uint64_t> wit;
   std::vector<std::vector<std::uint32_t>> open;  // buckets by f; LIFO inside
   std::uint64_t open_entries = 0;
   auto push = [&](std::uint32_t id, std::uint64_t f) {

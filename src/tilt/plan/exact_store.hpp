@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tilt/core/direction.hpp"
+#include "tilt/plan/huge_pages.hpp"
 
 namespace tilt::plan::detail {
 
@@ -20,7 +21,10 @@ class ConfigStore {
   static constexpr std::uint32_t no_node = 0xFFFFFFFFu;
 
   /// Configurations of `words` 64-bit words each.
-  explicit ConfigStore(std::size_t words) : words_(words) { table_.assign(1024, 0); }
+  explicit ConfigStore(std::size_t words) : words_(words) {
+    table_.assign(1024, 0);
+    tag_.assign(1024, 0);
+  }
 
   /// Words per configuration.
   std::size_t words() const { return words_; }
@@ -41,27 +45,30 @@ class ConfigStore {
   /// Id of the stored configuration equal to `w`, or no_node.
   std::uint32_t find(const std::uint64_t* w) const {
     const std::size_t mask = table_.size() - 1;
-    for (std::size_t s = hash(w) & mask;; s = (s + 1) & mask) {
+    const std::size_t h = hash(w);
+    for (std::size_t s = h & mask;; s = (s + 1) & mask) {
       const std::uint32_t e = table_[s];
       if (e == 0) return no_node;
-      if (std::memcmp(config(e - 1), w, words_ * 8) == 0) return e - 1;
+      if (tag_[s] == tag(h) && std::memcmp(config(e - 1), w, words_ * 8) == 0) return e - 1;
     }
   }
   /// Inserts `w` unless present. Returns {id, inserted}.
   std::pair<std::uint32_t, bool> insert(const std::uint64_t* w, std::uint32_t parent, Direction d) {
     if ((parent_.size() + 1) * 2 > table_.size()) grow();
     const std::size_t mask = table_.size() - 1;
-    std::size_t s = hash(w) & mask;
+    const std::size_t h = hash(w);
+    std::size_t s = h & mask;
     for (;; s = (s + 1) & mask) {
       const std::uint32_t e = table_[s];
       if (e == 0) break;
-      if (std::memcmp(config(e - 1), w, words_ * 8) == 0) return {e - 1, false};
+      if (tag_[s] == tag(h) && std::memcmp(config(e - 1), w, words_ * 8) == 0) return {e - 1, false};
     }
     const auto id = static_cast<std::uint32_t>(parent_.size());
     arena_.insert(arena_.end(), w, w + words_);
     parent_.push_back(parent);
     move_.push_back(static_cast<std::uint8_t>(d));
     table_[s] = id + 1;
+    tag_[s] = tag(h);
     return {id, true};
   }
   /// Moves from the root to node id.
@@ -72,12 +79,12 @@ class ConfigStore {
   }
   /// Bytes owned (capacity, not size: what the allocator really holds).
   std::uint64_t memory_bytes() const {
-    return arena_.capacity() * 8 + parent_.capacity() * 4 + move_.capacity() + table_.capacity() * 4;
+    return arena_.capacity() * 8 + parent_.capacity() * 4 + move_.capacity() + table_.capacity() * 5;
   }
   /// Bytes the next insertion could need at most (a table doubling plus arena growth).
   std::uint64_t next_growth_bytes() const {
     std::uint64_t b = 0;
-    if ((parent_.size() + 1) * 2 > table_.size()) b += table_.size() * 8;
+    if ((parent_.size() + 1) * 2 > table_.size()) b += table_.size() * 10;
     if (arena_.size() + words_ > arena_.capacity()) b += arena_.capacity() * 8 + words_ * 8;
     if (parent_.size() == parent_.capacity()) b += parent_.capacity() * 5 + 5;
     return b;
@@ -96,22 +103,30 @@ class ConfigStore {
     h *= 0xc4ceb9fe1a85ec53ull;
     return static_cast<std::size_t>(h ^ (h >> 29));
   }
+  // Eight hash bits beside each slot: a probe reads a configuration (a likely cache miss)
+  // only when they match, 1 in 256 of the other occupied slots.
+  static std::uint8_t tag(std::size_t h) { return static_cast<std::uint8_t>(h >> 56); }
   void grow() {
-    std::vector<std::uint32_t> t(table_.size() * 2, 0);
+    HugeVector<std::uint32_t> t(table_.size() * 2, 0);
+    HugeVector<std::uint8_t> g(t.size(), 0);
     const std::size_t mask = t.size() - 1;
     for (std::uint32_t id = 0; id < parent_.size(); ++id) {
-      std::size_t s = hash(config(id)) & mask;
+      const std::size_t h = hash(config(id));
+      std::size_t s = h & mask;
       while (t[s] != 0) s = (s + 1) & mask;
       t[s] = id + 1;
+      g[s] = tag(h);
     }
     table_.swap(t);
+    tag_.swap(g);
   }
 
   std::size_t words_;
-  std::vector<std::uint64_t> arena_;
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::uint8_t> move_;
-  std::vector<std::uint32_t> table_;
+  HugeVector<std::uint64_t> arena_;
+  HugeVector<std::uint32_t> parent_;
+  HugeVector<std::uint8_t> move_;
+  HugeVector<std::uint32_t> table_;
+  HugeVector<std::uint8_t> tag_;
 };
 
 }  // namespace tilt::plan::detail
