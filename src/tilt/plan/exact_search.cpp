@@ -204,12 +204,19 @@ struct Automaton {
   };
   static_assert(sizeof(Fourths) == 128);
   detail::HugeVector<Fourths> fourths;
+  // Images by bytes (worlds of up to max_byte_words words): byte_image[((a * bytes + b) * 256
+  // + v) * words ...] = the image under letter a of the cells whose bits are v in byte b of a
+  // configuration. One image is then an OR of `bytes` rows kept in registers, where the
+  // loop over particles ORs each target bit into memory, one after the other.
+  static constexpr std::size_t max_byte_words = 5;
+  std::vector<std::uint64_t> byte_image;
   std::vector<std::uint16_t> to_cell;  // distance of a lone particle to the asked cell
   std::int32_t cell = -1;              // dense index of the asked cell, or -1
 
   std::int32_t step(int a, std::int32_t c) const { return next[static_cast<std::size_t>(a) * n + c]; }
   std::uint64_t memory_bytes() const {
     std::uint64_t b = next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 + to_cell.capacity() * 2 +
+                      byte_image.capacity() * 8 +
                       quad.capacity() + b4.capacity() * 8 + fourths.capacity() * sizeof(Fourths) + all.memory_bytes();
     for (const auto& t : axes) b += t.memory_bytes();
     return b;
@@ -261,6 +268,21 @@ Automaton build_automaton(const Engine& engine) {
       const std::size_t a = k / n, c = k % n;
       A.pre[fill[a * n + static_cast<std::size_t>(A.next[k])]++] = static_cast<std::int32_t>(c);
     }
+  }
+  if (n > 0 && A.words <= Automaton::max_byte_words) {
+    const std::size_t W = A.words, bytes = W * 8;
+    A.byte_image.assign(static_cast<std::size_t>(A.letters) * bytes * 256 * W, 0);
+    for (int a = 0; a < A.letters; ++a)
+      for (std::size_t b = 0; b < bytes; ++b)
+        for (std::size_t v = 1; v < 256; ++v) {
+          std::uint64_t* row = A.byte_image.data() + ((static_cast<std::size_t>(a) * bytes + b) * 256 + v) * W;
+          for (std::size_t bit = 0; bit < 8; ++bit) {
+            const std::size_t c = b * 8 + bit;
+            if (!((v >> bit) & 1u) || c >= n) continue;
+            const auto t = static_cast<std::size_t>(A.next[static_cast<std::size_t>(a) * n + c]);
+            row[t >> 6] |= std::uint64_t{1} << (t & 63);
+          }
+        }
   }
   return A;
 }
@@ -768,7 +790,30 @@ void for_each_bit(const std::uint64_t* w, std::size_t words, F&& f) {
   }
 }
 
+template <std::size_t W>
+void image_by_bytes(const Automaton& A, int a, const std::uint64_t* in, std::uint64_t* out) {
+  std::uint64_t acc[W] = {};
+  const std::uint64_t* rows = A.byte_image.data() + static_cast<std::size_t>(a) * W * 8 * 256 * W;
+  for (std::size_t k = 0; k < W; ++k)
+    for (std::size_t b = 0; b < 8; ++b) {
+      const std::uint64_t* row = rows + ((k * 8 + b) * 256 + ((in[k] >> (8 * b)) & 255)) * W;
+      for (std::size_t x = 0; x < W; ++x) acc[x] |= row[x];
+    }
+  std::copy(acc, acc + W, out);
+}
+
+// The image of configuration `in` under letter a (words = A.words).
 void image(const Automaton& A, int a, const std::uint64_t* in, std::uint64_t* out, std::size_t words) {
+  if (!A.byte_image.empty()) {
+    switch (words) {
+      case 1: return image_by_bytes<1>(A, a, in, out);
+      case 2: return image_by_bytes<2>(A, a, in, out);
+      case 3: return image_by_bytes<3>(A, a, in, out);
+      case 4: return image_by_bytes<4>(A, a, in, out);
+      case 5: return image_by_bytes<5>(A, a, in, out);
+      default: break;
+    }
+  }
   std::fill(out, out + words, 0);
   const std::int32_t* nx = A.next.data() + static_cast<std::size_t>(a) * A.n;
   for_each_bit(in, words, [&](std::int32_t c) {
@@ -1739,13 +1784,9 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       const Expand& e = expand[k / letters];
       const int a = static_cast<int>(k % letters);
       std::uint64_t* child = kid_bits.data() + k * words;
-      const std::int32_t* nx = A.next.data() + static_cast<std::size_t>(a) * A.n;
       auto& cs = lane_cells[lane];
       cs.clear();
-      for_each_bit(store.config(e.id), words, [&](std::int32_t c) {
-        const std::int32_t t = nx[c];
-        child[static_cast<std::size_t>(t) >> 6] |= std::uint64_t{1} << (t & 63);
-      });
+      image(A, a, store.config(e.id), child, words);
       if (is_goal(A, child, words)) {
         kid_kind[k] = kid_goal;
         return;
