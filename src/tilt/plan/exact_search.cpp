@@ -1634,6 +1634,8 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   std::vector<std::uint64_t> kid_bits;
   std::vector<std::uint8_t> kid_kind, kid_axes;
   std::vector<std::uint32_t> kid_hl;
+  std::vector<std::size_t> kid_hash;
+  std::vector<std::uint32_t> to_store;  // the children to insert, in insertion order
   std::vector<std::int32_t> kid_win;
   const auto letters = static_cast<std::size_t>(A.letters);
   while (true) {
@@ -1776,6 +1778,7 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
     kid_bits.assign(kids * words, 0);
     kid_kind.assign(kids, kid_cut);
     kid_hl.assign(kids, 0);
+    kid_hash.resize(kids);
     kid_axes.assign(kids * max_axes, 0);
     kid_win.assign(kids * 8, -1);
     const std::uint64_t ub_now = ub, f_now = fmin;
@@ -1816,7 +1819,8 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       }
       kid_hl[k] = h;
       if (gc + h >= ub_now) return;
-      kid_kind[k] = store.find(child) != detail::ConfigStore::no_node ? kid_stored : kid_new;
+      kid_hash[k] = store.hash(child);
+      kid_kind[k] = store.find(child, kid_hash[k]) != detail::ConfigStore::no_node ? kid_stored : kid_new;
       // A new child that enters the current bucket would be popped next: its full scan
       // now, on this lane (one it cuts is never stored). Children of higher buckets keep
       // the lazy scan: many of them are never popped.
@@ -1835,7 +1839,15 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
       kid_hl[k] = h = std::max(h, sc.h);
       if (gc + h >= ub_now) kid_kind[k] = kid_cut;
     });
-    // Store and open list, last node of the batch first.
+    // Store and open list, last node of the batch first. The store's buckets of the next
+    // few children are fetched ahead (they are cache misses, one after the other here).
+    to_store.clear();
+    for (std::size_t x = expand.size(); x-- > 0;)
+      for (std::size_t a = 0; a < letters; ++a)
+        if (kid_kind[x * letters + a] == kid_new || kid_kind[x * letters + a] == kid_stored) to_store.push_back(x * letters + a);
+    constexpr std::size_t fetch_ahead = 8;
+    std::size_t fetched = 0;
+    for (; fetched < std::min(fetch_ahead, to_store.size()); ++fetched) store.prefetch(kid_hash[to_store[fetched]]);
     for (std::size_t x = expand.size(); x-- > 0;) {
       const Expand& e = expand[x];
       for (std::size_t a = 0; a < letters; ++a) {
@@ -1863,7 +1875,8 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
             return finish(Status::LimitReached, note + "memory limit reached");
           }
         }
-        auto [cid, inserted] = store.insert(child, e.id, A.dirs[a]);
+        if (fetched < to_store.size()) store.prefetch(kid_hash[to_store[fetched++]]);
+        auto [cid, inserted] = store.insert(child, kid_hash[k], e.id, A.dirs[a]);
         std::uint32_t h;
         if (!inserted) {
           if (gval[cid] <= gc) continue;
