@@ -1078,11 +1078,19 @@ std::uint32_t quad_bound(const Automaton& A, const std::vector<std::int32_t>& ce
       for (int round = 0; round < 8 && h < enough && v < dead; ++round) {
         std::uint32_t best = v;
         std::int32_t next[4];
+        // The four sub-triples' lists are random accesses: fetch them all first.
+        std::int32_t sub[4][3];
         for (int drop = 0; drop < 4; ++drop) {
-          std::int32_t t[3];
           for (int y = 0, z = 0; y < 4; ++y)
-            if (y != drop) t[z++] = q[y];
-          std::sort(t, t + 3);
+            if (y != drop) sub[drop][z++] = q[y];
+          std::sort(sub[drop], sub[drop] + 3);
+          const auto* f = &A.fourths[tri3(static_cast<std::uint64_t>(sub[drop][2])) +
+                                     tri2(static_cast<std::uint64_t>(sub[drop][1])) + static_cast<std::size_t>(sub[drop][0])];
+          __builtin_prefetch(f);
+          __builtin_prefetch(reinterpret_cast<const char*>(f) + 64);
+        }
+        for (int drop = 0; drop < 4; ++drop) {
+          const std::int32_t* t = sub[drop];
           const auto [u, x] = best_fourth(A, cells, bits, t, best);
           if (x < 0) continue;
           best = u;
