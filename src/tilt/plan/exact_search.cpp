@@ -1517,20 +1517,20 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   }
 
   detail::ConfigStore store(words);
-  detail::HugeVector<std::uint16_t> gval;
-  detail::HugeVector<std::uint16_t> hval;  // the node's lower bound (kept for re-opened nodes)
-  detail::HugeVector<std::uint8_t> bval;   // the node's axis maxima (nb per node)
+  std::vector<std::uint16_t> gval;
+  std::vector<std::uint16_t> hval;  // the node's lower bound (kept for re-opened nodes)
+  std::vector<std::uint8_t> bval;   // the node's axis maxima (nb per node)
   // Lazy bounds: a new node is pushed with its cheap bound (the parent's minus one, the
   // axis bound); the merge-distance scan runs when it is popped (pending = 1), from the
   // path bound kval, and the node is pushed again if its f grew. Most generated nodes are
   // never popped before the search ends, so most scans are saved.
-  detail::HugeVector<std::uint16_t> kval;
-  detail::HugeVector<std::uint16_t> tval;  // triple maximum (pending: its floor, the parent's minus one)
-  detail::HugeVector<std::uint8_t> pending;
+  std::vector<std::uint16_t> kval;
+  std::vector<std::uint16_t> tval;  // triple maximum (pending: its floor, the parent's minus one)
+  std::vector<std::uint8_t> pending;
   // Two witness quadruples per node (4 x 16 bits each; all ones = none), carried to its
   // children: the worst one its scan found and the better inherited one (full_scan;
   // before its scan, a node holds the images of its parent's two).
-  detail::HugeVector<std::uint64_t> wit;
+  std::vector<std::uint64_t> wit;
   std::vector<std::vector<std::uint32_t>> open;  // buckets by f; LIFO inside
   std::uint64_t open_entries = 0;
   auto push = [&](std::uint32_t id, std::uint64_t f) {

@@ -142,9 +142,9 @@ class ConfigStore {
   }
 
   std::size_t words_;
-  HugeVector<std::uint64_t> arena_;
-  HugeVector<std::uint32_t> parent_;
-  HugeVector<std::uint8_t> move_;
+  std::vector<std::uint64_t> arena_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint8_t> move_;
   HugeVector<Line> lines_;
 };
 
