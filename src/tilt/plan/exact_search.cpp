@@ -728,26 +728,46 @@ void build_fourths(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
           // Counting selection: the k largest values, ties to the larger cell (best_fourth's
           // fall-back breaks ties the same way), in value order.
           const std::uint8_t* v = val.data() + a * n;
-          std::uint32_t hist[256] = {};
-          for (std::uint64_t x = 0; x < n; ++x)
-            if (x != a && x != ub && x != uc) ++hist[v[x]];
+          std::uint8_t top = 0;  // the largest value (the three cells' own entries are 0)
+          for (std::uint64_t x = 0; x < n; ++x) top = std::max(top, v[x]);
+          // Two histograms (alternate cells): consecutive increments of one counter wait
+          // on each other. The three cells' own zero entries are counted too; the cut never
+          // reaches 0 (every D4 is at least 1 and k <= n - 3), so they are never listed.
+          std::uint32_t hist[2][256];
+          std::fill(hist[0], hist[0] + top + 1, 0);
+          std::fill(hist[1], hist[1] + top + 1, 0);
+          std::uint64_t x2 = 0;
+          for (; x2 + 1 < n; x2 += 2) {
+            ++hist[0][v[x2]];
+            ++hist[1][v[x2 + 1]];
+          }
+          if (x2 < n) ++hist[0][v[x2]];
           const std::size_t k = std::min<std::size_t>(n - 3, list_size);
           std::uint32_t offset[256];
           std::size_t above = 0;
-          int cut = 255;  // the smallest value listed
-          for (; cut > 0 && above + hist[cut] < k; --cut) {
+          int cut = top;  // the smallest value listed
+          for (; cut > 0 && above + hist[0][cut] + hist[1][cut] < k; --cut) {
             offset[cut] = static_cast<std::uint32_t>(above);
-            above += hist[cut];
+            above += hist[0][cut] + hist[1][cut];
           }
           offset[cut] = static_cast<std::uint32_t>(above);
+          offset[0] = static_cast<std::uint32_t>(k);  // values below the cut: slot k, a dummy
+          // Without branches: every cell is written, the unlisted ones to the dummy slot.
+          std::uint16_t cell[Automaton::Fourths::size + 1];
+          std::uint8_t value[Automaton::Fourths::size + 1];
+          for (std::uint64_t x = n; x-- > 0;) {
+            const std::uint8_t vx = v[x];
+            const std::size_t idx = vx >= cut ? vx : 0;
+            const std::uint32_t e = offset[idx];
+            const std::size_t slot = e < k ? e : k;
+            cell[slot] = static_cast<std::uint16_t>(x);
+            value[slot] = vx;
+            offset[idx] = e + (e < k);
+          }
           auto& f = A.fourths[tri3(uc) + tri2(ub) + a];
           f.count = static_cast<std::uint8_t>(k);
-          for (std::uint64_t x = n; x-- > 0;) {
-            if (x == a || x == ub || x == uc || v[x] < cut || offset[v[x]] >= k) continue;
-            const std::uint32_t e = offset[v[x]]++;
-            f.cell[e] = static_cast<std::uint16_t>(x);
-            f.value[e] = v[x];
-          }
+          std::copy(cell, cell + k, f.cell);
+          std::copy(value, value + k, f.value);
         }
       }
     }
