@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -61,9 +62,13 @@ constexpr std::uint64_t max_quadruples = 400'000'000;
 std::uint64_t mib(std::uint64_t bytes) { return (bytes + (1u << 20) - 1) >> 20; }
 
 // Runs job(k, lane) for k in [0, count) on the calling thread (lane 0) and persistent
-// helper threads (lanes 1..), which take items off a shared counter and sleep (futex)
-// between runs. Results go to per-item slots, so what a run computes does not depend on
-// which thread took which item.
+// helper threads (lanes 1..), which claim runs of consecutive items. Results go to
+// per-item slots, so what a run computes does not depend on which thread took which item.
+// A run is over when its items are done, not when every helper has looked at it: a helper
+// woken late (a futex wake takes tens of microseconds on these machines, a run of the
+// search 100-200) finds nothing to claim, and the caller does not wait for it. Between
+// runs the helpers spin for a while before they sleep, as the next run usually follows
+// within a fraction of a millisecond.
 class Lanes {
  public:
   explicit Lanes(unsigned lanes) {
@@ -85,38 +90,66 @@ class Lanes {
       return;
     }
     job_ = [&job](std::size_t k, unsigned lane) { job(k, lane); };
-    end_ = count;
-    // Items are claimed in runs of consecutive ones: neighbouring result slots are then
-    // written by one thread (no cache line bouncing between the cores).
-    chunk_ = std::max<std::size_t>(1, count / (4 * size()));
-    next_.store(0);
-    busy_.store(static_cast<std::uint32_t>(helpers_.size()));
-    generation_.fetch_add(1);
+    end_.store(count, std::memory_order_relaxed);
+    // Runs of consecutive items: neighbouring result slots are then written by one thread
+    // (no cache line bouncing between the cores).
+    chunk_.store(std::max<std::size_t>(1, count / (4 * size())), std::memory_order_relaxed);
+    done_.store(0, std::memory_order_relaxed);
+    const std::uint32_t g = generation_.load(std::memory_order_relaxed) + 1;
+    claim_.store(std::uint64_t{g} << 32, std::memory_order_release);  // the run's items, none claimed yet
+    generation_.store(g, std::memory_order_release);
     generation_.notify_all();
-    work(0);
-    for (std::uint32_t b = busy_.load(); b != 0; b = busy_.load()) busy_.wait(b);
+    work(g, 0);
+    // What is left is at most one helper's last run of items.
+    while (done_.load(std::memory_order_acquire) < count) pause();
   }
 
  private:
-  void work(unsigned lane) {
-    for (std::size_t k0 = next_.fetch_add(chunk_); k0 < end_; k0 = next_.fetch_add(chunk_))
-      for (std::size_t k = k0; k < std::min(end_, k0 + chunk_); ++k) job_(k, lane);
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+  // Claims and does runs of items of generation g until none is left (or a newer run has
+  // replaced it: the claim word then carries another generation, and the claim fails).
+  void work(std::uint32_t g, unsigned lane) {
+    std::uint64_t c = claim_.load(std::memory_order_acquire);
+    while (true) {
+      if ((c >> 32) != g) return;
+      const std::size_t k0 = c & 0xFFFFFFFFu, end = end_.load(std::memory_order_relaxed);
+      const std::size_t chunk = chunk_.load(std::memory_order_relaxed);
+      if (k0 >= end) return;
+      if (!claim_.compare_exchange_weak(c, c + chunk, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
+      const std::size_t k1 = std::min(end, k0 + chunk);
+      for (std::size_t k = k0; k < k1; ++k) job_(k, lane);
+      done_.fetch_add(k1 - k0, std::memory_order_release);
+      c = claim_.load(std::memory_order_acquire);
+    }
   }
   void serve(unsigned lane) {
     std::uint32_t seen = 0;
     while (true) {
-      generation_.wait(seen);
-      seen = generation_.load();
+      std::uint32_t g = generation_.load(std::memory_order_acquire);
+      if (g == seen) {  // spin up to ~0.5 ms, then sleep until the next run
+        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(500);
+        for (int i = 1; (g = generation_.load(std::memory_order_acquire)) == seen; ++i) {
+          pause();
+          if ((i & 255) == 0 && std::chrono::steady_clock::now() > until) {
+            generation_.wait(seen, std::memory_order_acquire);
+            i = 0;
+          }
+        }
+      }
+      seen = g;
       if (stop_) return;
-      work(lane);
-      if (busy_.fetch_sub(1) == 1) busy_.notify_all();
+      work(g, lane);
     }
   }
   std::vector<std::thread> helpers_;
   std::function<void(std::size_t, unsigned)> job_;
-  std::size_t end_ = 0, chunk_ = 1;
-  std::atomic<std::size_t> next_{0};
-  std::atomic<std::uint32_t> generation_{0}, busy_{0};
+  std::atomic<std::size_t> end_{0}, chunk_{1}, done_{0};
+  std::atomic<std::uint64_t> claim_{0};  // generation << 32 | items claimed
+  std::atomic<std::uint32_t> generation_{0};
   std::atomic<bool> stop_{false};
 };
 
