@@ -237,19 +237,22 @@ struct Automaton {
   };
   static_assert(sizeof(Fourths) == 128);
   detail::HugeVector<Fourths> fourths;
-  // Images by bytes (worlds of up to max_byte_words words): byte_image[((a * bytes + b) * 256
-  // + v) * words ...] = the image under letter a of the cells whose bits are v in byte b of a
-  // configuration. One image is then an OR of `bytes` rows kept in registers, where the
-  // loop over particles ORs each target bit into memory, one after the other.
-  static constexpr std::size_t max_byte_words = 5;
-  std::vector<std::uint64_t> byte_image;
+  // Images by chunks of chunk_bits cells (worlds of up to max_chunk_words words):
+  // chunk_image[((a * chunks + b) * 2^chunk_bits + v) * words ...] = the image under letter
+  // a of the cells whose bits are v in chunk b of a configuration. One image is then an OR
+  // of `chunks` rows kept in registers, where the loop over particles ORs each target bit
+  // into memory, one after the other. Four-bit chunks (18 KB a letter for 150 cells) were
+  // as fast as bytes (147 KB a letter) on 150 and 200 cells, and leave the caches to the
+  // merge-distance tables.
+  static constexpr std::size_t chunk_bits = 4, max_chunk_words = 5;
+  std::vector<std::uint64_t> chunk_image;
   std::vector<std::uint16_t> to_cell;  // distance of a lone particle to the asked cell
   std::int32_t cell = -1;              // dense index of the asked cell, or -1
 
   std::int32_t step(int a, std::int32_t c) const { return next[static_cast<std::size_t>(a) * n + c]; }
   std::uint64_t memory_bytes() const {
     std::uint64_t b = next.capacity() * 4 + pre.capacity() * 4 + pre_begin.capacity() * 4 + to_cell.capacity() * 2 +
-                      byte_image.capacity() * 8 +
+                      chunk_image.capacity() * 8 +
                       quad.capacity() + b4.capacity() * 8 + fourths.capacity() * sizeof(Fourths) + all.memory_bytes();
     for (const auto& t : axes) b += t.memory_bytes();
     return b;
@@ -302,15 +305,16 @@ Automaton build_automaton(const Engine& engine) {
       A.pre[fill[a * n + static_cast<std::size_t>(A.next[k])]++] = static_cast<std::int32_t>(c);
     }
   }
-  if (n > 0 && A.words <= Automaton::max_byte_words) {
-    const std::size_t W = A.words, bytes = W * 8;
-    A.byte_image.assign(static_cast<std::size_t>(A.letters) * bytes * 256 * W, 0);
+  if (n > 0 && A.words <= Automaton::max_chunk_words) {
+    constexpr std::size_t bits = Automaton::chunk_bits, values = std::size_t{1} << bits;
+    const std::size_t W = A.words, chunks = W * 64 / bits;
+    A.chunk_image.assign(static_cast<std::size_t>(A.letters) * chunks * values * W, 0);
     for (int a = 0; a < A.letters; ++a)
-      for (std::size_t b = 0; b < bytes; ++b)
-        for (std::size_t v = 1; v < 256; ++v) {
-          std::uint64_t* row = A.byte_image.data() + ((static_cast<std::size_t>(a) * bytes + b) * 256 + v) * W;
-          for (std::size_t bit = 0; bit < 8; ++bit) {
-            const std::size_t c = b * 8 + bit;
+      for (std::size_t b = 0; b < chunks; ++b)
+        for (std::size_t v = 1; v < values; ++v) {
+          std::uint64_t* row = A.chunk_image.data() + ((static_cast<std::size_t>(a) * chunks + b) * values + v) * W;
+          for (std::size_t bit = 0; bit < bits; ++bit) {
+            const std::size_t c = b * bits + bit;
             if (!((v >> bit) & 1u) || c >= n) continue;
             const auto t = static_cast<std::size_t>(A.next[static_cast<std::size_t>(a) * n + c]);
             row[t >> 6] |= std::uint64_t{1} << (t & 63);
@@ -844,12 +848,13 @@ void for_each_bit(const std::uint64_t* w, std::size_t words, F&& f) {
 }
 
 template <std::size_t W>
-void image_by_bytes(const Automaton& A, int a, const std::uint64_t* in, std::uint64_t* out) {
+void image_by_chunks(const Automaton& A, int a, const std::uint64_t* in, std::uint64_t* out) {
+  constexpr std::size_t bits = Automaton::chunk_bits, values = std::size_t{1} << bits, per_word = 64 / bits;
   std::uint64_t acc[W] = {};
-  const std::uint64_t* rows = A.byte_image.data() + static_cast<std::size_t>(a) * W * 8 * 256 * W;
+  const std::uint64_t* rows = A.chunk_image.data() + static_cast<std::size_t>(a) * W * per_word * values * W;
   for (std::size_t k = 0; k < W; ++k)
-    for (std::size_t b = 0; b < 8; ++b) {
-      const std::uint64_t* row = rows + ((k * 8 + b) * 256 + ((in[k] >> (8 * b)) & 255)) * W;
+    for (std::size_t b = 0; b < per_word; ++b) {
+      const std::uint64_t* row = rows + ((k * per_word + b) * values + ((in[k] >> (bits * b)) & (values - 1))) * W;
       for (std::size_t x = 0; x < W; ++x) acc[x] |= row[x];
     }
   std::copy(acc, acc + W, out);
@@ -857,13 +862,13 @@ void image_by_bytes(const Automaton& A, int a, const std::uint64_t* in, std::uin
 
 // The image of configuration `in` under letter a (words = A.words).
 void image(const Automaton& A, int a, const std::uint64_t* in, std::uint64_t* out, std::size_t words) {
-  if (!A.byte_image.empty()) {
+  if (!A.chunk_image.empty()) {
     switch (words) {
-      case 1: return image_by_bytes<1>(A, a, in, out);
-      case 2: return image_by_bytes<2>(A, a, in, out);
-      case 3: return image_by_bytes<3>(A, a, in, out);
-      case 4: return image_by_bytes<4>(A, a, in, out);
-      case 5: return image_by_bytes<5>(A, a, in, out);
+      case 1: return image_by_chunks<1>(A, a, in, out);
+      case 2: return image_by_chunks<2>(A, a, in, out);
+      case 3: return image_by_chunks<3>(A, a, in, out);
+      case 4: return image_by_chunks<4>(A, a, in, out);
+      case 5: return image_by_chunks<5>(A, a, in, out);
       default: break;
     }
   }
