@@ -65,8 +65,8 @@ std::uint64_t mib(std::uint64_t bytes) { return (bytes + (1u << 20) - 1) >> 20; 
 // helper threads (lanes 1..), which claim runs of consecutive items. Results go to
 // per-item slots, so what a run computes does not depend on which thread took which item.
 // A run is over when its items are done, not when every helper has looked at it: a helper
-// woken late (a futex wake takes tens of microseconds on these machines, a run of the
-// search 100-200) finds nothing to claim, and the caller does not wait for it. Between
+// woken late (a run of the search takes only 100-200 microseconds) finds nothing to claim,
+// and the caller does not wait for it. Between
 // runs the helpers spin for a while before they sleep, as the next run usually follows
 // within a fraction of a millisecond.
 class Lanes {
