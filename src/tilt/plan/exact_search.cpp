@@ -66,9 +66,8 @@ std::uint64_t mib(std::uint64_t bytes) { return (bytes + (1u << 20) - 1) >> 20; 
 // per-item slots, so what a run computes does not depend on which thread took which item.
 // A run is over when its items are done, not when every helper has looked at it: a helper
 // woken late (a run of the search takes only 100-200 microseconds) finds nothing to claim,
-// and the caller does not wait for it. Between
-// runs the helpers spin for a while before they sleep, as the next run usually follows
-// within a fraction of a millisecond.
+// and the caller does not wait for it. Between runs the helpers spin for a while before
+// they sleep, as the next run usually follows within a fraction of a millisecond.
 class Lanes {
  public:
   explicit Lanes(unsigned lanes) {
@@ -562,6 +561,36 @@ inline void sort4(std::int32_t* y) {
   cs(1, 2);
 }
 
+// The table builds' threads: work(t) for t in [0, threads) on up to four threads, this
+// one included (the search's Lanes are not used: a build is one long step per thread).
+unsigned build_threads() { return std::max(1u, std::min(4u, std::thread::hardware_concurrency())); }
+template <class F>
+void run_build_threads(unsigned threads, F&& work) {
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0u);
+  for (auto& th : pool) th.join();
+}
+
+// A build's deadline (`seconds` absolute on `clock`, 0 = none), checked by every thread;
+// once passed it stays passed, so that all threads stop and the build is dropped.
+class BuildDeadline {
+ public:
+  BuildDeadline(const Deadline& clock, double seconds) : clock_(clock), seconds_(seconds) {}
+  bool past() {
+    if (late_.load(std::memory_order_relaxed)) return true;
+    if (seconds_ > 0 && clock_.elapsed() > seconds_) late_.store(true, std::memory_order_relaxed);
+    return late_.load(std::memory_order_relaxed);
+  }
+  /// Whether some thread found the deadline passed (without looking at the clock again).
+  bool stopped() const { return late_.load(std::memory_order_relaxed); }
+
+ private:
+  const Deadline& clock_;
+  double seconds_;
+  std::atomic<bool> late_{false};
+};
+
 // Quadruple merge distances, built like the triples (seeds: quadruples that one command
 // maps onto at most three cells; then a bucketed backward BFS over preimages). Only for
 // worlds where the table and its buckets fit the memory budget. Both the seeding and
@@ -582,13 +611,9 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
   A.b4.resize(n + 1);
   for (std::uint64_t k = 0; k <= n; ++k) A.b4[k] = k >= 4 ? k * (k - 1) * (k - 2) * (k - 3) / 24 : 0;
   A.quad.assign(count, 255);
-  const unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
-  std::atomic<bool> late{false};
-  auto past = [&]() {
-    if (late.load(std::memory_order_relaxed)) return true;
-    if (seconds > 0 && clock.elapsed() > seconds) late.store(true, std::memory_order_relaxed);
-    return late.load(std::memory_order_relaxed);
-  };
+  const unsigned threads = build_threads();
+  BuildDeadline deadline(clock, seconds);
+  auto past = [&]() { return deadline.past(); };
   auto drop = [&]() { decltype(A.quad)().swap(A.quad); };
   using Buckets = std::vector<std::vector<std::uint64_t>>;
   auto bytes_of = [](const Buckets& lists) {
@@ -600,17 +625,11 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
   auto pack = [](std::uint64_t i, std::uint64_t j, std::uint64_t k, std::uint64_t l) {
     return i | (j << 16) | (k << 32) | (l << 48);
   };
-  auto run = [&](auto&& work) {  // work(thread index) on every thread, this one included
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0u);
-    for (auto& th : pool) th.join();
-  };
   const std::uint32_t dead3 = A.all.saturated ? 256 : 255;
   // Seeds: thread t takes the largest cells l with l % threads == t (interleaved, so the
   // slices are about equal).
   std::vector<Buckets> local(threads, Buckets(256));
-  run([&](unsigned t) {
+  run_build_threads(threads, [&](unsigned t) {
     for (std::int32_t l = 3 + static_cast<std::int32_t>(t); l < A.n; l += static_cast<std::int32_t>(threads)) {
       if (past()) return;
       std::size_t idx = A.b4[static_cast<std::size_t>(l)];
@@ -660,7 +679,7 @@ void build_quads(Automaton& A, std::uint64_t memory_limit, const Deadline& clock
     if (past()) return drop();
     const auto& cur = bucket[d];
     const std::size_t per = (cur.size() + threads - 1) / threads;
-    run([&](unsigned t) {
+    run_build_threads(threads, [&](unsigned t) {
       // Chunks with software prefetching: the table is far larger than the caches and
       // every step is a random access, so the loads of a chunk are issued together.
       constexpr std::size_t chunk = 64;
@@ -733,15 +752,14 @@ void build_fourths(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
     return;
   const auto list_size = static_cast<std::size_t>(std::min(fourth_cells, Automaton::Fourths::size));
   A.fourths.resize(triples);
-  const unsigned threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
-  std::atomic<bool> late{false};
-  auto work = [&](unsigned t) {
+  const unsigned threads = build_threads();
+  BuildDeadline deadline(clock, seconds);
+  run_build_threads(threads, [&](unsigned t) {
     // For each b < c, the values of all a < b and every fourth cell x, read in the table's
     // order (consecutive a are consecutive entries), then the best list_size per a.
     std::vector<std::uint8_t> val;
     for (std::int32_t c = 2 + static_cast<std::int32_t>(t); c < A.n; c += static_cast<std::int32_t>(threads)) {
-      if (seconds > 0 && clock.elapsed() > seconds) late = true;
-      if (late) return;
+      if (deadline.past()) return;
       const auto uc = static_cast<std::uint64_t>(c);
       for (std::int32_t b = 1; b < c; ++b) {
         const auto ub = static_cast<std::uint64_t>(b);
@@ -808,12 +826,17 @@ void build_fourths(Automaton& A, std::uint64_t memory_limit, const Deadline& clo
         }
       }
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0u);
-  for (auto& th : pool) th.join();
-  if (late) decltype(A.fourths)().swap(A.fourths);  // unfinished: not used
+  });
+  if (deadline.stopped()) decltype(A.fourths)().swap(A.fourths);  // unfinished: not used
+}
+
+// The quadruple table, then the fourth-cell lists, each within the memory budget that
+// `budget()` gives when it starts (the lists are checked against what the table left).
+template <class Budget>
+void build_quadruple_bounds(Automaton& A, Budget&& budget, const Deadline& clock, double seconds, std::uint64_t& held,
+                            int fourth_cells) {
+  build_quads(A, budget(), clock, seconds, held);
+  build_fourths(A, budget(), clock, seconds, fourth_cells);
 }
 
 void set_target(Automaton& A, std::int32_t dense_cell) {
@@ -1472,10 +1495,9 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
   };
   std::uint64_t peak = 0;  // the most bytes held at once (a dropped quadruple build included)
   if (options.quadruples && options.quadruples_after && *options.quadruples_after == 0) {
-    build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
-                limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, peak);
-    build_fourths(A, memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0, clock,
-                  limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, options.fourth_cells);
+    build_quadruple_bounds(
+        A, [&] { return memory_limit ? (memory_limit - std::min(memory_limit, A.memory_bytes())) / 2 : 0; }, clock,
+        limits.max_seconds > 0 ? limits.max_seconds / 2 : 0, peak, options.fourth_cells);
   }
   name_strategy();
   peak = std::max(peak, A.memory_bytes());
@@ -1787,14 +1809,12 @@ PlanResult search_small(const Engine& engine, const Bitset& start, const Limits&
         {
           std::uint64_t held = 0;  // the build's bytes on top of the search's
           const std::uint64_t before = memory_now() - A.memory_bytes();
-          build_quads(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
-                      limits.max_seconds, held);
-          peak = std::max(peak, before + held);
-          // Before the forward beams: with the lists' bounds they find better plans (200/3:
-          // 47 instead of 48, and the search 868 k nodes instead of 5.0 M).
-          build_fourths(A, memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0, clock,
-                        limits.max_seconds, options.fourth_cells);
-          peak = std::max(peak, memory_now());
+          // The lists before the forward beams: with their bounds the beams find better
+          // plans (200/3: 47 instead of 48, and the search 868 k nodes instead of 5.0 M).
+          build_quadruple_bounds(
+              A, [&] { return memory_limit ? (memory_limit - std::min(memory_limit, memory_now())) / 2 : 0; }, clock,
+              limits.max_seconds, held, options.fourth_cells);
+          peak = std::max({peak, before + held, memory_now()});
         }
         if (A.has_quads) {
           name_strategy();
@@ -2073,8 +2093,7 @@ long detail::fourth_list_errors(const Engine& engine, int fourth_cells) {
   const Deadline clock(0);
   build_triples(A, A.all, 0, clock, 0);
   std::uint64_t held = 0;
-  build_quads(A, 0, clock, 0, held);
-  build_fourths(A, 0, clock, 0, fourth_cells);
+  build_quadruple_bounds(A, [] { return std::uint64_t{0}; }, clock, 0, held, fourth_cells);
   if (A.fourths.empty()) return -1;
   long errors = 0;
   for (std::int32_t c = 2; c < A.n; ++c)
