@@ -8,3 +8,8 @@ target_link_libraries(tilt_checkers PUBLIC tilt_core)
 add_library(tilt_bound_checkers bound_stats.cpp bound_checkers.cpp bound_plot.cpp worst_search.cpp)
 target_include_directories(tilt_bound_checkers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tilt_bound_checkers PUBLIC tilt_checkers tilt_plan tilt_generate tilt_io PRIVATE tilt_render)
+# The reduction verifier (`reduce --verify`): Z3 on the formula, the search on the world,
+# certificates replayed by the validator.
+add_library(tilt_reduction_checkers reduction_verifier.cpp)
+target_include_directories(tilt_reduction_checkers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tilt_reduction_checkers PUBLIC tilt_checkers tilt_reductions tilt_smt)

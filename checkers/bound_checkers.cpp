@@ -28,6 +28,23 @@ std::uint64_t free_space_diameter(const World& world) {
   return best;
 }
 
+// A run a limit stopped is skipped, not counted as a violation (a planner that gave up
+// otherwise is reported).
+template <class Measure>
+bool stopped_by_limit(const Measure& m) {
+  switch (m.stop_reason) {
+    case StopReason::Time:
+    case StopReason::Nodes:
+    case StopReason::Memory:
+    case StopReason::Horizon:
+    case StopReason::StoreFull:
+    case StopReason::Stopped: return m.status == plan::Status::LimitReached;
+    case StopReason::None:
+    case StopReason::DiedOut: return false;
+  }
+  return false;
+}
+
 CollectAbMeasure measure_collect_ab(const World& world, plan::PairStrategy strategy, std::uint64_t seed,
                                     const Limits& limits) {
   CollectAbMeasure m;
@@ -40,6 +57,7 @@ CollectAbMeasure measure_collect_ab(const World& world, plan::PairStrategy strat
   m.particles = static_cast<std::int64_t>(start.count());
   const auto r = plan::collect_ab(engine, start, strategy, seed, limits);
   m.status = r.status;
+  m.stop_reason = r.stop_reason;
   m.seconds = r.seconds;
   if (r.status != plan::Status::Found) {
     m.reason = r.note.empty() ? plan::to_string(r.status) : r.note;
@@ -96,6 +114,7 @@ StickyMeasure measure_sticky(const World& world, const Limits& limits) {
     return m;
   }
   m.status = r.status;
+  m.stop_reason = r.stop_reason;
   m.seconds = r.seconds;
   if (r.status != plan::Status::Found) {
     m.reason = r.note.empty() ? plan::to_string(r.status) : r.note;
@@ -269,7 +288,7 @@ std::vector<CheckerReport> check_bounds(const SweepOptions& o) {
             // Furthest pair costs O(m^2) per pair choice: keep it to small swarms.
             if (strategy == plan::PairStrategy::Furthest && w.free_count() > (o.quick ? 150 : 500)) continue;
             const auto m = measure_collect_ab(w, strategy, seed, o.limits);
-            if (m.status == plan::Status::LimitReached && m.reason.find("limit") != std::string::npos) {
+            if (stopped_by_limit(m)) {
               for (auto* name : {"theorem1_pair", "theorem1_refined", "theorem2_work", "theorem3_swarm"}) {
                 ++report(name).skipped;
               }
@@ -322,7 +341,7 @@ std::vector<CheckerReport> check_bounds(const SweepOptions& o) {
   auto sticky_run = [&](const std::string& checker, const std::string& label, const World& w, int size,
                         std::uint64_t seed, double x_kind) {
     const auto m = measure_sticky(w, o.limits);
-    if (m.status == plan::Status::LimitReached && m.reason.find("limit") != std::string::npos) {
+    if (stopped_by_limit(m)) {
       ++report(checker).skipped;
       return;
     }

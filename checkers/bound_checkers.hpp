@@ -36,6 +36,7 @@ std::uint64_t free_space_diameter(const World& world);
 /// One CollectAB run (small particles, discrete moves) measured against Theorems 1-3.
 struct CollectAbMeasure {
   plan::Status status = plan::Status::LimitReached;
+  StopReason stop_reason = StopReason::None;  ///< why the planner stopped early (None: it did not)
   bool valid = false;               ///< the validator accepted the plan
   std::string reason;               ///< validator's or planner's reason when not valid/found
   std::int64_t n = 0;               ///< width x height
@@ -60,6 +61,7 @@ CollectAbMeasure measure_collect_ab(const World& world, plan::PairStrategy strat
 /// One sticky-target run (large particles, discrete moves) measured against Theorem 4.
 struct StickyMeasure {
   plan::Status status = plan::Status::LimitReached;
+  StopReason stop_reason = StopReason::None;  ///< why the planner stopped early (None: it did not)
   bool valid = false;            ///< the validator accepted the plan (every particle delivered)
   std::string reason;
   std::int64_t n = 0;            ///< width x height

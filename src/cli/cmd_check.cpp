@@ -26,6 +26,12 @@ namespace tilt::cli {
 namespace {
 
 // "A..B" or "A" into [lo, hi] with 1 <= lo <= hi.
+std::string checker_list() {
+  std::string names;
+  for (const auto& n : checkers::checker_names()) names += (names.empty() ? "" : ", ") + n;
+  return names;
+}
+
 std::pair<int, int> parse_sizes(const std::string& text) {
   auto number = [&](const std::string& s) -> int {
     if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
@@ -88,7 +94,7 @@ int run_bounds(const BoundsOptions& o) {
   for (const auto& c : s.checkers)
     if (std::find(checkers::checker_names().begin(), checkers::checker_names().end(), c) ==
         checkers::checker_names().end())
-      throw InputError("--checker", 0, 0, "unknown checker '" + c + "'");
+      throw InputError("--checker", 0, 0, "unknown checker '" + c + "' (expected " + checker_list() + ")");
   if (!o.sizes.empty()) {
     const auto [lo, hi] = parse_sizes(o.sizes);
     s.min_size = lo, s.max_size = hi;
@@ -100,7 +106,18 @@ int run_bounds(const BoundsOptions& o) {
     s.progress = [](const std::string& c, const std::string& f, int size) {
       std::cerr << "check bounds: " << c << " " << f << " size " << size << "\n";
     };
-  const auto reports = checkers::check_bounds(s);
+  const auto reports = [&] {
+    try {
+      return checkers::check_bounds(s);
+    } catch (const std::invalid_argument& e) {  // a family refuses a size of the range
+      throw InputError("--sizes", 0, 0, e.what());
+    }
+  }();
+  std::size_t runs = 0;
+  for (const auto& r : reports) runs += r.runs.size();
+  if (runs == 0)
+    throw InputError("--sizes", 0, 0, "no world ran: the checkers, families and sizes given have nothing in common "
+                                      "(each checker's families: docs/bounds.md)");
 
   bool holds = true;
   for (const auto& r : reports) holds = holds && r.holds;
@@ -324,10 +341,12 @@ void add_check(CLI::App& app, Runner& run) {
   auto b = std::make_shared<BoundsOptions>();
   auto* bounds = check->add_subcommand("bounds", "Run the bound checkers (Theorems 1-4, Corollaries 5-6) over world families");
   bounds->add_option("--family", b->families, "Families to sweep (repeat or comma-separate; default: each checker's own)");
-  bounds->add_option("--checker", b->checkers, "Checkers to run (repeat or comma-separate; default: all)");
-  bounds->add_option("--sizes", b->sizes, "Family size range A..B (the family's own parameter; default per family)");
+  bounds->add_option("--checker", b->checkers, "Checkers to run (repeat or comma-separate; default: all): " + checker_list());
+  bounds->add_option("--sizes", b->sizes,
+                     "Family size range A..B (the family's own parameter; default per family; families with odd sides "
+                     "only, such as filled_square, skip the even sizes)");
   bounds->add_option("--seeds", b->seeds, "Seeds per size")->check(CLI::Range(1, 1000))->capture_default_str();
-  bounds->add_flag("--quick", b->quick, "Small sizes only (about a minute; part of the test suite)");
+  bounds->add_flag("--quick", b->quick, "Small sizes only (seconds to a minute; part of the test suite)");
   bounds->add_option("--csv", b->csv, "Write every run as a CSV row to FILE");
   bounds->add_option("--plot", b->plot, "Log-log growth plots: FILE.svg|png (one per checker, FILE_<checker>.svg)");
   bounds->add_option("--max-seconds", b->max_seconds, "Time limit per planner run (0 = none; stopped runs are skipped)")

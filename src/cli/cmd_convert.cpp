@@ -5,7 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
-#include "tilt/geometry/wkt.hpp"
+#include "tilt/io/format_loss.hpp"
 #include "tilt/io/world_io.hpp"
 
 namespace tilt::cli {
@@ -16,6 +16,7 @@ struct ConvertOptions {
   double cell_size = 0;  // WKT input: rasterisation cell size (tilt/geometry/wkt.hpp)
   WorldOptions world;
   bool json = false;
+  bool lossy = false;
 };
 
 int convert(const ConvertOptions& o) {
@@ -23,9 +24,17 @@ int convert(const ConvertOptions& o) {
   if (!o.format.empty()) f = io::parse_format(o.format);
   if (!f) f = io::format_from_extension(o.out);
   if (!f) throw InputError(o.out, 0, 0, "cannot tell the output format from the name; give --format tilt|map|pbm|pgm|synchro");
+  WorldOptions wo = o.world;
   const bool wkt = o.in.size() > 4 && o.in.compare(o.in.size() - 4, 4, ".wkt") == 0;
-  if (wkt && !(o.cell_size > 0)) throw InputError("--cell-size", 0, 0, "WKT input needs --cell-size S (S > 0)");
-  const World w = wkt ? geometry::read_wkt_world(o.in, o.cell_size) : load_world(o.in, o.world);
+  if (o.cell_size > 0) wo.cell_size = o.cell_size;
+  if (wkt && !(wo.cell_size > 0)) throw InputError("--cell-size", 0, 0, "WKT input needs --cell-size S (S > 0)");
+  const World w = load_world(o.in, wo);
+  const auto lost = io::format_losses(w, *f);
+  if (!lost.empty() && !o.lossy) {
+    std::string what;
+    for (const auto& l : lost) what += (what.empty() ? "" : "; ") + l;
+    throw InputError(o.out, 0, 0, std::string(io::to_string(*f)) + " cannot hold " + what + " (--lossy writes it anyway)");
+  }
   const MoveKind move = o.move == "maximal" ? MoveKind::Maximal : MoveKind::Discrete;
   io::write_world(w, o.out, f, move);
   if (o.json) {
@@ -38,7 +47,11 @@ int convert(const ConvertOptions& o) {
     j["layers"] = w.layers();
     j["free_cells"] = w.free_count();
     j["particles"] = w.particles().size();
+    j["particle_count"] = w.particles().size();
     if (*f == io::Format::Synchro) j["model"] = o.move;
+    nlohmann::json dropped = nlohmann::json::array();
+    for (const auto& l : lost) dropped.push_back(l);
+    j["dropped"] = std::move(dropped);
     print_json(j);
   } else {
     std::cout << "wrote " << o.out << " (" << io::to_string(*f) << ", " << w.width() << " x " << w.height()
@@ -65,6 +78,8 @@ void add_convert(CLI::App& app, Runner& run) {
   cmd->add_option("--cell-size", o->cell_size,
                   "WKT input (.wkt, POLYGON/MULTIPOLYGON): grid cell size; a cell is free when its square lies inside a polygon")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--lossy", o->lossy, "Write even when the output format cannot hold the whole world (targets, particles, "
+                                     "'; deliver', '; model', 3D); the JSON lists what was dropped");
   add_world_options(cmd, o->world);
   cmd->callback([o, &run] { run = [o] { return convert(*o); }; });
 }

@@ -221,14 +221,6 @@ NamedWorld leaf_world(Context& cx, double fraction) {
   return {"vascular_" + std::to_string(size) + "_standin", std::move(w), true};
 }
 
-// "... list length e = N ..." in paper_bfs's note -> N.
-std::string generated_of(const std::string& note) {
-  auto p = note.find("e = ");
-  if (p == std::string::npos) return "";
-  std::size_t q = p + 4;
-  while (q < note.size() && std::isdigit(static_cast<unsigned char>(note[q]))) ++q;
-  return note.substr(p + 4, q - p - 4);
-}
 
 // ---------------------------------------------------------------- experiment 1 + 2
 void optimal_vs_greedy(Context& cx) {
@@ -355,7 +347,7 @@ void optimal_vs_greedy(Context& cx) {
 
     nodes.rows.push_back({nw.name, std::to_string(w.free_count()), nw.stand_in ? "" : opt_str(pm.bfs_nodes),
                           std::to_string(bfs.nodes_expanded) + (bfs.status == plan::Status::Found ? "" : " (limit)"),
-                          generated_of(bfs.note), fmt_double(bfs.seconds, 3), nw.stand_in ? "" : opt_str(pm.bfs_seconds),
+                          std::to_string(bfs.nodes_generated), fmt_double(bfs.seconds, 3), nw.stand_in ? "" : opt_str(pm.bfs_seconds),
                           std::to_string(ex.nodes_expanded) + (ex.status == plan::Status::Found ? "" : " (limit)"),
                           fmt_double(ex.seconds, 3)});
     if (bfs.status == plan::Status::Found) {
@@ -644,7 +636,7 @@ void add_experiment(CLI::App& app, Runner& run) {
   cmd->add_option("NAME", o->name, "Which experiment: paper")->required();
   cmd->add_option("--out", o->out, "Folder for the CSV/Markdown tables, SVG/PNG figures and summary.md")->capture_default_str();
   cmd->add_option("--shared", o->shared, "Folder with worlds/ (default: $TILT_SHARED_DIR, ../shared, the build's shared folder)");
-  cmd->add_flag("--quick", o->quick, "Small versions of every experiment (a minute or so): lower limits, a smaller leaf");
+  cmd->add_flag("--quick", o->quick, "Small versions of every experiment (seconds, not minutes): lower limits, a smaller leaf");
   cmd->add_option("--max-seconds", o->seconds_per_run, "Time limit per planner run (default 300, --quick 10)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", o->seed, "Seed of the random pair rule")->capture_default_str();

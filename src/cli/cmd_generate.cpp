@@ -41,7 +41,13 @@ int run_generate(const GenerateOptions& o) {
       throw InputError("--size", 0, 0, e.what());
     }
   }();
-  if (!o.output.empty()) io::write_world(world, o.output);
+  if (!o.output.empty()) {
+    // A name without a world extension would get .tilt text under a misleading name.
+    if (!io::format_from_extension(o.output))
+      throw InputError("-o", 0, 0, "cannot tell the format of '" + o.output +
+                                       "' (use .tilt, .map, .pbm, .pgm or .aut; `tiltlab render` draws pictures)");
+    io::write_world(world, o.output);
+  }
   if (o.json) {
     nlohmann::json j;
     j["family"] = o.family;
@@ -49,9 +55,11 @@ int run_generate(const GenerateOptions& o) {
     j["seed"] = o.seed;
     j["width"] = world.width();
     j["height"] = world.height();
-    j["n"] = static_cast<std::int64_t>(world.width()) * world.height();
+    j["n"] = static_cast<std::int64_t>(world.width()) * world.height();  // the paper's n = width x height
+    j["grid_cells"] = j["n"];
     j["free_cells"] = world.free_count();
-    j["particles"] = world.particles().size();
+    j["particles"] = world.particles().size();  // kept for scripts: the count, as `particle_count`
+    j["particle_count"] = world.particles().size();
     j["targets"] = world.targets().size();
     if (o.output.empty()) j["tilt"] = io::format_tilt(world);
     else j["file"] = o.output;
@@ -71,8 +79,10 @@ void add_generate(CLI::App& app, Runner& run) {
   cmd->add_option("family", o->family, "polyomino | maze | comb | spiral | rooms | vascular | filled_square | square")
       ->required();
   cmd->add_option("--size", o->size,
-                  "Family parameter: polyomino cells; maze cells per side; comb teeth; spiral/vascular/square side; "
-                  "rooms per side; filled_square side")
+                  "The family's parameter: polyomino: free cells; maze: maze cells per side ((2*size-1)^2 grid); comb: "
+                  "teeth; spiral, vascular, square: side of the bounding box (walls included; the world is cropped to "
+                  "its free space); rooms: rooms per side; filled_square: side of the filled square, rounded up to odd, "
+                  "plus the surrounding ring")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")->capture_default_str();

@@ -40,7 +40,8 @@ nlohmann::json info_json(const InfoOptions& o, const World& w) {
   // Holes of the free space (CGAL polygons with holes, tilt/geometry); none for 3D worlds.
   const auto geo = geometry::free_space_geometry(w);
   j["holes"] = geo ? nlohmann::json(geo->holes) : nlohmann::json(nullptr);
-  j["particles"] = w.particles().size();
+  j["particles"] = w.particles().size();  // kept for scripts: the count, as `particle_count`
+  j["particle_count"] = w.particles().size();
   j["targets"] = w.targets().size();
   j["diameter"] = s.diameter;
   j["diameter_exact"] = s.diameter_exact;

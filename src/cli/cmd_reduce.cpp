@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "checkers/plan_validator.hpp"
+#include "checkers/reduction_verifier.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "reductions/certificates.hpp"
@@ -19,7 +20,6 @@
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/render/world_picture.hpp"
-#include "tilt/smt/cnf_solver.hpp"
 
 namespace tilt::cli {
 namespace {
@@ -141,69 +141,36 @@ int run_reduce(const ReduceOptions& o) {
     return exit_ok;
   }
 
-  // --verify: Z3 on the formula, exhaustive search on the world.
-  const auto z3 = smt::solve_cnf(f.variables, f.clauses, o.limits.max_seconds);
-  const auto search = search_delivery(r.world, o.limits);
-  const std::string formula_result = z3.result == smt::CnfAnswer::Result::Sat     ? "sat"
-                                     : z3.result == smt::CnfAnswer::Result::Unsat ? "unsat"
-                                                                                  : "unknown";
-  const bool delivered = search.status == DeliverySearch::Status::Delivered;
-  const bool decided = search.status != DeliverySearch::Status::LimitReached && z3.result != smt::CnfAnswer::Result::Unknown;
-  const bool agree = decided && (delivered == (z3.result == smt::CnfAnswer::Result::Sat));
-  j["formula_result"] = formula_result;
-  j["world_result"] = to_string(search.status);
-  j["configurations"] = search.configurations;
-  j["expanded"] = search.expanded;
-  j["seconds"] = search.seconds;
-  j["memory_mb"] = search.memory_mb;
-  if (!search.limit.empty()) j["limit"] = search.limit;
-  j["agree"] = decided ? nlohmann::json(agree) : nlohmann::json(nullptr);
-  bool verified = false;
-  if (delivered) {
-    const auto v = checkers::validate(r.world, kModel, search.plan, kDeliver);
-    verified = v.ok;
-    if (!v.ok) throw std::runtime_error("the search's plan fails validation (" + v.reason + "); please report");
-    const auto decoded = decode_plan(r, search.plan);
-    j["plan"] = to_string(search.plan);
-    j["plan_length"] = search.plan.size();
-    j["decoded_assignment"] = to_string(decoded);
-    j["decoded_satisfies"] = satisfies(f, decoded);
-    if (!satisfies(f, decoded)) throw std::runtime_error("a delivering plan decodes to a non-model; please report");
-  }
-  j["verified"] = verified;
-  if (z3.result == smt::CnfAnswer::Result::Sat) {
-    Assignment model(static_cast<std::size_t>(f.variables) + 1, false);
-    for (std::size_t v = 1; v < model.size() && v < z3.model.size(); ++v) model[v] = z3.model[v];
-    const auto fp = forward_plan(r, model);
-    const bool fwd = fp.ok && checkers::validate(r.world, kModel, fp.plan, kDeliver).ok;
-    j["forward_plan_length"] = fp.ok ? nlohmann::json(fp.plan.size()) : nlohmann::json(nullptr);
-    j["forward_verified"] = fwd;
-    if (!fwd) throw std::runtime_error("Z3's model gives no validated forward plan; please report");
-  }
-  const std::string verdict = !decided ? "unknown" : !agree ? "disagree" : delivered ? "satisfiable" : "unsatisfiable";
-  j["verdict"] = verdict;
+  // --verify: Z3 on the formula, exhaustive search on the world, certificates replayed.
+  const auto v = checkers::verify_reduction(f, r, command_budget(o.limits));
+  j.update(checkers::to_json(v));
   if (o.json) {
     print_json(j);
   } else {
     std::cout << "formula: " << o.path << " (" << f.variables << " variables, " << f.clauses.size() << " clauses)\n"
               << "world: " << r.world.width() << " x " << r.world.height() << ", " << r.world.free_count()
               << " free cells, " << r.world.particles().size() << " particles\n"
-              << "z3 on the formula: " << formula_result << "\n"
-              << "exhaustive search of the world: " << to_string(search.status) << " (" << search.configurations
-              << " configurations, " << search.seconds << " s" << (search.limit.empty() ? "" : ", limit: " + search.limit)
-              << ")\n";
-    if (delivered)
-      std::cout << "plan: " << to_string(search.plan) << " (" << search.plan.size() << ")\nverified: true\n"
-                << "decoded assignment: " << j["decoded_assignment"].get<std::string>() << " (satisfies the formula)\n";
-    std::cout << "verdict: " << verdict << "\n";
+              << "z3 on the formula: " << v.formula_result << "\n"
+              << "exhaustive search of the world: " << j["world_result"].get<std::string>() << " (" << v.search.configurations
+              << " configurations, " << format_seconds(v.search.seconds) << " s"
+              << (v.search.limit.empty() ? "" : ", limit: " + v.search.limit) << ")\n";
+    if (v.plan) {
+      std::cout << "certificate: " << (v.plan_source == "search" ? "the search's shortest delivering plan" : "the forward plan of Z3's model")
+              << ", " << v.plan->size() << " moves, verified: true\n"
+              << "plan: " << to_string(*v.plan) << "\n";
+      if (v.assignment) std::cout << "assignment: " << reductions::to_string(*v.assignment) << " (satisfies the formula)\n";
+    }
+    std::cout << "verdict: " << to_string(v.answer) << "\n";
   }
-  if (!decided) return exit_unknown;
-  if (!agree) {
-    std::cerr << "tiltlab: internal error: Z3 says " << formula_result << " but the world is " << to_string(search.status)
-              << "; please report\n";
-    return exit_internal;
+  switch (v.answer) {
+    case checkers::ReductionVerdict::Answer::Satisfiable: return exit_yes;
+    case checkers::ReductionVerdict::Answer::Unsatisfiable: return exit_no;
+    case checkers::ReductionVerdict::Answer::Unknown: return exit_unknown;
+    case checkers::ReductionVerdict::Answer::Disagree: break;
   }
-  return delivered ? exit_yes : exit_no;
+  std::cerr << "tiltlab: internal error: Z3 says " << v.formula_result << " but the world is " << j["world_result"].get<std::string>()
+            << "; please report\n";
+  return exit_internal;
 }
 
 }  // namespace

@@ -72,7 +72,7 @@ render::CellSet parse_highlight(const World& w, const std::string& text, std::si
 int render_cmd(const RenderOptions& o) {
   render::format_from_path(o.output);  // reject an unknown extension before any work
   const World w = load_world(o.path, o.world);
-  const Model model = o.model.model();
+  const Model model = o.model.model(w);
   render::PictureOptions pic;
   pic.cell_size = o.cell_size;
   pic.columns = o.columns;
@@ -119,14 +119,14 @@ int render_cmd(const RenderOptions& o) {
     j["height"] = size.second;
     j["cell_size"] = render::effective_cell_size(w, frame_count, pic);
     j["frames"] = frame_count;
-    j["plan_length"] = plan.size();
+    // `verified`: the plan drawn was replayed by the independent validator (`collected`
+    // says whether it meets the goal); null without a plan.
+    plan_json(j, has_plan ? std::optional<Plan>(plan) : std::nullopt, validation ? std::optional<bool>(true) : std::nullopt);
+    j["plan_length"] = plan.size();  // kept for scripts; `length` is null without a plan
     j["unique"] = unique_final;
-    if (validation) {
-      j["collected"] = validation->ok;
-      j["verified"] = true;
-    } else {
-      j["verified"] = false;
-    }
+    if (validation) j["collected"] = validation->ok;
+    model_json(j, model, engine.sticky());
+    j["particle_count"] = w.particles().size();
     print_json(j);
   } else {
     std::cout << "wrote " << o.output << " (" << static_cast<long>(size.first) << " x " << static_cast<long>(size.second)

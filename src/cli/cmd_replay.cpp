@@ -26,7 +26,7 @@ constexpr double validate_budget = 2e8;
 
 int replay_cmd(const ReplayCmdOptions& o) {
   const World w = load_world(o.path, o.world);
-  const Model model = o.model.model();
+  const Model model = o.model.model(w);
   if (o.plan.empty() && o.plan_file.empty()) throw InputError("--plan", 0, 0, "give the commands with --plan or --plan-file");
   Plan plan = o.plan_file.empty() ? parse_plan(o.plan, w.dimensions(), "--plan") : render::read_plan_file(o.plan_file, w.dimensions());
   if (plan.size() > max_steps)
@@ -47,6 +47,8 @@ int replay_cmd(const ReplayCmdOptions& o) {
     j["world"] = o.path;
     j["output"] = o.output;
     j["steps"] = plan.size();
+    j["plan"] = to_string(plan);
+    j["length"] = plan.size();
     j["unique"] = trace.unique.back();
     j["delivered"] = trace.delivered.back();
     j["bytes"] = std::filesystem::file_size(o.output);

@@ -8,6 +8,7 @@
 #include "cli/common.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/render/plan_file.hpp"
 
 namespace tilt::cli {
 namespace {
@@ -15,6 +16,7 @@ namespace {
 struct SimulateOptions {
   std::string path;
   std::string moves;
+  std::string plan_file;
   WorldOptions world;
   ModelOptions model;
   bool json = false;
@@ -27,8 +29,9 @@ constexpr double auto_check_budget = 2e8;
 
 int simulate(const SimulateOptions& o) {
   const World w = load_world(o.path, o.world);
-  const Model model = o.model.model();
-  const Plan plan = parse_plan(o.moves, w.dimensions(), "--moves");
+  const Model model = o.model.model(w);
+  if (o.moves.empty() && o.plan_file.empty()) throw InputError("--moves", 0, 0, "give the commands with --moves, --plan or --plan-file");
+  const Plan plan = o.plan_file.empty() ? parse_plan(o.moves, w.dimensions(), "--moves") : render::read_plan_file(o.plan_file, w.dimensions());
   const Engine engine(w, model);
   std::size_t delivered = 0;
   Bitset config = engine.start(&delivered);
@@ -51,6 +54,13 @@ int simulate(const SimulateOptions& o) {
     if (!same)
       throw std::runtime_error("the fast engine and the reference simulator disagree on this plan (please report)");
   }
+  // The delivery question of a `; deliver` line: is the designated particle on a target?
+  std::optional<bool> designated_delivered;
+  if (w.designated() && !w.targets().empty()) {
+    Goal deliver;
+    deliver.kind = GoalKind::Deliver;
+    designated_delivered = checkers::validate(w, model, plan, deliver).ok;
+  }
 
   if (o.json) {
     nlohmann::json j;
@@ -60,6 +70,7 @@ int simulate(const SimulateOptions& o) {
     j["model"] = std::string(to_string(model.move));
     j["particles"] = std::string(to_string(model.size));
     j["sticky"] = engine.sticky();
+    j["particle_count"] = w.particles().size();
     nlohmann::json fin = nlohmann::json::array();
     for (auto i : cells) fin.push_back(cell_json(w, i));
     j["final"] = std::move(fin);
@@ -67,6 +78,8 @@ int simulate(const SimulateOptions& o) {
     j["delivered"] = delivered;
     j["collected"] = collected;
     j["cross_checked"] = cross_check;
+    j["designated_delivered"] = designated_delivered ? nlohmann::json(*designated_delivered) : nlohmann::json(nullptr);
+    if (o.model.conflict(w)) j["note"] = o.model.conflict_note(w);
     print_json(j);
   } else {
     std::cout << "moves: " << to_string(plan) << " (" << plan.size() << ")\n"
@@ -74,8 +87,11 @@ int simulate(const SimulateOptions& o) {
               << (engine.sticky() ? " sticky" : "") << "\n"
               << "unique: " << cells.size() << "\n"
               << "delivered: " << delivered << "\n"
-              << "collected: " << (collected ? "yes" : "no") << "\n"
-              << "cross_checked: " << (cross_check ? "yes" : "no") << "\n"
+              << "collected: " << (collected ? "true" : "false") << "\n"
+              << "cross_checked: " << (cross_check ? "true" : "false") << "\n";
+    if (designated_delivered) std::cout << "designated_delivered: " << (*designated_delivered ? "true" : "false") << "\n";
+    if (o.model.conflict(w)) std::cout << "note: " << o.model.conflict_note(w) << "\n";
+    std::cout
               << "final:";
     constexpr std::size_t shown = 200;
     for (std::size_t k = 0; k < cells.size() && k < shown; ++k) {
@@ -95,7 +111,9 @@ void add_simulate(CLI::App& app, Runner& run) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Apply a sequence of global commands and show where the particles end");
   cmd->add_option("WORLD", o->path, "World file (.tilt, .map, .pbm, .pgm, .png)")->required();
-  cmd->add_option("--moves", o->moves, "Commands, e.g. ulldr (u d l r; f b in 3D)")->required();
+  auto* moves = cmd->add_option("--moves,--plan", o->moves, "Commands, e.g. ulldr (u d l r; f b in 3D)");
+  cmd->add_option("--plan-file", o->plan_file, "File with the commands (whitespace and ';' comment lines allowed)")
+      ->excludes(moves);
   add_model_options(cmd, o->model);
   cmd->add_flag("--json", o->json, "Print one JSON object");
   auto* check = cmd->add_flag("--check", o->check, "Always replay with the reference simulator (slow on big worlds)");

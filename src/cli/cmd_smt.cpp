@@ -34,7 +34,7 @@ struct SmtCliOptions {
 
 int run_smt(const SmtCliOptions& o) {
   World w = load_world(o.path, o.world);
-  const Model model = o.model.model();
+  const Model model = o.model.model(w);
   const auto kind = parse_goal_kind(o.goal);
   if (!kind) throw InputError("--goal", 0, 0, "unknown goal '" + o.goal + "' (expected collect, deliver, occupy or reach)");
   Goal goal;
@@ -111,22 +111,32 @@ int run_smt(const SmtCliOptions& o) {
     nlohmann::json j;
     j["world"] = o.path;
     j["goal"] = o.goal;
-    j["model"] = std::string(to_string(model.move));
-    j["particles"] = std::string(to_string(model.size));
-    j["sticky"] = engine.sticky();
+    model_json(j, model, engine.sticky());
+    j["particle_count"] = w.particles().size();
     j["result"] = result;
+    j["answer"] = a.status == smt::SmtStatus::Found ? "yes" : a.status == smt::SmtStatus::NoneWithinHorizon ? "no" : "unknown";
     j["horizon"] = a.horizon;
     j["max_horizon"] = o.max_horizon;
     j["proven_none_up_to"] = a.proven_none_up_to;
+    plan_json(j, a.status == smt::SmtStatus::Found ? std::optional<Plan>(a.plan) : std::nullopt,
+              a.status == smt::SmtStatus::Found ? std::optional<bool>(verified) : std::nullopt);
+    Outcome out;
     if (a.status == smt::SmtStatus::Found) {
-      j["plan"] = to_string(a.plan);
-      j["length"] = a.plan.size();
-    } else {
-      j["plan"] = nullptr;
+      out.lower_bound = a.plan.size();  // Z3 proved no shorter plan
+      out.lower_bound_method = "smt";
+      out.add_upper_bound(a.plan.size(), "smt");
+    } else if (a.proven_none_up_to >= 0) {
+      out.lower_bound = static_cast<std::uint64_t>(a.proven_none_up_to) + 1;
+      out.lower_bound_method = "smt";
     }
-    j["verified"] = verified;
-    j["seconds"] = a.seconds;
-    j["peak_memory_mb"] = a.peak_memory_mb;
+    if (a.status == smt::SmtStatus::Unknown)
+      out.stop_reason = a.reason_unknown == "time limit"     ? StopReason::Time
+                        : a.reason_unknown == "memory limit" ? StopReason::Memory
+                        : interrupt_flag().load()            ? StopReason::Stopped
+                                                             : StopReason::DiedOut;
+    out.peak_memory_mb = static_cast<std::uint64_t>(a.peak_memory_mb + 0.999);
+    out.seconds = a.seconds;
+    outcome_json(j, out);
     if (!a.reason_unknown.empty()) j["reason"] = a.reason_unknown;
     j["variables"] = a.variables;
     j["clauses"] = a.clauses;
@@ -160,7 +170,7 @@ int run_smt(const SmtCliOptions& o) {
               << "model: " << to_string(model.move) << " " << to_string(model.size) << (engine.sticky() ? " sticky" : "") << "\n"
               << "formula: " << a.variables << " variables, " << a.clauses << " clauses\n"
               << "solver: " << a.conflicts << " conflicts, " << a.decisions << " decisions\n"
-              << "seconds: " << a.seconds << "\n";
+              << "seconds: " << format_seconds(a.seconds) << "\n";
   }
   switch (a.status) {
     case smt::SmtStatus::Found: return exit_yes;

@@ -3,40 +3,85 @@
 #include "cli/common.hpp"
 
 #include <algorithm>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/outcome_json.hpp"
+#include "tilt/geometry/wkt.hpp"
 #include "tilt/io/world_io.hpp"
 
 namespace tilt::cli {
 
-Model ModelOptions::model() const {
+namespace {
+
+DeclaredModel declared(const World& w) {
+  for (const auto& [k, v] : w.metadata())
+    if (k == "model") return parse_declared_model(v, "; model");
+  return {};
+}
+
+}  // namespace
+
+Model ModelOptions::model() const { return resolve({}); }
+
+Model ModelOptions::model(const World& world) const { return resolve(declared(world)); }
+
+Model ModelOptions::resolve(const DeclaredModel& d) const {
   Model m;
-  const auto mk = parse_move_kind(move);
-  if (!mk) throw InputError("--model", 0, 0, "unknown move kind '" + move + "' (expected discrete or maximal)");
-  const auto ps = parse_particle_size(particles);
-  if (!ps) throw InputError("--particles", 0, 0, "unknown particle size '" + particles + "' (expected small or large)");
-  m.move = *mk;
-  m.size = *ps;
+  if (!move.empty()) {
+    const auto mk = parse_move_kind(move);
+    if (!mk) throw InputError("--model", 0, 0, "unknown move kind '" + move + "' (expected discrete or maximal)");
+    m.move = *mk;
+  } else if (d.move) {
+    m.move = *d.move;
+  }
+  if (!particles.empty()) {
+    const auto ps = parse_particle_size(particles);
+    if (!ps) throw InputError("--particles", 0, 0, "unknown particle size '" + particles + "' (expected small or large)");
+    m.size = *ps;
+  } else if (d.size) {
+    m.size = *d.size;
+  }
   // Sticky targets apply to large particles; the engine ignores the flag without targets.
-  m.sticky = m.size == ParticleSize::Large && !no_sticky;
+  m.sticky = m.size == ParticleSize::Large && !no_sticky && d.sticky.value_or(true);
   return m;
 }
 
+bool ModelOptions::conflict(const World& world) const { return !conflict_note(world).empty(); }
+
+std::string ModelOptions::conflict_note(const World& world) const {
+  const DeclaredModel d = declared(world);
+  if (d.text.empty()) return "";
+  std::string given;
+  const auto add = [&](const std::string& s) { given += (given.empty() ? "" : " ") + s; };
+  if (!move.empty() && d.move && parse_move_kind(move) != d.move) add("--model " + move);
+  if (!particles.empty() && d.size && parse_particle_size(particles) != d.size) add("--particles " + particles);
+  if (no_sticky && d.sticky.value_or(true) && d.size == ParticleSize::Large) add("--no-sticky");
+  if (given.empty()) return "";
+  return given + " overrides the world's '; model " + d.text + "'";
+}
+
 void add_model_options(CLI::App* cmd, ModelOptions& o) {
-  cmd->add_option("--model", o.move, "Move kind: discrete (one cell per command) or maximal (slide until blocked)")
-      ->check(CLI::IsMember({"discrete", "maximal"}))
-      ->capture_default_str();
-  cmd->add_option("--particles", o.particles, "Particle size: small (merge) or large (block each other)")
-      ->check(CLI::IsMember({"small", "large"}))
-      ->capture_default_str();
+  cmd->add_option("--model", o.move,
+                  "Move kind: discrete (one cell per command) or maximal (slide until blocked); default: the world's "
+                  "'; model' line, else discrete")
+      ->check(CLI::IsMember({"discrete", "maximal"}));
+  cmd->add_option("--particles", o.particles,
+                  "Particle size: small (merge) or large (block each other); default: the world's '; model' line, else small")
+      ->check(CLI::IsMember({"small", "large"}));
   cmd->add_flag("--no-sticky", o.no_sticky, "Large particles: target cells do not absorb particles");
 }
 
-void add_limit_options(CLI::App* cmd, Limits& limits) {
+void add_limit_options(CLI::App* cmd, Limits& limits, std::uint64_t memory_default_mb) {
   cmd->add_option("--max-nodes", limits.max_nodes, "Stop after expanding this many configurations (0 = no limit)")
       ->capture_default_str();
-  cmd->add_option("--max-memory-mb", limits.max_memory_mb, "Stop when the search's storage exceeds this (MiB, 0 = no limit)")
+  cmd->add_option("--max-memory-mb", limits.max_memory_mb,
+                  memory_default_mb ? "Stop when the search's storage exceeds this (MiB; 0 or not given = " +
+                                          std::to_string(memory_default_mb) + ")"
+                                    : std::string("Stop when the search's storage exceeds this (MiB, 0 = no limit)"))
       ->capture_default_str();
   cmd->add_option("--max-seconds", limits.max_seconds, "Stop after this many wall-clock seconds (0 = no limit)")
       ->check(CLI::NonNegativeNumber)
@@ -58,10 +103,18 @@ void add_world_options(CLI::App* cmd, WorldOptions& o) {
       ->check(CLI::IsMember({"nearest", "average"}))
       ->capture_default_str();
   g->add_option("--input-format", o.input_format, "Read the world as this format instead of detecting it")
-      ->check(CLI::IsMember({"tilt", "map", "pbm", "pgm", "png"}));
+      ->check(CLI::IsMember({"tilt", "map", "pbm", "pgm", "png", "wkt"}));
+  g->add_option("--wkt-cell-size", o.cell_size,
+                "WKT input (.wkt, POLYGON/MULTIPOLYGON): grid cell size; a cell is free when its square lies inside a polygon")
+      ->check(CLI::PositiveNumber);
 }
 
 World load_world(const std::string& path, const WorldOptions& o) {
+  const bool wkt = o.input_format == "wkt" || (path.size() > 4 && path.compare(path.size() - 4, 4, ".wkt") == 0);
+  if (wkt) {
+    if (!(o.cell_size > 0)) throw InputError("--wkt-cell-size", 0, 0, "WKT input needs --wkt-cell-size S (S > 0; convert: --cell-size S)");
+    return geometry::read_wkt_world(path, o.cell_size);
+  }
   io::ReadOptions r;
   r.threshold = o.threshold;
   r.largest_component = o.largest_component;
@@ -100,12 +153,6 @@ World load_world(const std::string& path, const WorldOptions& o) {
   }
   if (!o.input_format.empty()) r.format = io::parse_format(o.input_format);
   return io::read_world(path, r);
-}
-
-nlohmann::json cell_json(const World& w, std::int32_t i) {
-  const Cell c = w.cell(i);
-  if (w.dimensions() == 3) return nlohmann::json::array({c.x, c.y, c.z});
-  return nlohmann::json::array({c.x, c.y});
 }
 
 std::int32_t parse_cell(const World& w, const std::string& text, const std::string& what) {
@@ -147,6 +194,61 @@ std::size_t parse_frames_every(const std::string& s, std::size_t plan_length) {
   throw InputError("--frames", 0, 0, "expected every:K (K >= 1), all, ends or auto, got '" + s + "'");
 }
 
-void print_json(const nlohmann::json& j) { std::cout << j.dump() << "\n"; }
+void print_json(const nlohmann::json& j) {
+  std::cout << j.dump() << "\n";
+  std::cout.flush();
+  if (!std::cout) throw InputError("<stdout>", 0, 0, "cannot write the output (device full or closed?)");
+}
+
+void print_text(const nlohmann::json& j, std::initializer_list<const char*> keys) {
+  for (const char* k : keys) {
+    const auto it = j.find(k);
+    if (it == j.end() || it->is_null()) continue;
+    const std::string key = k;
+    std::cout << key << ": ";
+    if (it->is_string()) {
+      const auto& v = it->get_ref<const std::string&>();
+      std::cout << (v.empty() && key == "plan" ? "(empty)" : v);
+    } else if (key == "seconds" && it->is_number()) {
+      std::cout << format_seconds(it->get<double>());
+    } else if (key == "upper_bounds" && it->is_array()) {
+      std::string s;
+      for (const auto& u : *it) s += (s.empty() ? "" : ", ") + std::to_string(u["length"].get<std::uint64_t>()) + " (" + u["algorithm"].get<std::string>() + ")";
+      std::cout << (s.empty() ? "none" : s);
+    } else {
+      std::cout << it->dump();
+    }
+    std::cout << "\n";
+  }
+  std::cout.flush();
+  if (!std::cout) throw InputError("<stdout>", 0, 0, "cannot write the output (device full or closed?)");
+}
+
+namespace {
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) {
+  if (interrupted.exchange(true)) std::_Exit(130);  // the second Ctrl-C ends the process
+}
+}  // namespace
+
+const std::atomic<bool>& interrupt_flag() { return interrupted; }
+
+void install_interrupt_handler() { std::signal(SIGINT, on_interrupt); }
+
+Budget command_budget(const Limits& limits) { return Budget(limits, &interrupted); }
+
+void write_text_file(const std::string& path, const std::string& option, const std::string& text) {
+  if (path == "-") {
+    std::cout << text;
+    std::cout.flush();
+    if (!std::cout) throw InputError(option, 0, 0, "cannot write to stdout");
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(option, 0, 0, "cannot write '" + path + "'");
+  out << text;
+  out.flush();
+  if (!out) throw InputError(option, 0, 0, "cannot write '" + path + "' (device full?)");
+}
 
 }  // namespace tilt::cli

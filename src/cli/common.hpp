@@ -2,9 +2,12 @@
 // Options and output shared by the commands: model options, world loading, JSON printing.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <atomic>
+#include <initializer_list>
 #include <string>
 
 #include "tilt/core/limits.hpp"
+#include "tilt/core/outcome_json.hpp"
 #include "tilt/core/model.hpp"
 #include "tilt/core/world.hpp"
 
@@ -17,19 +20,31 @@ inline constexpr int exit_yes = 10;
 inline constexpr int exit_no = 20;
 inline constexpr int exit_unknown = 30;
 
-/// --model and --particles (and --no-sticky) as given on the command line.
+/// --model and --particles (and --no-sticky) as given on the command line; empty when not
+/// given, so that a world's `; model` line (SPEC.md) supplies the default.
 struct ModelOptions {
-  std::string move = "discrete";
-  std::string particles = "small";
+  std::string move;
+  std::string particles;
   bool no_sticky = false;
-  /// The model; large particles in a world with targets use sticky targets unless --no-sticky.
+  /// The model from the options alone (discrete small when none is given); large
+  /// particles use sticky targets unless --no-sticky.
   Model model() const;
+  /// The model for `world`: its `; model` line, overridden by the options given.
+  Model model(const World& world) const;
+  /// Whether a given option contradicts the world's `; model` line.
+  bool conflict(const World& world) const;
+  /// "--model discrete overrides the world's '; model maximal large non-sticky'".
+  std::string conflict_note(const World& world) const;
+
+ private:
+  Model resolve(const DeclaredModel& declared) const;
 };
 /// Adds --model, --particles, --no-sticky.
 void add_model_options(CLI::App* cmd, ModelOptions& o);
 
-/// --max-nodes, --max-memory-mb, --max-seconds (0 = unlimited).
-void add_limit_options(CLI::App* cmd, Limits& limits);
+/// --max-nodes, --max-memory-mb, --max-seconds (0 = unlimited). `memory_default_mb`: the
+/// memory limit the command applies when none is given (0: none), as its help says.
+void add_limit_options(CLI::App* cmd, Limits& limits, std::uint64_t memory_default_mb = 0);
 
 /// World-reading options (--threshold, --largest-component, --swamp-water blocked|free ...).
 struct WorldOptions {
@@ -39,15 +54,15 @@ struct WorldOptions {
   std::string crop;                  ///< image: "X,Y,W,H" rectangle to keep first (empty = all)
   std::string resize;                ///< image: "WxH" grid size to resample to (empty = keep)
   std::string resample = "nearest";  ///< image: nearest | average
-  std::string input_format;          ///< force a reader (tilt map pbm pgm png); empty = detect
+  std::string input_format;          ///< force a reader (tilt map pbm pgm png wkt); empty = detect
+  double cell_size = 0;              ///< WKT polygons: the rasterisation cell size (required for .wkt)
 };
 /// Adds the world-reading options.
 void add_world_options(CLI::App* cmd, WorldOptions& o);
-/// Reads a world file (format by content or extension); throws InputError.
+/// Reads a world file (format by content or extension, WKT polygons with --cell-size;
+/// `-` = stdin); throws InputError.
 World load_world(const std::string& path, const WorldOptions& o);
 
-/// [x,y] or [x,y,z] for a grid index.
-nlohmann::json cell_json(const World& w, std::int32_t i);
 /// Parses "X,Y" or "X,Y,Z" into a free cell's grid index; throws InputError naming `what`.
 std::int32_t parse_cell(const World& w, const std::string& text, const std::string& what);
 /// `render --frames` value: "every:K" (K >= 1, at most 9 digits) gives K, "all" 1, "ends" 0
@@ -56,5 +71,17 @@ std::int32_t parse_cell(const World& w, const std::string& text, const std::stri
 std::size_t parse_frames_every(const std::string& text, std::size_t plan_length);
 /// Prints one JSON object on stdout.
 void print_json(const nlohmann::json& j);
+/// Prints the `keys` of `j` that are present and not null as `key: value` lines (strings
+/// bare, booleans true/false, seconds with six decimals, upper bounds as "22 (exact), 24
+/// (greedy)") — the text output of a command, in the JSON's words.
+void print_text(const nlohmann::json& j, std::initializer_list<const char*> keys);
+/// The budget of one command: `limits`, with the process's Ctrl-C flag as its stop flag.
+Budget command_budget(const Limits& limits);
+/// Writes `text` to `path` (`-` = stdout); throws InputError naming `option` when it cannot.
+void write_text_file(const std::string& path, const std::string& option, const std::string& text);
+/// Raised by the first Ctrl-C (SIGINT); a second one ends the process.
+const std::atomic<bool>& interrupt_flag();
+/// Installs the SIGINT handler that raises interrupt_flag().
+void install_interrupt_handler();
 
 }  // namespace tilt::cli

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
     std::cerr << e.located() << "\n";
     return tilt::cli::exit_bad_input;
   }
+  tilt::cli::install_interrupt_handler();  // Ctrl-C stops the search; the best answer is printed
   try {
     return run ? run() : tilt::cli::exit_bad_input;
   } catch (const tilt::InputError& e) {

@@ -23,4 +23,7 @@ endif()
 tilt_add_cli_test(test_cli_smt SOURCES ${PROJECT_SOURCE_DIR}/tests/smt/smt_cli_test.cpp)  # smt (source kept with tests/smt)
 tilt_add_cli_test(test_cli_analysis SOURCES ${PROJECT_SOURCE_DIR}/tests/analysis/analyze_cli_test.cpp)  # analyze, info holes, convert WKT (source kept with tests/analysis)
 tilt_add_cli_test(test_cli_reduce SOURCES ${PROJECT_SOURCE_DIR}/tests/reductions/reduce_cli_test.cpp)  # reduce (source kept with tests/reductions)
-tilt_add_cli_test(test_cli_collect SOURCES collect_cli_test.cpp)  # collect
+tilt_add_cli_test(test_cli_collect SOURCES collect_cli_test.cpp front_door_test.cpp)  # collect, the front door
+# Every command's --json through its schema (schemas/, docs/json.md); Debian's python3-jsonschema.
+add_test(NAME cli_json_schemas COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.py
+         $<TARGET_FILE:tiltlab> ${PROJECT_SOURCE_DIR})

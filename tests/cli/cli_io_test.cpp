@@ -106,7 +106,12 @@ TEST_F(CliIo, SimulateMaximalSlides) {
 TEST_F(CliIo, ConvertRoundTripsAndWritesTheDfa) {
   const auto in = write("room.tilt", room);
   const auto map = (dir_ / "room.map").string();
-  ASSERT_EQ(run_tiltlab({"convert", in, map}).exit_code, 0);
+  // .map holds neither targets nor particle marks: refused unless --lossy (issue 17).
+  const auto refused = run_tiltlab({"convert", in, map});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("map cannot hold the 1 target cell; 2 particles on 6 free cells"), std::string::npos) << refused.err;
+  const auto lossy = parse_json(run_tiltlab({"convert", in, map, "--lossy", "--json"}));
+  EXPECT_EQ(lossy["dropped"].size(), 2u);
   const auto j = parse_json(run_tiltlab({"info", map, "--json"}));
   EXPECT_EQ(j["free_cells"], 6);
   EXPECT_EQ(j["targets"], 0);  // .map has no targets

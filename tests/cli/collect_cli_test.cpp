@@ -89,7 +89,8 @@ TEST_F(CliCollect, ProvenNotCollectableExits20) {
     const auto j = json_of(run_tiltlab({"collect", w, "--algorithm", algo, "--json"}), 20);
     EXPECT_EQ(j["status"], "infeasible");
     EXPECT_TRUE(j["plan"].is_null());
-    EXPECT_EQ(j["verified"], false);
+    EXPECT_TRUE(j["verified"].is_null());  // no plan, nothing to verify (docs/json.md)
+    EXPECT_EQ(j["stop_reason"], "none");
   }
 }
 

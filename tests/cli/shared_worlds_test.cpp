@@ -66,17 +66,24 @@ TEST(SharedWorldsCli, ReadmeFactsThroughTheProgram) {
   const auto maze = tilt::test::shared_path("worlds/movingai/maze512-1-0.map");
   const auto leaf_map = tilt::test::shared_path("worlds/leaf/leafBW_8493.map");
   const auto leaf_png = tilt::test::shared_path("worlds/leaf/leafBW.png");
-  if (!boston || !maze || !leaf_map || !leaf_png) GTEST_SKIP() << "../shared/worlds not present";
+  const auto big_png = tilt::test::shared_path("worlds/leaf/leafBWbig.png");
+  if (!boston || !maze || !leaf_map || !leaf_png || !big_png) GTEST_SKIP() << "../shared/worlds not present";
   EXPECT_EQ(run_json({"info", boston->string(), "--json"})["components"], 28);
   const auto m = run_json({"info", maze->string(), "--json"});
   EXPECT_EQ(m["free_cells"], 131071);
   EXPECT_EQ(m["diameter_exact"], true);
   EXPECT_EQ(run_json({"info", leaf_map->string(), "--json"})["free_cells"], 8493);
-  // The PNG: the map's window, not its hand edits (docs/formats.md "The leaf").
-  const auto crop = run_json({"info", leaf_png->string(), "--crop", "224,272,133,148", "--json"});
-  EXPECT_EQ(crop["width"], 133);
-  EXPECT_EQ(crop["height"], 148);
-  EXPECT_EQ(crop["free_cells"], 8384);
+  // The paper's leaf image reads to the map's world (docs/formats.md "The leaf").
+  const auto leaf = run_json({"info", leaf_png->string(), "--json"});
+  EXPECT_EQ(leaf["width"], 133);
+  EXPECT_EQ(leaf["height"], 148);
+  EXPECT_EQ(leaf["free_cells"], 8493);
+  EXPECT_EQ(leaf["components"], 1);
+  const auto big = run_json({"info", big_png->string(), "--json"});
+  EXPECT_EQ(big["width"], 660);
+  EXPECT_EQ(big["height"], 800);
+  EXPECT_EQ(big["free_cells"], 203603);
+  EXPECT_EQ(big["components"], 1);
 }
 
 }  // namespace

@@ -55,42 +55,31 @@ TEST(SharedWorlds, ReadmeFacts) {
   }
 }
 
-// The leaf PNG is 660 x 800; the .map is the 1:1 crop at (224, 272) of size 133 x 148 with
-// hand edits (a blocked border ring and bridges that make it one component). These are the
-// measured facts docs/formats.md states; the test keeps them true.
-TEST(SharedWorlds, LeafPngCropAgainstTheMap) {
+// The leaf PNG is the paper's own 133 x 148 image: thresholded at 50 % it is exactly the
+// 8,493-cell world of leafBW_8493.map, cell for cell (docs/formats.md "The leaf").
+TEST(SharedWorlds, LeafPngIsTheMap) {
   const auto png = test::shared_path("worlds/leaf/leafBW.png");
   const auto map = test::shared_path("worlds/leaf/leafBW_8493.map");
   if (!png || !map) GTEST_SKIP() << "../shared/worlds/leaf not present";
-  const World full = io::read_world(png->string());
-  EXPECT_EQ(full.width(), 660);
-  EXPECT_EQ(full.height(), 800);
-  io::ReadOptions o;
-  o.crop_x = 224;
-  o.crop_y = 272;
-  o.crop_width = 133;
-  o.crop_height = 148;
-  const World crop = io::read_world(png->string(), o);
+  const World leaf = io::read_world(png->string());
   const World ref = io::read_world(map->string());
-  ASSERT_EQ(crop.width(), ref.width());
-  ASSERT_EQ(crop.height(), ref.height());
-  int differ = 0, border = 0;
-  for (std::int32_t i = 0; i < ref.grid_size(); ++i) {
-    if (crop.is_free(i) == ref.is_free(i)) continue;
-    ++differ;
-    const Cell c = ref.cell(i);
-    if (c.x == 0 || c.y == 0 || c.x == ref.width() - 1 || c.y == ref.height() - 1) ++border;
-  }
-  EXPECT_EQ(crop.free_count(), 8384);
-  EXPECT_EQ(differ, 681);
-  EXPECT_EQ(border, 219);
-  // No other 133 x 148 window at scale 1 comes close (the search is in docs/formats.md);
-  // shifting by one pixel already disagrees on thousands of cells.
-  o.crop_x = 225;
-  const World shifted = io::read_world(png->string(), o);
-  int differ_shifted = 0;
-  for (std::int32_t i = 0; i < ref.grid_size(); ++i) differ_shifted += shifted.is_free(i) != ref.is_free(i);
-  EXPECT_GT(differ_shifted, 3000);
+  EXPECT_EQ(leaf.width(), 133);
+  EXPECT_EQ(leaf.height(), 148);
+  EXPECT_EQ(leaf.free_count(), 8493);
+  ASSERT_EQ(leaf.grid_size(), ref.grid_size());
+  int differ = 0;
+  for (std::int32_t i = 0; i < ref.grid_size(); ++i) differ += leaf.is_free(i) != ref.is_free(i);
+  EXPECT_EQ(differ, 0);
+}
+
+// leafBWbig.png: a whole leaf's vein network, 660 x 800, 203,603 free cells at 50 %.
+TEST(SharedWorlds, BigLeafPng) {
+  const auto png = test::shared_path("worlds/leaf/leafBWbig.png");
+  if (!png) GTEST_SKIP() << "../shared/worlds/leaf/leafBWbig.png not present";
+  const World leaf = io::read_world(png->string());
+  EXPECT_EQ(leaf.width(), 660);
+  EXPECT_EQ(leaf.height(), 800);
+  EXPECT_EQ(leaf.free_count(), 203603);
 }
 
 }  // namespace

@@ -1,2 +1,3 @@
 tilt_add_test(test_plan SOURCES exact_test.cpp LIBS tilt_plan tilt_checkers tilt_generate)
 tilt_add_test(test_plan_heuristics SOURCES heuristics_test.cpp LIBS tilt_plan tilt_checkers tilt_analysis tilt_generate)
+tilt_add_test(test_plan_front_door SOURCES front_door_test.cpp LIBS tilt_plan tilt_analysis tilt_checkers tilt_generate tilt_io)

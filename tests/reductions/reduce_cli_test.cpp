@@ -92,7 +92,7 @@ TEST(ReduceCli, VerifyExitCodes) {
   r = run_program({TILTLAB_EXE, "reduce", "--verify", unsat, "--max-nodes", "10", "--json"});
   EXPECT_EQ(r.exit_code, 30) << r.err;
   j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["world_result"], "limit reached");
+  EXPECT_EQ(j["world_result"], "limit_reached");  // snake_case like every other value
   EXPECT_EQ(j["limit"], "nodes");
   EXPECT_TRUE(j["agree"].is_null());
 }

@@ -32,4 +32,18 @@ std::optional<MoveKind> parse_move_kind(std::string_view s);
 /// Parses "small" / "large".
 std::optional<ParticleSize> parse_particle_size(std::string_view s);
 
+/// What a world's `; model MOVE SIZE [sticky|non-sticky]` line declares (SPEC.md "The
+/// model of a world"); every part absent when the world has no such line.
+struct DeclaredModel {
+  std::optional<MoveKind> move;
+  std::optional<ParticleSize> size;
+  std::optional<bool> sticky;
+  /// The line's text as written ("maximal large non-sticky"), empty without one.
+  std::string text;
+};
+/// Parses a `; model` value; throws InputError (naming `source`) when it is malformed.
+DeclaredModel parse_declared_model(std::string_view value, const std::string& source);
+/// "maximal large non-sticky": the value of a `; model` line for `m`.
+std::string model_line(const Model& m);
+
 }  // namespace tilt

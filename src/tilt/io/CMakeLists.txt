@@ -8,6 +8,7 @@ add_library(tilt_io
   synchro_format.cpp
   world_io.cpp
   world_summary.cpp
+  format_loss.cpp
 )
 target_include_directories(tilt_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_io PUBLIC tilt_core PRIVATE PNG::PNG)

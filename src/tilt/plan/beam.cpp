@@ -211,24 +211,28 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   PlanResult result;
   result.algorithm = "beam";
   result.strategy = "backward_preimage";
-  const auto finish = [&](Status s, std::string_view note) { return finished(result, s, note, deadline.elapsed()); };
-  if (engine.model().large()) return finish(Status::LimitReached, "backward beam search is for small particles only");
+  const auto finish = [&](Status s, StopReason why, std::string_view note) {
+    if (why != StopReason::None && deadline.stopped()) why = StopReason::Stopped;
+    return finished(result, s, why, note, deadline.elapsed());
+  };
+
+  if (engine.model().large()) return finish(Status::LimitReached, StopReason::DiedOut, "backward beam search is for small particles only");
   const std::size_t need = start.count();
   result.lower_bound = need > 1 ? 1 : 0;
   if (need == 0 || (need == 1 && (!options.cell || start.test(static_cast<std::size_t>(*options.cell))))) {
     result.has_plan = true;
-    return finish(Status::Found, "");
+    return finish(Status::Found, StopReason::None, "");
   }
 
   const Preimage pre(engine);
   // Setting up costs O(grid) per command and seed; on 10^5-cell grids that is noticeable.
-  if (deadline.expired()) return finish(Status::LimitReached, "time limit reached while setting up the beam");
+  if (deadline.expired()) return finish(Status::LimitReached, StopReason::Time, "time limit reached while setting up the beam");
   const std::size_t W = pre.words();
   std::size_t width = std::max<std::size_t>(1, options.width);
   const auto bytes_for = [&](std::size_t b) { return static_cast<double>(b) * 5.0 * static_cast<double>(W) * 8.0 + 64.0 * b; };
   if (limits.max_memory_mb && bytes_for(width) > static_cast<double>(limits.max_memory_mb) * (1 << 20)) {
     const auto fit = static_cast<std::size_t>(static_cast<double>(limits.max_memory_mb) * (1 << 20) / bytes_for(1));
-    if (fit < 1) return finish(Status::LimitReached, "memory limit too small for one beam entry");
+    if (fit < 1) return finish(Status::LimitReached, StopReason::Memory, "memory limit too small for one beam entry");
     result.note = "width lowered from " + std::to_string(width) + " to " + std::to_string(fit) + " by the memory limit";
     width = fit;
   }
@@ -253,14 +257,14 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (std::size_t i = 0; i < scored.size() && i < width; ++i) seeds.push_back(scored[i].second);
   }
-  if (deadline.expired()) return finish(Status::LimitReached, "time limit reached while choosing the seeds");
+  if (deadline.expired()) return finish(Status::LimitReached, StopReason::Time, "time limit reached while choosing the seeds");
   // width x grid/8 bytes of single-cell sets (100 MB on a 512 x 512 grid): filled in
   // pieces, with the clock read between them.
   std::vector<std::uint64_t> cur;
   cur.reserve(seeds.size() * W);
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     if ((i & 63) == 63 && deadline.expired())
-      return finish(Status::LimitReached, "time limit reached while setting up the seeds");
+      return finish(Status::LimitReached, StopReason::Time, "time limit reached while setting up the seeds");
     const auto c = static_cast<std::size_t>(seeds[i]);
     cur.insert(cur.end(), W, 0);
     cur[i * W + (c >> 6)] |= std::uint64_t{1} << (c & 63);
@@ -297,10 +301,10 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   };
   if (options.progress) options.progress->finish();  // a new run: the next update draws at once
   for (std::size_t depth = 1; depth <= max_depth; ++depth) {
-    if (deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, 0));
+    if (deadline.expired()) return finish(Status::LimitReached, StopReason::Time, stopped_at(depth, 0));
     show(depth);
     if (limits.max_horizon && depth > limits.max_horizon)
-      return finish(Status::LimitReached, "plan length limit (max_horizon) reached");
+      return finish(Status::LimitReached, StopReason::Horizon, "plan length limit (max_horizon) reached");
     const std::size_t cap = cur_count * dirs.size();
     next.reserve_words(cap * W);
     std::size_t tsize = 1;
@@ -314,10 +318,10 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     std::int64_t goal = -1;
     for (std::size_t p = 0; p < cur_count && goal < 0; ++p) {
       if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes)
-        return finish(Status::LimitReached, "node limit reached");
+        return finish(Status::LimitReached, StopReason::Nodes, "node limit reached");
       // One expansion costs a few passes over the grid's words: read the clock every time
       // on big grids, every 64 expansions on small ones.
-      if ((W >= 256 || (p & 63) == 0) && deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, p));
+      if ((W >= 256 || (p & 63) == 0) && deadline.expired()) return finish(Status::LimitReached, StopReason::Time, stopped_at(depth, p));
       if ((p & (W >= 256 ? 15 : 255)) == 0) show(depth);  // Progress reads its clock every 64 calls
       ++result.nodes_expanded;
       const std::uint64_t* parent = cur.data() + p * W;
@@ -371,11 +375,11 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       result.has_plan = true;
       result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb,
                                                       (next.capacity() + cur.capacity()) * 8 >> 20);
-      return finish(Status::Found, "");
+      return finish(Status::Found, StopReason::None, "");
     }
-    if (made == 0) return finish(Status::LimitReached, "the beam died out (every preimage empty or unchanged)");
+    if (made == 0) return finish(Status::LimitReached, StopReason::DiedOut, "the beam died out (every preimage empty or unchanged)");
     // Selecting and copying the kept sets moves width x grid/8 bytes: not after the deadline.
-    if (deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, cur_count));
+    if (deadline.expired()) return finish(Status::LimitReached, StopReason::Time, stopped_at(depth, cur_count));
     // Keep the best `width`: largest |P| + cover_weight * |P & start|, then most covered, then first made.
     order.resize(made);
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -404,7 +408,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     result.peak_memory_mb = std::max<std::uint64_t>(
         result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + levels.size() * width * sizeof(Link)) >> 20);
   }
-  return finish(Status::LimitReached, "depth limit reached");
+  return finish(Status::LimitReached, StopReason::DiedOut, "depth limit reached");
 }
 
 std::size_t greedy_width(const World& world) {
@@ -461,7 +465,7 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     if (quick.has_plan && (!r.has_plan || quick.plan.size() < r.plan.size())) {
       if (!r.has_plan) {
         // A beam that died out hit no limit: the narrow plan then simply stands (Found).
-        limited = r.status == Status::LimitReached && r.note.find("limit") != std::string::npos;
+        limited = r.status == Status::LimitReached && r.stop_reason != StopReason::DiedOut;
         r.note += (r.note.empty() ? "" : "; ") + ("returning the plan of " + quick_name);
       } else {
         r.note += (r.note.empty() ? "" : "; ") + (quick_name + " was shorter (" + std::to_string(quick.plan.size()) +

@@ -28,8 +28,10 @@ PlanResult paper_bfs(const Engine& engine, const Bitset& start, const Limits& li
   std::uint32_t p = 0;             // the paper's pointer (0-based here)
   std::uint32_t depth = 0;         // BFS depth of node p
   std::uint32_t layer_end = 1;     // first id of depth + 1
-  auto finish = [&](Status s, std::string note) {
+  auto finish = [&](Status s, StopReason why, std::string note) {
     r.status = s;
+    r.stop_reason = why;
+    r.nodes_generated = store.size();  // the paper's list length e
     r.seconds = clock.elapsed();
     r.peak_memory_mb = (store.memory_bytes() + (1 << 20) - 1) >> 20;
     r.note = std::move(note) + "; list length e = " + std::to_string(store.size());
@@ -37,14 +39,14 @@ PlanResult paper_bfs(const Engine& engine, const Bitset& start, const Limits& li
   };
   while (true) {
     if (p == store.size())
-      return finish(Status::Infeasible, "reachable configurations exhausted, none collected");
+      return finish(Status::Infeasible, StopReason::None, "reachable configurations exhausted, none collected");
     if (p == layer_end) {
       ++depth;
       layer_end = store.size();
     }
     r.lower_bound = depth;
     if (limits.max_horizon && depth > limits.max_horizon)
-      return finish(Status::LimitReached, "horizon limit reached");
+      return finish(Status::LimitReached, StopReason::Horizon, "horizon limit reached");
     std::copy(store.config(p), store.config(p) + store.words(), cur.words());
     r.nodes_expanded = std::uint64_t{p} + 1;  // configurations taken from the queue
     if (engine.collected(cur)) {
@@ -52,19 +54,19 @@ PlanResult paper_bfs(const Engine& engine, const Bitset& start, const Limits& li
       r.has_plan = true;
       r.optimal = true;
       r.lower_bound = r.plan.size();
-      return finish(Status::Found, "shortest plan (breadth-first)");
+      return finish(Status::Found, StopReason::None, "shortest plan (breadth-first)");
     }
     if (limits.max_nodes && r.nodes_expanded >= limits.max_nodes)
-      return finish(Status::LimitReached, "node limit reached");
+      return finish(Status::LimitReached, StopReason::Nodes, "node limit reached");
     if ((p & 1023) == 0 && clock.expired())
-      return finish(Status::LimitReached, "time limit reached");
+      return finish(Status::LimitReached, StopReason::Time, "time limit reached");
     for (auto d : order) {
       Bitset next = cur;
       engine.apply(next, d);
       if (memory_limit && store.memory_bytes() + store.next_growth_bytes() > memory_limit)
-        return finish(Status::LimitReached, "memory limit reached");
+        return finish(Status::LimitReached, StopReason::Memory, "memory limit reached");
       if (store.size() >= detail::ConfigStore::max_nodes())
-        return finish(Status::LimitReached, "node store full");
+        return finish(Status::LimitReached, StopReason::StoreFull, "node store full");
       store.insert(next.words(), p, d);
     }
     ++p;

@@ -139,14 +139,17 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
   CollectAbResult result;
   result.algorithm = "collect_ab";
   result.strategy = std::string(to_string(strategy));
-  const auto finish = [&](Status s, std::string_view note) { return finished(result, s, note, deadline.elapsed()); };
-  if (engine.model().large()) return finish(Status::LimitReached, "CollectAB is defined for small particles only");
+  const auto finish = [&](Status s, StopReason why, std::string_view note) {
+    return finished(result, s, why, note, deadline.elapsed());
+  };
+
+  if (engine.model().large()) return finish(Status::LimitReached, StopReason::DiedOut, "CollectAB is defined for small particles only");
 
   Bitset config = start;
   result.lower_bound = config.count() > 1 ? 1 : 0;
   const auto components = free_components(world);
   if (!in_one_component(components, config))
-    return finish(Status::Infeasible, "the particles lie in different components of the free space");
+    return finish(Status::Infeasible, StopReason::None, "the particles lie in different components of the free space");
 
   const auto n = static_cast<std::size_t>(world.grid_size());
   std::vector<std::int32_t> dist(n), label(n, -1), queue, parent(n);
@@ -161,7 +164,7 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
   const Bitset before_unused(n);  // small particles: track() ignores the configuration
 
   while (config.count() > 1) {
-    if (deadline.expired()) return finish(Status::LimitReached, "time limit reached");
+    if (deadline.expired()) return finish(Status::LimitReached, StopReason::Time, "time limit reached");
     // Choose the pair.
     Pair pair;
     switch (strategy) {
@@ -188,7 +191,7 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
       }
     }
     if (pair.a == no_cell || pair.distance == far)
-      return finish(Status::Infeasible, "the particles lie in different components of the free space");
+      return finish(Status::Infeasible, StopReason::None, "the particles lie in different components of the free space");
 
     PairRecord record;
     record.a = pair.a;
@@ -203,10 +206,10 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
     std::unordered_set<std::uint64_t> seen;  // (a, b) at round starts: a repeat is a cycle
     while (a != b) {
       if (!seen.insert((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b)).second)
-        return finish(Status::LimitReached, "CollectAB cycles: this pair can never be joined this way");
+        return finish(Status::LimitReached, StopReason::DiedOut, "CollectAB cycles: this pair can never be joined this way");
       if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes)
-        return finish(Status::LimitReached, "node limit reached");
-      if (deadline.expired()) return finish(Status::LimitReached, "time limit reached");
+        return finish(Status::LimitReached, StopReason::Nodes, "node limit reached");
+      if (deadline.expired()) return finish(Status::LimitReached, StopReason::Time, "time limit reached");
       ++result.nodes_expanded;
       // Shortest control sequence moving a onto b's position: BFS over a's own moves.
       std::fill(dist.begin(), dist.end(), unreachable);
@@ -225,7 +228,7 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
         }
       }
       if (dist[static_cast<std::size_t>(b)] == unreachable)
-        return finish(Status::LimitReached, "a cannot be moved onto b's position (maximal moves)");
+        return finish(Status::LimitReached, StopReason::DiedOut, "a cannot be moved onto b's position (maximal moves)");
       Plan path;
       for (auto c = b; c != a; c = parent[static_cast<std::size_t>(c)])
         path.push_back(static_cast<Direction>(via[static_cast<std::size_t>(c)]));
@@ -239,14 +242,14 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
       record.commands += path.size();
       ++record.iterations;
       if (limits.max_horizon && result.plan.size() > limits.max_horizon)
-        return finish(Status::LimitReached, "plan length limit (max_horizon) reached");
+        return finish(Status::LimitReached, StopReason::Horizon, "plan length limit (max_horizon) reached");
     }
     record.occupied_after = config.count();
     result.max_pair_commands = std::max(result.max_pair_commands, record.commands);
     result.pairs.push_back(record);
   }
   result.has_plan = true;
-  return finish(Status::Found, "");
+  return finish(Status::Found, StopReason::None, "");
 }
 
 }  // namespace tilt::plan

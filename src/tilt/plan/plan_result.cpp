@@ -11,12 +11,14 @@ const char* to_string(Status s) {
   return "found";
 }
 
+void PlanResult::conclude(Status s, StopReason why, std::string_view remark, double elapsed_seconds) {
+  stop_reason = why;
+  conclude(s, remark, elapsed_seconds);
+}
+
 void PlanResult::conclude(Status s, std::string_view remark, double elapsed_seconds) {
   status = s;
-  if (!remark.empty()) {
-    if (!note.empty()) note += "; ";
-    note += remark;
-  }
+  Outcome::remark(std::string(remark));
   seconds = elapsed_seconds;
   const bool stands = s == Status::Found || (s == Status::LimitReached && has_plan);
   if (!stands) {

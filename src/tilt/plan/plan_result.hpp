@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "tilt/core/direction.hpp"
+#include "tilt/core/outcome.hpp"
 
 namespace tilt::plan {
 
@@ -19,25 +20,22 @@ enum class Status {
 /// "found" / "infeasible" / "limit_reached".
 const char* to_string(Status s);
 
-/// A planner's answer with its bounds and statistics.
-struct PlanResult {
+/// A planner's answer with its bounds and statistics (the shared fields are in Outcome).
+struct PlanResult : Outcome {
   Status status = Status::LimitReached;
   Plan plan;                         ///< best collecting plan found (may be empty)
   bool has_plan = false;             ///< whether `plan` collects (empty plan may collect too)
   bool optimal = false;              ///< true only when proven shortest
-  std::uint64_t lower_bound = 0;     ///< proven lower bound on the optimum
-  std::uint64_t nodes_expanded = 0;  ///< configurations expanded
-  std::uint64_t peak_memory_mb = 0;  ///< the search's own storage at its peak (estimate)
-  double seconds = 0;
   std::string algorithm;             ///< e.g. "bfs", "exact", "greedy", "beam"
   std::string strategy;              ///< pair choice or variant, when meaningful
-  std::string note;                  ///< a short human-readable remark (e.g. which limit)
 
   /// Ends a run: sets `status`, appends `remark` to `note` (after "; " when there is one
   /// already), stamps `seconds`, and drops a plan that does not stand. The plan is kept for
   /// Found, and for LimitReached when `has_plan` (the best collecting plan found before a
   /// limit stopped the run); otherwise it is cleared and `has_plan` set false.
   void conclude(Status s, std::string_view remark, double elapsed_seconds);
+  /// conclude(), and records why the run stopped early (for LimitReached).
+  void conclude(Status s, StopReason why, std::string_view remark, double elapsed_seconds);
 };
 
 /// conclude() and move the result out: `return finished(result, Status::Found, "", clock.elapsed());`
@@ -45,6 +43,12 @@ struct PlanResult {
 template <class Result>
 Result finished(Result& result, Status s, std::string_view remark, double elapsed_seconds) {
   result.conclude(s, remark, elapsed_seconds);
+  return std::move(result);
+}
+/// The same, recording why a run stopped early.
+template <class Result>
+Result finished(Result& result, Status s, StopReason why, std::string_view remark, double elapsed_seconds) {
+  result.conclude(s, why, remark, elapsed_seconds);
   return std::move(result);
 }
 

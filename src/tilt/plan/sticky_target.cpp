@@ -18,8 +18,9 @@ PlanResult collect_sticky(const Engine& engine, const Bitset& start, const Limit
   PlanResult result;
   result.algorithm = "sticky";
   result.strategy = "nearest_first";
-  const auto finish = [&](Status s, std::string note) -> PlanResult {
+  const auto finish = [&](Status s, StopReason why, std::string note) -> PlanResult {
     result.status = s;
+    result.stop_reason = why;
     result.note = std::move(note);
     result.seconds = deadline.elapsed();
     if (s != Status::Found) {
@@ -29,8 +30,8 @@ PlanResult collect_sticky(const Engine& engine, const Bitset& start, const Limit
     return std::move(result);
   };
   if (!engine.model().large() || engine.model().maximal() || world.targets().empty())
-    return finish(Status::LimitReached, "Theorem 4 needs large particles, discrete moves and a target region");
-  if (!engine.sticky()) return finish(Status::LimitReached, "Theorem 4 needs a sticky target");
+    return finish(Status::LimitReached, StopReason::DiedOut, "Theorem 4 needs large particles, discrete moves and a target region");
+  if (!engine.sticky()) return finish(Status::LimitReached, StopReason::DiedOut, "Theorem 4 needs a sticky target");
 
   const auto dist = free_space_distances(world, world.targets());
   std::int32_t max_dist = 0;
@@ -41,7 +42,7 @@ PlanResult collect_sticky(const Engine& engine, const Bitset& start, const Limit
   bound.distance = static_cast<std::uint64_t>(max_dist);
   bool stranded = false;
   config.for_each([&](std::size_t i) { stranded |= dist[i] == unreachable; });
-  if (stranded) return finish(Status::Infeasible, "a particle cannot reach any target cell");
+  if (stranded) return finish(Status::Infeasible, StopReason::None, "a particle cannot reach any target cell");
   // Lower bound: the farthest particle needs its distance (it moves at most one cell per command).
   std::int32_t farthest = 0;
   config.for_each([&](std::size_t i) { farthest = std::max(farthest, dist[i]); });
@@ -49,9 +50,9 @@ PlanResult collect_sticky(const Engine& engine, const Bitset& start, const Limit
 
   const auto dirs = world.directions();
   while (config.any()) {
-    if (deadline.expired()) return finish(Status::LimitReached, "time limit reached");
+    if (deadline.expired()) return finish(Status::LimitReached, StopReason::Time, "time limit reached");
     if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes)
-      return finish(Status::LimitReached, "node limit reached");
+      return finish(Status::LimitReached, StopReason::Nodes, "node limit reached");
     ++result.nodes_expanded;
     // The particle nearest to the target (lowest grid index among ties).
     std::int32_t p = no_cell;
@@ -86,7 +87,7 @@ PlanResult collect_sticky(const Engine& engine, const Bitset& start, const Limit
     }
     if (!delivered) throw std::logic_error("collect_sticky: particle not delivered after its shortest path");
     if (limits.max_horizon && result.plan.size() > limits.max_horizon)
-      return finish(Status::LimitReached, "plan length limit (max_horizon) reached");
+      return finish(Status::LimitReached, StopReason::Horizon, "plan length limit (max_horizon) reached");
   }
   bound.commands = result.plan.size();
   if (bound.commands > bound.particles * bound.distance)
@@ -95,7 +96,7 @@ PlanResult collect_sticky(const Engine& engine, const Bitset& start, const Limit
   result.has_plan = true;
   result.note = "Theorem 4 bound checked: " + std::to_string(bound.commands) + " <= m*D = " +
                 std::to_string(bound.particles) + "*" + std::to_string(bound.distance);
-  return finish(Status::Found, result.note);
+  return finish(Status::Found, StopReason::None, result.note);
 }
 
 }  // namespace tilt::plan

@@ -1,0 +1,106 @@
+#include "tilt/analysis/decide.hpp"
+
+#include <stdexcept>
+
+#include "checkers/plan_validator.hpp"
+#include "tilt/core/outcome_json.hpp"
+
+namespace tilt::analysis {
+
+const char* answer_word(Verdict v) {
+  switch (v) {
+    case Verdict::Collectable: return "yes";
+    case Verdict::NotCollectable: return "no";
+    case Verdict::Unknown: return "unknown";
+  }
+  return "unknown";
+}
+
+Decision decide(const World& world, const Model& model, const Budget& budget) {
+  const Budget::Scope scope(budget);
+  Decision d;
+  d.limits = budget.stage();
+  if (!d.limits.max_memory_mb) d.limits.max_memory_mb = default_memory_mb;
+  d.analysis = analyze(world, model, d.limits);
+  d.model = model;
+  d.sticky = model.sticky && model.large() && !world.targets().empty();
+  const Analysis& a = d.analysis;
+  if (a.plan) {
+    const auto v = checkers::validate(world, model, *a.plan, Goal{});
+    if (!v.ok) throw std::runtime_error("the analysis found a plan that the validator rejects: " + v.reason);
+    d.verified = true;
+    d.add_upper_bound(a.plan->size(), "configuration_search");
+  }
+  if (a.facts.merge_lower_bound && *a.facts.merge_lower_bound > 0)
+    d.raise_lower_bound(static_cast<std::uint64_t>(*a.facts.merge_lower_bound), "pair_merge_distance");
+  if (a.verdict == Verdict::Unknown) {
+    StopReason why = StopReason::Memory;  // the pair graph or the search outgrew the memory limit
+    if (d.limits.max_nodes && a.facts.configurations && *a.facts.configurations >= d.limits.max_nodes) why = StopReason::Nodes;
+    else if (d.limits.max_seconds > 0 && a.facts.seconds >= d.limits.max_seconds * 0.95) why = StopReason::Time;
+    d.stop_reason = budget.reason_for(why);
+  }
+  d.nodes_expanded = a.facts.configurations.value_or(0);
+  if (a.facts.pair_graph_bytes_needed && a.facts.pair_graph_built)
+    d.peak_memory_mb = (*a.facts.pair_graph_bytes_needed + (1u << 20) - 1) >> 20;
+  d.seconds = a.facts.seconds;
+  return d;
+}
+
+namespace {
+
+nlohmann::json facts_json(const Facts& f) {
+  nlohmann::json j;
+  j["free_cells"] = f.free_cells;
+  j["particles"] = f.particles;  // kept for scripts; `particle_count` at the top level
+  j["particle_count"] = f.particles;
+  j["components"] = f.components;
+  j["particle_components"] = f.particle_components;
+  auto opt = [&](const char* k, const auto& v) { j[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  opt("sccs", f.sccs);
+  opt("closed_classes", f.closed_classes);
+  opt("occupied_closed_classes", f.occupied_closed_classes);
+  j["pair_graph_built"] = f.pair_graph_built;
+  opt("pair_graph_bytes_needed", f.pair_graph_bytes_needed);
+  opt("pairs", f.pairs);
+  opt("mergeable_pairs", f.mergeable_pairs);
+  opt("unmergeable_pairs", f.unmergeable_pairs);
+  opt("max_merge_distance", f.max_merge_distance);
+  opt("initial_pairs_mergeable", f.initial_pairs_mergeable);
+  opt("reachable_pairs", f.reachable_pairs);
+  opt("reachable_pairs_mergeable", f.reachable_pairs_mergeable);
+  opt("every_configuration_collectable", f.every_configuration_collectable);
+  opt("merge_lower_bound", f.merge_lower_bound);
+  opt("configurations", f.configurations);
+  j["seconds"] = rounded_seconds(f.seconds);
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Decision& d, const World& w) {
+  const Analysis& a = d.analysis;
+  nlohmann::json j;
+  model_json(j, d.model, d.sticky);
+  j["free_cells"] = a.facts.free_cells;
+  j["particle_count"] = a.facts.particles;
+  j["verdict"] = std::string(to_string(a.verdict));
+  j["answer"] = answer_word(a.verdict);
+  j["reason"] = std::string(to_string(a.reason));
+  j["explanation"] = a.explanation;
+  nlohmann::json cells = nlohmann::json::array(), regions = nlohmann::json::array();
+  for (auto c : a.witness_cells) cells.push_back(cell_json(w, c));
+  for (const auto& r : a.witness_regions) {
+    nlohmann::json region = nlohmann::json::array();
+    for (auto c : r) region.push_back(cell_json(w, c));
+    regions.push_back(std::move(region));
+  }
+  j["witness"] = {{"cells", cells}, {"regions", regions}};
+  plan_json(j, a.plan, d.verified);
+  j["plan_length"] = j["length"];  // the name before docs/json.md; `length` is the one to use
+  j["limits"] = {{"max_nodes", d.limits.max_nodes}, {"max_memory_mb", d.limits.max_memory_mb}, {"max_seconds", d.limits.max_seconds}};
+  j["facts"] = facts_json(a.facts);
+  outcome_json(j, d);
+  return j;
+}
+
+}  // namespace tilt::analysis
