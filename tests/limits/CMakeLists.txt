@@ -9,5 +9,5 @@ target_include_directories(test_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # render --frames option values (cli::parse_frames_every, compiled from the CLI's common.cpp
 # as fuzz_options does).
 tilt_add_test(test_frames_option SOURCES frames_option_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
-  LIBS tilt_core tilt_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+  LIBS tilt_core tilt_io tilt_geometry CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(test_frames_option PRIVATE ${PROJECT_SOURCE_DIR}/src)
