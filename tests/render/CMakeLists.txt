@@ -1,4 +1,4 @@
-tilt_add_test(test_render SOURCES plot_test.cpp world_picture_test.cpp progress_test.cpp replay_page_test.cpp LIBS tilt_render tilt_checkers PkgConfig::CAIRO)
+tilt_add_test(test_render SOURCES plot_test.cpp world_picture_test.cpp progress_test.cpp replay_page_test.cpp LIBS tilt_render tilt_checkers tilt_bound_checkers PkgConfig::CAIRO)
 
 # `tiltlab render` / `replay` / `experiment` as processes (the io engineer's harness,
 # tests/cli/run_program.hpp; registered here because tests/render is configured first).

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "checkers/bound_checkers.hpp"
+#include "checkers/bound_plot.hpp"
 #include "image_check.hpp"
 #include "temp_dir.hpp"
 #include "tilt/core/input_error.hpp"
@@ -117,6 +119,54 @@ TEST(Plot, BadExtensionAndUnwritablePathAreInputErrors) {
   EXPECT_THROW(p.save(temp_file("plot.gif").string()), tilt::InputError);
   EXPECT_THROW(p.save("/nonexistent-dir/x/plot.png"), tilt::InputError);
   EXPECT_THROW(p.add_series("b", {1}, {1, 2}), std::invalid_argument);
+}
+
+// Columns [x0, x1) hold only page background (white) in every row.
+bool white_columns(const Image& img, int x0, int x1) {
+  for (int y = 0; y < img.height; ++y)
+    for (int x = x0; x < x1; ++x)
+      if ((img.at(x, y) & 0xffffff) != 0xffffffu) return false;
+  return true;
+}
+
+// `check bounds --plot`: the longest checker title (Theorem 4 with its bound in words, wider
+// than the 720-unit plot at 14 units) wraps instead of running off both sides.
+TEST(Plot, BoundCheckerTitleFitsTheCanvas) {
+  tilt::checkers::SweepOptions o;
+  o.quick = true;
+  o.seeds = 1;
+  o.checkers = {"theorem4_sticky"};
+  o.families = {"square"};
+  o.min_size = 3;
+  o.max_size = 4;
+  auto reports = tilt::checkers::check_bounds(o);
+  ASSERT_EQ(reports.size(), 1u);
+  ASSERT_FALSE(reports[0].runs.empty());
+  auto path = temp_file("bound_title.png");
+  tilt::checkers::plot_report(reports[0], path.string());
+  Image img = test::read_png(path.string());
+  ASSERT_TRUE(img.ok);
+  EXPECT_TRUE(white_columns(img, 0, 4)) << "ink at the left edge: the title is clipped";
+  EXPECT_TRUE(white_columns(img, img.width - 4, img.width)) << "ink at the right edge: the title is clipped";
+  // The title is drawn: dark (bold text) pixels in the band above the plotting frame.
+  int ink = 0;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (Image::r(img.at(x, y)) < 100) ++ink;
+  EXPECT_GT(ink, 200);
+}
+
+// A title of one word wider than the plot shrinks to fit instead of being clipped.
+TEST(Plot, OverlongTitleWordShrinks) {
+  Plot p(300, 200);
+  p.set_title(std::string(30, 'W'));  // about 435 units wide at 14 units
+  p.add_series("a", {1, 2}, {1, 2});
+  auto path = temp_file("long_word.png");
+  p.save(path.string());
+  Image img = test::read_png(path.string());
+  ASSERT_TRUE(img.ok);
+  EXPECT_TRUE(white_columns(img, 0, 4));
+  EXPECT_TRUE(white_columns(img, img.width - 4, img.width));
 }
 
 TEST(Plot, EmptyPlotStillDraws) {

@@ -200,7 +200,11 @@ void Plot::save(const std::string& path) const {
   for (double v : yt) y_label_w = std::max(y_label_w, text_width(cr, tick_label(v, ay.log), tick_size));
   double left = 10 + (y_label_.empty() ? 0 : label_size + 8) + y_label_w + 8;
   double right = width_ - 24;  // room for the last x tick label
-  double top = title_.empty() ? 14 : 14 + title_size + 12;
+  // A long title (the bound checkers' theorem and bound) wraps onto more lines instead of
+  // running off the canvas.
+  const detail::WrappedText title = detail::wrap_text(title_, title_size, true, width_ - 20);
+  const double title_line = title.size * 1.25;
+  double top = title.lines.empty() ? 14 : 14 + title_line * static_cast<double>(title.lines.size()) + 8;
   double x_tick_rot = 0;
   double x_tick_h = tick_size + 6;
   if (!x_ticks_.empty()) {  // rotate labelled ticks when they would overlap
@@ -271,7 +275,9 @@ void Plot::save(const std::string& path) const {
         draw_text(cr, label, x, bottom + 6, tick_size, HAlign::Center, VAlign::Top);
     }
   }
-  if (!title_.empty()) draw_text(cr, title_, (left + right) / 2, 12, title_size, HAlign::Center, VAlign::Top, true);
+  for (std::size_t k = 0; k < title.lines.size(); ++k)
+    draw_text(cr, title.lines[k], width_ / 2, 12 + title_line * static_cast<double>(k), title.size, HAlign::Center,
+              VAlign::Top, true);
   if (!x_label_.empty())
     draw_text(cr, x_label_ + (log_x_ ? " (log)" : ""), (left + right) / 2, height_ - 8, label_size, HAlign::Center, VAlign::Bottom);
   if (!y_label_.empty())

@@ -4,6 +4,7 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -72,6 +73,45 @@ double text_width(cairo_t* cr, const std::string& text, double size, bool bold) 
   cairo_text_extents_t ext;
   cairo_text_extents(cr, text.c_str(), &ext);
   return ext.x_advance;
+}
+
+double text_width(const std::string& text, double size, bool bold) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(s);
+  const double w = text_width(cr, text, size, bold);
+  cairo_destroy(cr);
+  cairo_surface_destroy(s);
+  return w;
+}
+
+WrappedText wrap_text(const std::string& text, double size, bool bold, double max_width, double min_size) {
+  WrappedText out;
+  out.size = size;
+  std::string line;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    const std::string word = text.substr(i, j - i);
+    i = j + 1;
+    if (word.empty()) continue;
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && text_width(longer, size, bold) > max_width) {
+      out.lines.push_back(line);
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty()) out.lines.push_back(line);
+  auto widest = [&](double at) {
+    double w = 0;
+    for (const auto& l : out.lines) w = std::max(w, text_width(l, at, bold));
+    return w;
+  };
+  // Hinted glyph widths do not scale exactly with the size: shrink until it fits.
+  while (out.size > min_size && widest(out.size) > max_width) out.size = std::max(min_size, out.size * 0.95);
+  return out;
 }
 
 void draw_text(cairo_t* cr, const std::string& text, double x, double y, double size, HAlign h,

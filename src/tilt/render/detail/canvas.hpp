@@ -4,6 +4,7 @@
 #include <cairo.h>
 
 #include <string>
+#include <vector>
 
 #include "tilt/render/color.hpp"
 #include "tilt/render/image_format.hpp"
@@ -48,5 +49,16 @@ void draw_text(cairo_t* cr, const std::string& text, double x, double y, double 
                double angle = 0.0);
 /// Width of `text` at the given size.
 double text_width(cairo_t* cr, const std::string& text, double size, bool bold = false);
+/// The same, measured on a scratch surface (for layouts computed before the canvas exists).
+double text_width(const std::string& text, double size, bool bold = false);
+
+/// A text broken into lines that fit a width, and the font size that makes them fit.
+struct WrappedText {
+  std::vector<std::string> lines;
+  double size = 0;
+};
+/// Breaks `text` at spaces so that each line is at most `max_width` wide at `size`; a line
+/// that still does not fit (one long word) shrinks the font (down to `min_size`) for all.
+WrappedText wrap_text(const std::string& text, double size, bool bold, double max_width, double min_size = 7);
 
 }  // namespace tilt::render::detail
