@@ -191,6 +191,26 @@ try {
     console.log(`ok [random] ${checked}/18 random worlds: the page's simulator matches tiltlab at every step`);
   }
 
+  // A large world draws cells of 3 px: the one particle left at the end must still show as
+  // a mark of several pixels (issue 17: particles vanished after step 0 on the leaf).
+  {
+    const c = { name: "large-world-end" };
+    const W = 300, H = 200, rows = [];
+    for (let y = 0; y < H; y++) rows.push(y === 0 || y === H - 1 ? "#".repeat(W) : "#" + ".".repeat(W - 2) + "#");
+    const worldFile = path.join(work, c.name + ".tilt"), pageFile = path.join(work, c.name + ".html");
+    fs.writeFileSync(worldFile, rows.join("\n") + "\n");
+    execFileSync(tiltlab, ["replay", worldFile, "--plan", "ul", "--model", "maximal", "-o", pageFile]);
+    const page = await browser.newPage();
+    await page.goto(pathToFileURL(pageFile).href);
+    await page.waitForSelector("body[data-check]", { timeout: 30000 });
+    await page.$eval("#scrub", (el) => { el.value = el.max; el.dispatchEvent(new Event("input")); });
+    if ((await page.textContent("#unique")).trim() !== "1") fail(c, "the plan does not end with one particle");
+    const stats = await pixelStats(page, await page.locator("#world").screenshot());
+    if (stats.particle < 25) fail(c, `the last particle covers ${stats.particle} px (cells of 3 px; want a mark of >= 25 px)`);
+    else console.log(`ok [${c.name}] the last particle covers ${stats.particle} px`);
+    await page.close();
+  }
+
   // The check is not vacuous: a page whose embedded trace was altered at step 1 must say so.
   {
     const c = { name: "tampered-trace" };

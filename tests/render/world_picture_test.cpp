@@ -181,3 +181,60 @@ TEST(WorldPicture, ThreeDimensionalLayersSideBySide) {
   draw_world(path.string(), w, Model{}, o);
   EXPECT_TRUE(tilt::render::test::read_png(path.string()).ok);
 }
+
+namespace {
+// A room of w x h cells (obstacle border); `particle` = the one particle's cell, or every
+// free cell full when absent.
+World room(int w, int h, std::optional<std::pair<int, int>> particle = std::nullopt) {
+  std::vector<std::string> rows(static_cast<std::size_t>(h), "#" + std::string(static_cast<std::size_t>(w - 2), '.') + "#");
+  rows.front() = rows.back() = std::string(static_cast<std::size_t>(w), '#');
+  if (particle) rows[static_cast<std::size_t>(particle->second)][static_cast<std::size_t>(particle->first)] = 'o';
+  return ascii_world(rows);
+}
+
+int particle_pixels(const Image& a, const Image& b) {  // blue or orange in a, different in b
+  int n = 0;
+  for (std::size_t k = 0; k < a.pixels.size(); ++k) {
+    const auto p = a.pixels[k];
+    const bool blue = Image::b(p) > Image::r(p) + 60, orange = Image::r(p) > Image::b(p) + 100 && Image::g(p) > 80;
+    if ((blue || orange) && p != b.pixels[k]) ++n;
+  }
+  return n;
+}
+
+// Pixels that the particles of the last frame add to a picture of all frames.
+int last_frame_particle_pixels(const World& w, const Model& m, std::vector<Frame> frames, const PictureOptions& o) {
+  auto with = temp_file("last_with.png"), without = temp_file("last_without.png");
+  draw_frames(with.string(), w, m, frames, o);
+  frames.back().occupied.clear();
+  draw_frames(without.string(), w, m, frames, o);
+  Image a = tilt::render::test::read_png(with.string()), b = tilt::render::test::read_png(without.string());
+  EXPECT_TRUE(a.ok && b.ok && a.pixels.size() == b.pixels.size());
+  return a.ok && b.ok && a.pixels.size() == b.pixels.size() ? particle_pixels(a, b) : 0;
+}
+}  // namespace
+
+// Issue 17: on the leaf (133 x 148, 24 frames: cells of 1-3 units) the particles vanished
+// after step 0. The one merged particle left at the end must cover a mark of many pixels.
+TEST(WorldPicture, LastParticleVisibleAtTheLeafScale) {
+  World w = room(133, 148);
+  const Model maximal{MoveKind::Maximal, ParticleSize::Small, false};
+  Engine e(w, maximal);
+  Plan plan = parse_plan("ulurdrdlulurdrdlulurdrdl", 2);  // all merged after "ul"
+  auto frames = replay_frames(e, plan, frame_steps(plan.size(), 1));
+  ASSERT_EQ(frames.back().unique(), 1u);
+  PictureOptions o;
+  ASSERT_LE(effective_cell_size(w, frames.size(), o), 3.0);
+  EXPECT_GE(last_frame_particle_pixels(w, maximal, frames, o), 20);
+}
+
+// The same for a large particle (no merging: the smallest mark) at one unit per cell.
+TEST(WorldPicture, LargeParticleVisibleAtOneUnitPerCell) {
+  World w = room(60, 40, std::pair{30, 20});
+  Model large{MoveKind::Maximal, ParticleSize::Large, false};
+  Engine e(w, large);
+  auto frames = replay_frames(e, parse_plan("ul", 2), {0, 1, 2});
+  PictureOptions o;
+  o.cell_size = 1;
+  EXPECT_GE(last_frame_particle_pixels(w, large, frames, o), 10);
+}

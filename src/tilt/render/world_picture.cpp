@@ -142,12 +142,77 @@ void fill_runs(cairo_t* cr, const World& w, int z, double ox, double oy, double 
   cairo_fill(cr);
 }
 
+// Particle marks keep a minimum radius whatever the cell size, so that the few particles left
+// late in a plan on a large world (cells of 1-3 units) stay visible; a mark wider than its
+// cell gets a white halo that parts it from obstacles and other marks. Marks of one colour
+// go into one path (small SVG/PDF files for worlds with many particles).
+constexpr double min_mark_r = 2.0, min_mark_r_merged = 3.5;
+
+void draw_particles(cairo_t* cr, const World& w, const Model& m, const PictureOptions& o, const Frame& frame, int z,
+                    double ox, double oy, double cs) {
+  std::int32_t maxm = 1;
+  for (auto [i, c] : frame.occupied) maxm = std::max(maxm, c);
+  struct Mark {
+    double x, y, r;
+    std::int32_t mult;
+    bool designated, label;
+  };
+  std::vector<Mark> marks;
+  bool halo = false;
+  for (auto [i, mult] : frame.occupied) {
+    const Cell p = w.cell(i);
+    if (p.z != z) continue;
+    Mark k{ox + (p.x + 0.5) * cs, oy + (p.y + 0.5) * cs, 0, mult,
+           w.designated() && *w.designated() == i && frame.step == 0, !m.large() && o.counts && mult > 1 && cs >= 14};
+    if (m.large()) {
+      k.r = std::max(cs * 0.42, min_mark_r);
+    } else {
+      // Area grows with the merged count: relative to the cell, and in the minimum size.
+      const double share = std::sqrt(static_cast<double>(mult) / maxm);
+      const double merged = maxm > 1 ? std::sqrt(static_cast<double>(mult - 1) / (maxm - 1)) : 0.0;
+      k.r = std::max(k.label ? cs * 0.42 : cs * (0.2 + 0.22 * share),
+                     min_mark_r + (min_mark_r_merged - min_mark_r) * merged);
+    }
+    halo = halo || k.r > cs * 0.5;
+    marks.push_back(k);
+  }
+  auto disc = [&](const Mark& k, double extra) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, k.x, k.y, k.r + extra, 0, 2 * M_PI);
+  };
+  if (halo) {
+    for (const Mark& k : marks)
+      if (k.r > cs * 0.5) disc(k, 1.0);
+    set_color(cr, free_c);
+    cairo_fill(cr);
+  }
+  for (int pass = 0; pass < 2; ++pass) {  // ordinary marks, then the designated particle on top
+    bool any = false;
+    for (const Mark& k : marks)
+      if (k.designated == (pass == 1)) disc(k, 0), any = true;
+    if (!any) continue;
+    set_color(cr, !m.large() ? small_c : pass == 1 ? designated_c : large_c);
+    if (m.large() && cs * 0.42 >= min_mark_r) {  // an edge where marks stay inside their cells
+      cairo_fill_preserve(cr);
+      set_color(cr, large_edge_c);
+      cairo_set_line_width(cr, std::max(0.6, cs * 0.05));
+      cairo_stroke(cr);
+    } else {
+      cairo_fill(cr);
+    }
+  }
+  for (const Mark& k : marks) {
+    if (!k.label) continue;
+    const std::string t = std::to_string(k.mult);
+    const double fs = cs * (t.size() <= 2 ? 0.45 : t.size() == 3 ? 0.34 : 0.26);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    draw_text(cr, t, k.x, k.y, fs, HAlign::Center, VAlign::Middle, true);
+  }
+}
+
 void draw_panel(cairo_t* cr, const World& w, const Model& m, const PictureOptions& o, const Layout& L, double px,
                 double py, const Frame* frame) {
   const double cs = L.cs;
-  std::int32_t maxm = 1;
-  if (frame)
-    for (auto [i, c] : frame->occupied) maxm = std::max(maxm, c);
   for (int z = 0; z < w.layers(); ++z) {
     double ox = px + z * (w.width() * cs + L.layer_gap), oy = py;
     set_color(cr, free_c);
@@ -191,43 +256,7 @@ void draw_panel(cairo_t* cr, const World& w, const Model& m, const PictureOption
         }
       }
     }
-    // Particles.
-    if (frame && o.particles) {
-      for (auto [i, mult] : frame->occupied) {
-        Cell p = w.cell(i);
-        if (p.z != z) continue;
-        double cx = ox + (p.x + 0.5) * cs, cy = oy + (p.y + 0.5) * cs;
-        bool designated = w.designated() && *w.designated() == i && frame->step == 0;
-        if (cs < 5) {  // too small for discs: fill the cell
-          set_color(cr, m.large() ? (designated ? designated_c : large_c) : small_c);
-          cairo_rectangle(cr, ox + p.x * cs, oy + p.y * cs, cs, cs);
-          cairo_fill(cr);
-          continue;
-        }
-        if (m.large()) {
-          cairo_new_sub_path(cr);
-          cairo_arc(cr, cx, cy, cs * 0.42, 0, 2 * M_PI);
-          set_color(cr, designated ? designated_c : large_c);
-          cairo_fill_preserve(cr);
-          set_color(cr, large_edge_c);
-          cairo_set_line_width(cr, std::max(0.6, cs * 0.05));
-          cairo_stroke(cr);
-          continue;
-        }
-        bool label = o.counts && mult > 1 && cs >= 14;
-        double r = label ? cs * 0.42 : cs * (0.2 + 0.22 * std::sqrt(static_cast<double>(mult) / maxm));
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, cx, cy, r, 0, 2 * M_PI);
-        set_color(cr, small_c);
-        cairo_fill(cr);
-        if (label) {
-          std::string t = std::to_string(mult);
-          double fs = cs * (t.size() <= 2 ? 0.45 : t.size() == 3 ? 0.34 : 0.26);
-          cairo_set_source_rgb(cr, 1, 1, 1);
-          draw_text(cr, t, cx, cy, fs, HAlign::Center, VAlign::Middle, true);
-        }
-      }
-    }
+    if (frame && o.particles) draw_particles(cr, w, m, o, *frame, z, ox, oy, cs);
     if (w.layers() > 1) {
       set_color(cr, text_c);
       draw_text(cr, "z = " + std::to_string(z), ox + w.width() * cs / 2, oy + w.height() * cs + 2, 10, HAlign::Center,
