@@ -8,6 +8,7 @@
 
 #include "ascii_world.hpp"
 #include "checkers/reference_simulator.hpp"
+#include "color_distance.hpp"
 #include "image_check.hpp"
 #include "temp_dir.hpp"
 #include "support/test_support.hpp"
@@ -237,4 +238,52 @@ TEST(WorldPicture, LargeParticleVisibleAtOneUnitPerCell) {
   PictureOptions o;
   o.cell_size = 1;
   EXPECT_GE(last_frame_particle_pixels(w, large, frames, o), 10);
+}
+
+// Issue 17: highlight colours collided with the large-particle and target colours. Read the
+// colours back from pictures (cell centres at 20 units per cell) and require each highlight
+// set, as drawn over a free cell, to stand apart from the particles (small and large), the
+// target, obstacles and free cells for normal and colour-blind vision, and from the other
+// sets (all six for normal vision; the first four also for colour-blind vision).
+TEST(WorldPicture, HighlightColoursStandApart) {
+  using tilt::render::test::distance;
+  using tilt::render::test::Srgb;
+  using tilt::render::test::Vision;
+  World w = ascii_world({"##########", "#o.......#", "#........#", "#T.......#", "##########"});
+  PictureOptions o;
+  o.cell_size = 20;
+  for (int k = 0; k < 6; ++k) o.highlights.push_back({"set " + std::to_string(k), {w.index(2 + k, 2)}, std::nullopt, false});
+  auto sample = [&](const Model& m, std::vector<std::pair<int, int>> cells) {
+    auto path = temp_file("palette.png");
+    draw_world(path.string(), w, m, o);
+    Image img = tilt::render::test::read_png(path.string());
+    EXPECT_TRUE(img.ok);
+    auto [pw, ph] = world_picture_size(w, m, o);
+    const double x0 = (pw - 10 * 20) / 2, y0 = 8;
+    std::vector<Srgb> out;
+    for (auto [x, y] : cells) {
+      const auto p = img.at(int(x0 + x * 20 + 10), int(y0 + y * 20 + 10));
+      out.push_back({double(Image::r(p)), double(Image::g(p)), double(Image::b(p))});
+    }
+    return out;
+  };
+  std::vector<std::pair<int, int>> at{{1, 1}, {1, 3}, {0, 0}, {5, 1}};  // particle, target, obstacle, free
+  for (int k = 0; k < 6; ++k) at.push_back({2 + k, 2});
+  auto small = sample(Model{}, at);
+  auto large = sample(Model{MoveKind::Discrete, ParticleSize::Large, false}, {{1, 1}});
+  std::vector<std::pair<std::string, Srgb>> world{
+      {"small particle", small[0]}, {"large particle", large[0]}, {"target", small[1]}, {"obstacle", small[2]}, {"free", small[3]}};
+  const Vision cvd[] = {Vision::Protan, Vision::Deutan, Vision::Tritan};
+  for (int k = 0; k < 6; ++k) {
+    const Srgb h = small[4 + k];
+    for (const auto& [name, c] : world) {
+      EXPECT_GE(distance(h, c), 35) << "highlight " << k << " against " << name;
+      for (Vision v : cvd) EXPECT_GE(distance(h, c, v), 20) << "highlight " << k << " against " << name << ", vision " << int(v);
+    }
+    for (int j = 0; j < k; ++j) {
+      EXPECT_GE(distance(h, small[4 + j]), 30) << "highlights " << j << " and " << k;
+      if (k < 4)
+        for (Vision v : cvd) EXPECT_GE(distance(h, small[4 + j], v), 20) << "highlights " << j << " and " << k << ", vision " << int(v);
+    }
+  }
 }

@@ -15,6 +15,12 @@ Rgb palette(std::size_t i) {
   return rgb_hex(colors[i % colors.size()]);
 }
 
+Rgb highlight_color(std::size_t i) {
+  // cyan, red, wine, violet, lilac, brown: the first four stay apart under colour blindness.
+  static constexpr std::array<std::uint32_t, 6> colors = {0x33BBEE, 0xCC3311, 0xAA3377, 0x6600CC, 0xCC99FF, 0x996633};
+  return rgb_hex(colors[i % colors.size()]);
+}
+
 std::string to_hex(const Rgb& c) {
   auto comp = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
   char buf[8];

@@ -22,6 +22,23 @@ constexpr Rgb rgb_hex(std::uint32_t hex) {
 /// cycling after eight colours.
 Rgb palette(std::size_t i);
 
+/// Colours of the parts of a world picture (the replay page uses the same values).
+namespace world_colors {
+inline constexpr Rgb free_cell = rgb_hex(0xffffff), obstacle = rgb_hex(0x404040), target = rgb_hex(0x9ad19a),
+                     small_particle = rgb_hex(0x1f4e9c), large_particle = rgb_hex(0xe08a00),
+                     large_edge = rgb_hex(0x8a4f00), designated = rgb_hex(0x000000);
+}  // namespace world_colors
+
+/// The i-th highlight colour of world pictures, cycling after six. Chosen apart from the
+/// world colours above (and not from the plot palette, whose blue, orange and green are the
+/// particles' and the target's hues): drawn at highlight_alpha over a free cell, each differs
+/// from every world colour and from the other five by a CIELAB distance of 35 or more, and
+/// stays 20 apart from the world colours under simulated protan, deutan and tritan vision
+/// (the first four also from each other).
+Rgb highlight_color(std::size_t i);
+/// Opacity of a highlight fill (the cell's own colour shows through a little).
+inline constexpr double highlight_alpha = 0.85;
+
 /// "#rrggbb" for HTML/SVG text.
 std::string to_hex(const Rgb& c);
 

@@ -19,9 +19,10 @@ using detail::VAlign;
 
 namespace {
 
-const Rgb free_c{1, 1, 1}, obstacle_c = rgb_hex(0x404040), target_c = rgb_hex(0x9ad19a),
-          grid_c = rgb_hex(0xdcdcdc), small_c = rgb_hex(0x1f4e9c), large_c = rgb_hex(0xe08a00),
-          large_edge_c = rgb_hex(0x8a4f00), designated_c = rgb_hex(0xc00000), text_c = rgb_hex(0x202020);
+using namespace world_colors;
+const Rgb free_c = free_cell, obstacle_c = obstacle, target_c = target, grid_c = rgb_hex(0xdcdcdc),
+          small_c = small_particle, large_c = large_particle, large_edge_c = large_edge, designated_c = designated,
+          text_c = rgb_hex(0x202020);
 
 constexpr double margin = 8, panel_gap = 14, caption_h = 18, title_h = 26, legend_row_h = 18;
 
@@ -55,7 +56,7 @@ std::vector<LegendItem> legend_items(const World& w, const Model& m, const Pictu
     }
   }
   for (std::size_t i = 0; i < o.highlights.size(); ++i)
-    items.push_back({o.highlights[i].label, o.highlights[i].color.value_or(palette(i)), o.highlights[i].outline_only ? 2 : 0});
+    items.push_back({o.highlights[i].label, o.highlights[i].color.value_or(highlight_color(i)), o.highlights[i].outline_only ? 2 : 0});
   return items;
 }
 
@@ -238,7 +239,7 @@ void draw_panel(cairo_t* cr, const World& w, const Model& m, const PictureOption
     // Highlights.
     for (std::size_t h = 0; h < o.highlights.size(); ++h) {
       const CellSet& set = o.highlights[h];
-      Rgb c = set.color.value_or(palette(h));
+      Rgb c = set.color.value_or(highlight_color(h));
       for (auto i : set.cells) {
         if (i < 0 || i >= w.grid_size()) continue;
         Cell p = w.cell(i);
@@ -250,7 +251,7 @@ void draw_panel(cairo_t* cr, const World& w, const Model& m, const PictureOption
           cairo_rectangle(cr, ox + p.x * cs + lw / 2, oy + p.y * cs + lw / 2, cs - lw, cs - lw);
           cairo_stroke(cr);
         } else {
-          set_color(cr, c, 0.55);
+          set_color(cr, c, highlight_alpha);
           cairo_rectangle(cr, ox + p.x * cs, oy + p.y * cs, cs, cs);
           cairo_fill(cr);
         }
@@ -293,7 +294,7 @@ void draw_legend(cairo_t* cr, const std::vector<LegendItem>& items, double width
       cairo_rectangle(cr, x + 2, cy - 5, 10, 10);
       cairo_stroke(cr);
     } else {
-      set_color(cr, it.color, it.color == obstacle_c || it.color == target_c ? 1.0 : 0.55);
+      set_color(cr, it.color, it.color == obstacle_c || it.color == target_c ? 1.0 : highlight_alpha);
       cairo_rectangle(cr, x + 1, cy - 6, 12, 12);
       cairo_fill_preserve(cr);
       set_color(cr, rgb_hex(0x808080));

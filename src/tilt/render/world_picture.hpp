@@ -20,7 +20,7 @@ namespace tilt::render {
 struct CellSet {
   std::string label;                ///< legend text
   std::vector<std::int32_t> cells;  ///< grid indices
-  std::optional<Rgb> color;         ///< default: palette(index of the set)
+  std::optional<Rgb> color;         ///< default: highlight_color(index of the set)
   bool outline_only = false;        ///< draw a frame around each cell instead of a fill
 };
 
