@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tilt::render::test {
@@ -52,6 +53,21 @@ inline Image read_png(const std::string& path) {
   cairo_surface_destroy(s);
   img.ok = true;
   return img;
+}
+
+/// Top-left pixel of the first `cs` x `cs` block of exactly colour `rgb` in raster order
+/// (the world's top-left cell when it is an obstacle), or (-1, -1). Lets tests find the grid
+/// without knowing the margins around it.
+inline std::pair<int, int> find_block(const Image& img, std::uint32_t rgb, int cs) {
+  auto is = [&](int x, int y) { return (img.at(x, y) & 0xffffff) == rgb; };
+  for (int y = 0; y + cs <= img.height; ++y)
+    for (int x = 0; x + cs <= img.width; ++x) {
+      bool all = true;
+      for (int dy = 0; dy < cs && all; ++dy)
+        for (int dx = 0; dx < cs && all; ++dx) all = is(x + dx, y + dy);
+      if (all) return {x, y};
+    }
+  return {-1, -1};
 }
 
 /// Whole file as a string.

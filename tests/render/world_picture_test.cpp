@@ -104,8 +104,10 @@ TEST(WorldPicture, PngPixelsAtKnownCells) {
   auto [pw, ph] = world_picture_size(w, Model{}, o);
   EXPECT_EQ(img.width, static_cast<int>(std::ceil(pw)));
   EXPECT_EQ(img.height, static_cast<int>(std::ceil(ph)));
-  // Locate the grid: the panel is centred horizontally, 8 units from the top.
-  double x0 = (pw - 6 * 20) / 2, y0 = 8;
+  // Locate the grid by its top-left obstacle cell.
+  auto [gx, gy] = tilt::render::test::find_block(img, 0x404040, 20);
+  ASSERT_GE(gx, 0);
+  double x0 = gx, y0 = gy;
   auto centre = [&](int cx, int cy) { return img.at(int(x0 + cx * 20 + 10), int(y0 + cy * 20 + 10)); };
   auto corner = [&](int cx, int cy) { return img.at(int(x0 + cx * 20 + 2), int(y0 + cy * 20 + 2)); };
   EXPECT_LT(Image::r(centre(0, 0)), 100);  // obstacle
@@ -136,11 +138,19 @@ TEST(WorldPicture, FramesShowMergedParticles) {
   auto [pw, ph] = frames_picture_size(w, Model{}, 2, o);
   EXPECT_EQ(img.width, static_cast<int>(std::ceil(pw)));
   // Count blue pixels per panel: panel 0 has 6 small dots, panel 1 one big dot with a label.
-  double panel_w = 5 * 24, gap = 14, x0 = (pw - (2 * panel_w + gap)) / 2;
+  // Each panel's grid: its column 0 label is centred under the middle of column 0, its row 0
+  // label beside the middle of row 0.
+  std::vector<std::pair<double, double>> grid;
+  for (const AxisLabel& a : frames_axis_labels(w, Model{}, 2, o))
+    if (a.column && a.value == 0) grid.push_back({(a.x0 + a.x1) / 2 - 12, 0});
+  ASSERT_EQ(grid.size(), 2u);
+  auto [gx, gy] = tilt::render::test::find_block(img, 0x404040, 24);
+  ASSERT_NEAR(gx, grid[0].first, 1);
+  const double panel_w = 5 * 24;
   auto blue_in = [&](int k) {
     int n = 0;
-    for (int y = 8 + 18; y < 8 + 18 + 4 * 24; ++y)  // margin + caption, 4 rows of cells
-      for (int x = int(x0 + k * (panel_w + gap)); x < int(x0 + k * (panel_w + gap) + panel_w); ++x) {
+    for (int y = gy; y < gy + 4 * 24; ++y)  // 4 rows of cells
+      for (int x = int(grid[k].first); x < int(grid[k].first + panel_w); ++x) {
         auto p = img.at(x, y);
         if (Image::b(p) > 120 && Image::r(p) < 80) ++n;
       }
@@ -258,8 +268,8 @@ TEST(WorldPicture, HighlightColoursStandApart) {
     draw_world(path.string(), w, m, o);
     Image img = tilt::render::test::read_png(path.string());
     EXPECT_TRUE(img.ok);
-    auto [pw, ph] = world_picture_size(w, m, o);
-    const double x0 = (pw - 10 * 20) / 2, y0 = 8;
+    auto [x0, y0] = tilt::render::test::find_block(img, 0x404040, 20);
+    EXPECT_GE(x0, 0);
     std::vector<Srgb> out;
     for (auto [x, y] : cells) {
       const auto p = img.at(int(x0 + x * 20 + 10), int(y0 + y * 20 + 10));
@@ -282,8 +292,107 @@ TEST(WorldPicture, HighlightColoursStandApart) {
     }
     for (int j = 0; j < k; ++j) {
       EXPECT_GE(distance(h, small[4 + j]), 30) << "highlights " << j << " and " << k;
-      if (k < 4)
+      if (k < 4) {
         for (Vision v : cvd) EXPECT_GE(distance(h, small[4 + j], v), 20) << "highlights " << j << " and " << k << ", vision " << int(v);
+      }
     }
   }
+}
+
+// Issue 17: frames had no coordinates, so a witness cell from `analyze` could not be found.
+// Read back: the strip left of the grid carries row numbers, the one under it the column
+// ticks, for a world and for frames.
+TEST(WorldPicture, GridHasCoordinateInk) {
+  World w = ascii_world({"##############", "#o...........#", "#............#", "#............#", "#............#",
+                         "#............#", "#............#", "#............#", "##############"});
+  PictureOptions o;
+  o.cell_size = 12;
+  for (bool frames : {false, true}) {
+    auto path = temp_file(frames ? "coords_frames.png" : "coords_world.png");
+    if (frames) {
+      Engine e(w, Model{});
+      draw_frames(path.string(), w, Model{}, replay_frames(e, parse_plan("ul", 2), {0, 2}), o);
+    } else {
+      draw_world(path.string(), w, Model{}, o);
+    }
+    Image img = tilt::render::test::read_png(path.string());
+    ASSERT_TRUE(img.ok);
+    auto [gx, gy] = tilt::render::test::find_block(img, 0x404040, 12);
+    ASSERT_GE(gx, 0);
+    auto ink = [&](int x0, int x1, int y0, int y1) {
+      int n = 0;
+      for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x)
+          if (Image::r(img.at(x, y)) < 160) ++n;
+      return n;
+    };
+    EXPECT_GT(ink(gx - 16, gx - 1, gy, gy + 9 * 12), 20) << (frames ? "frames" : "world") << ": no row numbers";
+    // Column numbers: their tick marks, just under the grid (the legend starts lower).
+    EXPECT_GE(ink(gx, gx + 14 * 12, gy + 9 * 12 + 1, gy + 9 * 12 + 3), 6)
+        << (frames ? "frames" : "world") << ": no column ticks";
+  }
+}
+
+namespace {
+// The label boxes lie inside the canvas, do not overlap, number every step-th column and row
+// from 0 with the same step, and the PNG has ink inside each box.
+void check_axis_labels(const std::vector<AxisLabel>& labels, const World& w, double pw, double ph, const Image& img,
+                       const std::string& what) {
+  ASSERT_FALSE(labels.empty()) << what;
+  int step = 0;
+  for (const AxisLabel& a : labels)
+    if (a.value > 0) step = step == 0 ? a.value : std::min(step, a.value);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const AxisLabel& a = labels[i];
+    EXPECT_EQ(a.text, std::to_string(a.value)) << what;
+    EXPECT_LT(a.value, a.column ? w.width() : w.height()) << what;
+    if (step > 0) {
+      EXPECT_EQ(a.value % step, 0) << what << " label " << a.text;
+    }
+    EXPECT_GE(a.x0, 0) << what << " label " << a.text;
+    EXPECT_GE(a.y0, 0) << what << " label " << a.text;
+    EXPECT_LE(a.x1, pw) << what << " label " << a.text;
+    EXPECT_LE(a.y1, ph) << what << " label " << a.text;
+    for (std::size_t j = 0; j < i; ++j) {
+      const AxisLabel& b = labels[j];
+      const bool apart = a.x1 <= b.x0 || b.x1 <= a.x0 || a.y1 <= b.y0 || b.y1 <= a.y0;
+      EXPECT_TRUE(apart) << what << ": labels " << a.text << " and " << b.text << " overlap";
+    }
+    int ink = 0;
+    for (int y = int(a.y0); y < int(std::ceil(a.y1)) && y < img.height; ++y)
+      for (int x = int(a.x0); x < int(std::ceil(a.x1)) && x < img.width; ++x)
+        if (Image::r(img.at(x, y)) < 160) ++ink;
+    EXPECT_GT(ink, 2) << what << ": no ink in the box of label " << a.text;
+  }
+}
+}  // namespace
+
+// On the leaf's scale (24 frames of 133 x 148, cells of 1 unit) and on a small world at
+// 30 units per cell the labels fit the canvas and each other.
+TEST(WorldPicture, AxisLabelsInsideTheCanvas) {
+  World leaf = room(133, 148);
+  const Model maximal{MoveKind::Maximal, ParticleSize::Small, false};
+  Engine e(leaf, maximal);
+  auto frames = replay_frames(e, parse_plan("ulurdrdlulurdrdlulurdrdl", 2), frame_steps(24, 1));
+  PictureOptions o;
+  auto path = temp_file("leaf_axes.png");
+  draw_frames(path.string(), leaf, maximal, frames, o);
+  auto [pw, ph] = frames_picture_size(leaf, maximal, frames.size(), o);
+  auto labels = frames_axis_labels(leaf, maximal, frames.size(), o);
+  EXPECT_GE(labels.size(), 25u * 4);  // at least 0 and one more on both axes of every panel
+  check_axis_labels(labels, leaf, pw, ph, tilt::render::test::read_png(path.string()), "leaf frames");
+
+  World small = ascii_world({"#####", "#o..#", "#####"});
+  PictureOptions big;
+  big.cell_size = 30;
+  auto spath = temp_file("small_axes.png");
+  draw_world(spath.string(), small, Model{}, big);
+  auto [sw, sh] = world_picture_size(small, Model{}, big);
+  auto slabels = world_axis_labels(small, Model{}, big);
+  EXPECT_EQ(slabels.size(), 5u + 3u);  // every column and row
+  check_axis_labels(slabels, small, sw, sh, tilt::render::test::read_png(spath.string()), "small world");
+
+  PictureOptions none;
+  none.axes = false;
+  EXPECT_TRUE(world_axis_labels(small, Model{}, none).empty());
 }

@@ -24,7 +24,9 @@ const Rgb free_c = free_cell, obstacle_c = obstacle, target_c = target, grid_c =
           small_c = small_particle, large_c = large_particle, large_edge_c = large_edge, designated_c = designated,
           text_c = rgb_hex(0x202020);
 
-constexpr double margin = 8, panel_gap = 14, caption_h = 18, title_h = 26, legend_row_h = 18;
+constexpr double margin = 8, panel_gap = 14, caption_h = 18, title_fs = 14, legend_row_h = 18;
+// Coordinates: column numbers under each grid, row numbers left of it, tick_fs units high.
+constexpr double tick_fs = 8, tick_len = 3, tick_pad = 1.5;
 
 struct Layout {
   double cs = 1;           // cell size
@@ -33,8 +35,20 @@ struct Layout {
   double caption = 0;
   int columns = 1, rows = 1;
   double panel_w = 0, panel_h = 0;  // grid part of a panel
+  int tick_step = 0;                // 0: no coordinates
+  double axis_left = 0, axis_bottom = 0, axis_right = 0;  // room for them around a grid
+  detail::WrappedText title;
+  double top = 0;                   // where the first row of panels starts
   double legend_h = 0;
   double width = 0, height = 0;
+  // Left and top of the grid of panel k.
+  std::pair<double, double> grid_origin(std::size_t k) const {
+    const int col = static_cast<int>(k) % columns, row = static_cast<int>(k) / columns;
+    const double content_w = columns * (axis_left + panel_w) + (columns - 1) * panel_gap + axis_right;
+    const double x0 = (width - content_w) / 2;
+    return {x0 + col * (axis_left + panel_w + panel_gap) + axis_left,
+            top + row * (caption + panel_h + axis_bottom + layer_label_h + panel_gap) + caption};
+  }
 };
 
 struct LegendItem {
@@ -60,7 +74,18 @@ std::vector<LegendItem> legend_items(const World& w, const Model& m, const Pictu
   return items;
 }
 
-double estimate_width(const std::string& s, double size) { return 0.62 * size * static_cast<double>(s.size()); }
+double estimate_width(const std::string& s, double size) { return detail::text_width(s, size); }
+
+// Every k-th column and row is numbered: the smallest k of 1, 2, 5, 10, 20, ... whose labels
+// do not touch at this cell size.
+int tick_step(const World& w, double cs) {
+  const double label = detail::text_width(std::to_string(std::max(w.width(), w.height()) - 1), tick_fs);
+  const double need = std::max(label + 4, tick_fs + 3);
+  for (long mag = 1;; mag *= 10)
+    for (long m : {1, 2, 5})
+      if (static_cast<double>(m * mag) * cs >= need || m * mag >= std::max(w.width(), w.height()))
+        return static_cast<int>(m * mag);
+}
 
 // Legend rows needed for a given width.
 int legend_rows(const std::vector<LegendItem>& items, double width) {
@@ -103,10 +128,16 @@ Layout make_layout(const World& w, const Model& m, std::size_t n, const PictureO
   L.rows = static_cast<int>((std::max<std::size_t>(n, 1) + L.columns - 1) / L.columns);
   double cells_w = static_cast<double>(L.columns) * (w.width() * layers + (layers - 1) * 1.0);
   double cells_h = static_cast<double>(L.rows) * w.height();
+  if (o.axes) {  // the widest row number (the last row at most) and one line of column numbers
+    L.axis_left = detail::text_width(std::to_string(w.height() - 1), tick_fs) + tick_len + 2 * tick_pad;
+    L.axis_bottom = tick_len + tick_pad + tick_fs * 1.2;
+    L.axis_right = detail::text_width(std::to_string(w.width() - 1), tick_fs) / 2;
+  }
   if (o.cell_size > 0) {
     L.cs = o.cell_size;
   } else {
-    double avail = o.max_side - 2 * margin - std::max(L.columns, L.rows) * (panel_gap + caption_h);
+    double avail = o.max_side - 2 * margin - std::max(L.columns, L.rows) * (panel_gap + caption_h) -
+                   std::max(L.columns * L.axis_left, L.rows * L.axis_bottom);
     L.cs = std::floor(std::max(avail, 100.0) / std::max(cells_w, cells_h));
     L.cs = std::clamp(L.cs, 1.0, 40.0);
   }
@@ -115,14 +146,62 @@ Layout make_layout(const World& w, const Model& m, std::size_t n, const PictureO
   L.caption = captions ? caption_h : 0;
   L.panel_w = w.width() * L.cs * layers + (layers - 1) * L.layer_gap;
   L.panel_h = w.height() * L.cs;
-  double content_w = L.columns * L.panel_w + (L.columns - 1) * panel_gap;
+  if (o.axes) L.tick_step = tick_step(w, L.cs);
+  double content_w = L.columns * (L.axis_left + L.panel_w) + (L.columns - 1) * panel_gap + L.axis_right;
   double min_w = std::max(content_w + 2 * margin, 260.0);
   int lrows = legend_rows(legend_items(w, m, o), min_w);
   L.legend_h = lrows * legend_row_h + 4;
   L.width = min_w;
-  L.height = margin + (o.title.empty() ? 0 : title_h) +
-             L.rows * (L.caption + L.panel_h + L.layer_label_h) + (L.rows - 1) * panel_gap + 8 + L.legend_h + margin;
+  L.title = detail::wrap_text(o.title, title_fs, true, L.width - 2 * margin);
+  const double title_h = L.title.lines.empty() ? 0 : L.title.size * 1.25 * static_cast<double>(L.title.lines.size()) + 8;
+  L.top = margin + title_h;
+  L.height = L.top + L.rows * (L.caption + L.panel_h + L.axis_bottom + L.layer_label_h) + (L.rows - 1) * panel_gap +
+             8 + L.legend_h + margin;
   return L;
+}
+
+// The coordinate labels of the panel whose grid starts at (gx, gy): column numbers under
+// every layer, row numbers left of the first.
+std::vector<AxisLabel> panel_axis_labels(const World& w, const Layout& L, double gx, double gy) {
+  std::vector<AxisLabel> out;
+  if (L.tick_step <= 0) return out;
+  const detail::TextMetrics one = detail::measure_text("0", tick_fs);
+  for (int z = 0; z < w.layers(); ++z) {
+    const double ox = gx + z * (w.width() * L.cs + L.layer_gap);
+    const double top = gy + L.panel_h + tick_len + tick_pad;
+    for (int x = 0; x < w.width(); x += L.tick_step) {
+      const std::string t = std::to_string(x);
+      const double tw = detail::text_width(t, tick_fs), cx = ox + (x + 0.5) * L.cs;
+      out.push_back({t, true, x, cx - tw / 2, top, cx + tw / 2, top + one.ascent + one.descent});
+    }
+  }
+  for (int y = 0; y < w.height(); y += L.tick_step) {
+    const std::string t = std::to_string(y);
+    const double tw = detail::text_width(t, tick_fs), cy = gy + (y + 0.5) * L.cs;
+    const double right = gx - tick_len - tick_pad, base = cy + (one.ascent - one.descent) / 2;
+    out.push_back({t, false, y, right - tw, base - one.ascent, right, base + one.descent});
+  }
+  return out;
+}
+
+void draw_axes(cairo_t* cr, const World& w, const Layout& L, double gx, double gy) {
+  const auto labels = panel_axis_labels(w, L, gx, gy);
+  if (labels.empty()) return;
+  set_color(cr, text_c);
+  cairo_set_line_width(cr, 1);
+  for (const AxisLabel& a : labels) {  // a tick from the grid's edge towards its label (on whole pixels)
+    if (a.column) {
+      const double cx = std::floor((a.x0 + a.x1) / 2) + 0.5;
+      cairo_move_to(cr, cx, gy + L.panel_h);
+      cairo_line_to(cr, cx, gy + L.panel_h + tick_len);
+    } else {
+      const double cy = std::floor(gy + (a.value + 0.5) * L.cs) + 0.5;
+      cairo_move_to(cr, gx, cy);
+      cairo_line_to(cr, gx - tick_len, cy);
+    }
+  }
+  cairo_stroke(cr);
+  for (const AxisLabel& a : labels) draw_text(cr, a.text, a.x0, a.y0, tick_fs, HAlign::Left, VAlign::Top);
 }
 
 // Draws runs of cells satisfying pred in one layer as rectangles.
@@ -260,7 +339,8 @@ void draw_panel(cairo_t* cr, const World& w, const Model& m, const PictureOption
     if (frame && o.particles) draw_particles(cr, w, m, o, *frame, z, ox, oy, cs);
     if (w.layers() > 1) {
       set_color(cr, text_c);
-      draw_text(cr, "z = " + std::to_string(z), ox + w.width() * cs / 2, oy + w.height() * cs + 2, 10, HAlign::Center,
+      draw_text(cr, "z = " + std::to_string(z), ox + w.width() * cs / 2, oy + w.height() * cs + L.axis_bottom + 2, 10,
+                HAlign::Center,
                 VAlign::Top);
     }
   }
@@ -316,24 +396,22 @@ void draw_all(const std::string& path, const World& w, const Model& m, const std
                          std::to_string(static_cast<long>(L.height)) + "): use fewer frames or a smaller cell size");
   detail::Canvas canvas(path, L.width, L.height);
   cairo_t* cr = canvas.cr();
-  double y = margin;
-  if (!o.title.empty()) {
-    set_color(cr, text_c);
-    draw_text(cr, o.title, L.width / 2, y + 2, 14, HAlign::Center, VAlign::Top, true);
-    y += title_h;
-  }
-  double content_w = L.columns * L.panel_w + (L.columns - 1) * panel_gap;
-  double x0 = (L.width - content_w) / 2;
+  set_color(cr, text_c);
+  for (std::size_t k = 0; k < L.title.lines.size(); ++k)
+    draw_text(cr, L.title.lines[k], L.width / 2, margin + 2 + L.title.size * 1.25 * static_cast<double>(k), L.title.size,
+              HAlign::Center, VAlign::Top, true);
   for (std::size_t k = 0; k < std::max<std::size_t>(frames.size(), 1); ++k) {
-    int col = static_cast<int>(k) % L.columns, row = static_cast<int>(k) / L.columns;
-    double px = x0 + col * (L.panel_w + panel_gap);
-    double py = y + row * (L.caption + L.panel_h + L.layer_label_h + panel_gap);
+    const auto [gx, gy] = L.grid_origin(k);
     const Frame* f = frames.empty() ? nullptr : &frames[k];
-    if (captions && f) {
+    if (captions && f) {  // shrunk to its panel's width so that it does not run into the next
+      const std::string c = caption_of(*f, m);
+      const double room = L.axis_left + L.panel_w + panel_gap - 4, cw = detail::text_width(c, 11);
       set_color(cr, text_c);
-      draw_text(cr, caption_of(*f, m), px, py + L.caption - 5, 11, HAlign::Left, VAlign::Baseline);
+      draw_text(cr, c, gx - L.axis_left, gy - 5, cw > room ? std::max(7.0, 11 * room / cw) : 11.0, HAlign::Left,
+                VAlign::Baseline);
     }
-    draw_panel(cr, w, m, o, L, px, py + L.caption, f);
+    draw_panel(cr, w, m, o, L, gx, gy, f);
+    draw_axes(cr, w, L, gx, gy);
   }
   draw_legend(cr, legend_items(w, m, o), L.width, L.height - margin - L.legend_h);
   canvas.finish();
@@ -354,6 +432,24 @@ std::pair<double, double> frames_picture_size(const World& world, const Model& m
 std::pair<double, double> world_picture_size(const World& world, const Model& model, const PictureOptions& options) {
   Layout L = make_layout(world, model, 1, options, false);
   return {L.width, L.height};
+}
+
+std::vector<AxisLabel> frames_axis_labels(const World& world, const Model& model, std::size_t frame_count,
+                                          const PictureOptions& options) {
+  Layout L = make_layout(world, model, frame_count, options, true);
+  std::vector<AxisLabel> out;
+  for (std::size_t k = 0; k < std::max<std::size_t>(frame_count, 1); ++k) {
+    const auto [gx, gy] = L.grid_origin(k);
+    const auto labels = panel_axis_labels(world, L, gx, gy);
+    out.insert(out.end(), labels.begin(), labels.end());
+  }
+  return out;
+}
+
+std::vector<AxisLabel> world_axis_labels(const World& world, const Model& model, const PictureOptions& options) {
+  Layout L = make_layout(world, model, 1, options, false);
+  const auto [gx, gy] = L.grid_origin(0);
+  return panel_axis_labels(world, L, gx, gy);
 }
 
 void draw_world(const std::string& path, const World& world, const Model& model, const PictureOptions& options) {

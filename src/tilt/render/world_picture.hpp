@@ -34,6 +34,17 @@ struct PictureOptions {
   std::string title;             ///< drawn above everything (optional)
   std::vector<CellSet> highlights;
   int columns = 0;               ///< frames per row; 0 = choose a near-4:3 arrangement
+  bool axes = true;              ///< number the columns (x, under each grid) and rows (y, left of it)
+};
+
+/// A coordinate label around a grid: which column or row it numbers and where its text lies
+/// (picture units, y down). Every `step`-th column and row is labelled, the step being the
+/// smallest of 1, 2, 5, 10, 20, ... at which the labels do not touch.
+struct AxisLabel {
+  std::string text;
+  bool column = true;  ///< true: x (column) number under the grid; false: y (row) number left of it
+  int value = 0;       ///< the column or row
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< extent of the text
 };
 
 /// Draws the world with its initial particles (after sticky delivery) and highlights.
@@ -50,6 +61,14 @@ std::pair<double, double> frames_picture_size(const World& world, const Model& m
 
 /// The picture size in units that draw_world would produce.
 std::pair<double, double> world_picture_size(const World& world, const Model& model, const PictureOptions& options);
+
+/// The coordinate labels draw_frames draws, for every panel (for tests and callers that
+/// place things next to a picture).
+std::vector<AxisLabel> frames_axis_labels(const World& world, const Model& model, std::size_t frame_count,
+                                          const PictureOptions& options);
+
+/// The coordinate labels draw_world draws.
+std::vector<AxisLabel> world_axis_labels(const World& world, const Model& model, const PictureOptions& options);
 
 /// The cell size draw_frames uses for these options.
 double effective_cell_size(const World& world, std::size_t frame_count, const PictureOptions& options);

@@ -75,14 +75,21 @@ double text_width(cairo_t* cr, const std::string& text, double size, bool bold) 
   return ext.x_advance;
 }
 
-double text_width(const std::string& text, double size, bool bold) {
+TextMetrics measure_text(const std::string& text, double size, bool bold) {
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
   cairo_t* cr = cairo_create(s);
-  const double w = text_width(cr, text, size, bold);
+  TextMetrics m;
+  m.width = text_width(cr, text, size, bold);
+  cairo_font_extents_t fext;
+  cairo_font_extents(cr, &fext);
+  m.ascent = fext.ascent;
+  m.descent = fext.descent;
   cairo_destroy(cr);
   cairo_surface_destroy(s);
-  return w;
+  return m;
 }
+
+double text_width(const std::string& text, double size, bool bold) { return measure_text(text, size, bold).width; }
 
 WrappedText wrap_text(const std::string& text, double size, bool bold, double max_width, double min_size) {
   WrappedText out;

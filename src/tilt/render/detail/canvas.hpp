@@ -49,7 +49,13 @@ void draw_text(cairo_t* cr, const std::string& text, double x, double y, double 
                double angle = 0.0);
 /// Width of `text` at the given size.
 double text_width(cairo_t* cr, const std::string& text, double size, bool bold = false);
-/// The same, measured on a scratch surface (for layouts computed before the canvas exists).
+/// Width (advance) of a text and the font's ascent and descent at its size.
+struct TextMetrics {
+  double width = 0, ascent = 0, descent = 0;
+};
+/// Measured on a scratch surface (for layouts computed before the canvas exists).
+TextMetrics measure_text(const std::string& text, double size, bool bold = false);
+/// measure_text(...).width.
 double text_width(const std::string& text, double size, bool bold = false);
 
 /// A text broken into lines that fit a width, and the font size that makes them fit.
