@@ -1,10 +1,8 @@
 #include "reductions/dimacs.hpp"
 
 #include <cstdint>
-#include <fstream>
-#include <sstream>
-
 #include "tilt/core/input_error.hpp"
+#include "tilt/io/file_io.hpp"
 
 namespace tilt::reductions {
 namespace {
@@ -134,12 +132,6 @@ Cnf parse_dimacs(std::string_view text, const std::string& name) {
   return f;
 }
 
-Cnf read_dimacs(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_dimacs(ss.str(), path);
-}
+Cnf read_dimacs(const std::string& path) { return parse_dimacs(io::read_input(path, max_dimacs_bytes), path); }
 
 }  // namespace tilt::reductions

@@ -1,9 +1,14 @@
+# Peak memory of the readers on adversarial input (operator new counts live bytes; a
+# library test, so it does not need the program).
+tilt_add_test(test_reader_memory SOURCES reader_memory_test.cpp LIBS tilt_io)
+
 # Limits under load, determinism and independent replay, all through the `tiltlab` program
 # (tilt_add_cli_test from tests/cli). The limit tests take a few seconds each (2 s limits).
 if(NOT COMMAND tilt_add_cli_test OR NOT TARGET tiltlab)
   return()
 endif()
 tilt_add_cli_test(test_limits SOURCES limits_test.cpp determinism_test.cpp replay_test.cpp allocation_test.cpp
+  reader_limits_test.cpp
   LIBS tilt_io tilt_checkers tilt_geometry)
 target_include_directories(test_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # render --frames option values (cli::parse_frames_every, compiled from the CLI's common.cpp

@@ -1,5 +1,6 @@
 #include "tilt/core/direction.hpp"
 
+#include "tilt/core/escaped_byte.hpp"
 #include "tilt/core/input_error.hpp"
 
 namespace tilt {
@@ -25,7 +26,7 @@ Plan parse_plan(std::string_view letters, int dimensions, const std::string& sou
     if (c == ' ' || c == '\t' || c == '\r' || c == ',') continue;
     auto d = from_letter(c);
     if (!d) {
-      std::string shown = (c >= 32 && c < 127) ? std::string(1, c) : "\\x" + std::to_string(static_cast<unsigned char>(c));
+      const std::string shown = escaped_byte(c);
       throw InputError(source, line, col, "unknown move letter '" + shown + "' (expected u d l r" +
                                               std::string(dimensions == 3 ? " f b" : "") + ")");
     }

@@ -16,10 +16,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "tilt/core/input_error.hpp"
+#include "tilt/io/file_io.hpp"
 
 namespace tilt::geometry {
 namespace {
@@ -224,11 +224,7 @@ World rasterize_wkt(std::string_view text, const std::string& name, double cell_
 }
 
 World read_wkt_world(const std::string& path, double cell_size, WktInfo* info, std::int64_t max_cells) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return rasterize_wkt(ss.str(), path, cell_size, info, max_cells);
+  return rasterize_wkt(io::read_input(path, max_wkt_bytes), path, cell_size, info, max_cells);
 }
 
 }  // namespace tilt::geometry

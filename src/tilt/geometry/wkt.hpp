@@ -25,6 +25,8 @@ namespace tilt::geometry {
 
 /// Largest grid (W x H cells) that rasterize_wkt builds by default.
 inline constexpr std::int64_t max_wkt_cells = std::int64_t{1} << 24;
+/// Largest WKT file read_wkt_world accepts (16 MiB: about a million vertices).
+inline constexpr std::uint64_t max_wkt_bytes = std::uint64_t{1} << 24;
 
 /// Summary of the polygons read from a WKT text.
 struct WktInfo {
@@ -42,7 +44,8 @@ struct WktInfo {
 World rasterize_wkt(std::string_view text, const std::string& name, double cell_size, WktInfo* info = nullptr,
                     std::int64_t max_cells = max_wkt_cells);
 
-/// Reads a WKT file and rasterises it (see rasterize_wkt); throws InputError.
+/// Reads a WKT file (at most max_wkt_bytes) and rasterises it (see rasterize_wkt); throws
+/// InputError.
 World read_wkt_world(const std::string& path, double cell_size, WktInfo* info = nullptr,
                      std::int64_t max_cells = max_wkt_cells);
 

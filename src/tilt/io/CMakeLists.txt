@@ -1,6 +1,7 @@
 # tilt_io: world formats (.tilt, Moving AI .map, PBM/PGM/PNG, synchro DFA text) and the
 # free-space summary (components, exact diameter) that `tiltlab info` reports.
 add_library(tilt_io
+  file_io.cpp
   parse_util.cpp
   tilt_format.cpp
   map_format.cpp

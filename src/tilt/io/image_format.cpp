@@ -171,6 +171,15 @@ void check_image_size(std::int64_t w, std::int64_t h, PnmScanner& s, std::size_t
                    std::to_string(max_image_pixels) + ")");
 }
 
+// The grid the options make of a w x h image (crop, then resize), checked against the grid
+// limit before the pixels are decoded: decoding first cost 1.3 GB for a 302 KB PNG whose
+// world is then refused.
+void check_grid_before_decoding(std::int64_t w, std::int64_t h, const std::string& name, const ReadOptions& o) {
+  if (o.crop_width > 0 && o.crop_height > 0) w = o.crop_width, h = o.crop_height;
+  if (o.resize_width > 0 && o.resize_height > 0) w = o.resize_width, h = o.resize_height;
+  detail::check_grid_size(w, h, 1, name, 1, 1);
+}
+
 }  // namespace
 
 World parse_pnm(std::string_view b, const std::string& name, const ReadOptions& o) {
@@ -217,6 +226,11 @@ World parse_pnm(std::string_view b, const std::string& name, const ReadOptions& 
     if (b.size() - start < need)
       s.fail(b.size(), "truncated image: expected " + std::to_string(need) + " bytes of pixel data, found " +
                            std::to_string(b.size() - start));
+    // One image per file, as .map rejects data after its rows (a second image or garbage).
+    if (const std::size_t extra = b.size() - start - need; extra > 0)
+      s.fail(start + need, "extra data after the pixel data of the " + std::to_string(w) + " x " + std::to_string(h) +
+                               " image (" + std::to_string(extra) + (extra == 1 ? " byte" : " bytes") + " more)");
+    check_grid_before_decoding(w, h, name, o);
     g.v.resize(pixels);
     const auto* d = reinterpret_cast<const unsigned char*>(b.data() + start);
     for (std::int64_t y = 0; y < h; ++y) {
@@ -236,36 +250,47 @@ World parse_pnm(std::string_view b, const std::string& name, const ReadOptions& 
       }
     }
   }
+  if (kind == '1' || kind == '2') {
+    s.skip_space_and_comments();
+    if (s.pos() < b.size())
+      s.fail(s.pos(), "extra data after the last pixel of the " + std::to_string(w) + " x " + std::to_string(h) + " image");
+  }
   return grey_to_world(g, name, o);
 }
 
 World parse_png(std::string_view bytes, const std::string& name, const ReadOptions& o) {
-  png_image image;
-  std::memset(&image, 0, sizeof image);
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
-    const std::string why = image.message;
-    png_image_free(&image);
-    throw InputError(name, 1, 1, "bad PNG image: " + why);
-  }
-  const std::int64_t w = image.width, h = image.height;
-  if (w <= 0 || h <= 0 || w * h > max_image_pixels) {
-    png_image_free(&image);
+  struct Image {  // frees libpng's state on every exit (png_image_free is safe to repeat)
+    png_image png;
+    Image() {
+      std::memset(&png, 0, sizeof png);
+      png.version = PNG_IMAGE_VERSION;
+    }
+    ~Image() { png_image_free(&png); }
+  } image;
+  if (!png_image_begin_read_from_memory(&image.png, bytes.data(), bytes.size()))
+    throw InputError(name, 1, 1, std::string("bad PNG image: ") + image.png.message);
+  const std::int64_t w = image.png.width, h = image.png.height;
+  if (w <= 0 || h <= 0 || w * h > max_image_pixels)
     throw InputError(name, 1, 1, "PNG too large: " + std::to_string(w) + " x " + std::to_string(h) +
                                      " pixels (limit " + std::to_string(max_image_pixels) + ")");
-  }
-  image.format = PNG_FORMAT_GRAY;  // 8-bit grey; alpha (if any) is composited onto black
-  std::vector<png_byte> buffer(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, buffer.data(), 0, nullptr)) {
-    const std::string why = image.message;
-    png_image_free(&image);
-    throw InputError(name, 1, 1, "bad PNG image: " + why);
-  }
+  // Before allocating the decoded image: its rows cannot be in the file when the file is
+  // too short to hold them at deflate's best ratio (1032:1) and one bit per pixel (a 96-byte
+  // file declaring 16384 x 16384 allocated 268 MB before libpng found the data missing).
+  if (h * (1 + (w + 7) / 8) > 1032 * static_cast<std::int64_t>(bytes.size()))
+    throw InputError(name, 1, 1, "truncated PNG: " + std::to_string(w) + " x " + std::to_string(h) +
+                                     " pixels cannot be held in " + std::to_string(bytes.size()) + " bytes");
+  check_grid_before_decoding(w, h, name, o);
+  image.png.format = PNG_FORMAT_GRAY;  // 8-bit grey; alpha (if any) is composited onto black
   Grey g;
   g.width = w;
   g.height = h;
   g.maxval = 255;
-  g.v.assign(buffer.begin(), buffer.end());
+  {
+    std::vector<png_byte> buffer(PNG_IMAGE_SIZE(image.png));
+    if (!png_image_finish_read(&image.png, nullptr, buffer.data(), 0, nullptr))
+      throw InputError(name, 1, 1, std::string("bad PNG image: ") + image.png.message);
+    g.v.assign(buffer.begin(), buffer.end());
+  }
   return grey_to_world(g, name, o);
 }
 

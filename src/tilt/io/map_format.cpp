@@ -23,21 +23,25 @@ bool split_header(std::string_view line, std::string_view& key, std::string_view
 }  // namespace
 
 World parse_map(std::string_view text, const std::string& name, bool swamp_water_blocked) {
-  const auto lines = detail::split_lines(text, false);
-  auto at = [&](std::size_t k) -> std::string_view { return k < lines.size() ? lines[k].text : std::string_view{}; };
   if (text.empty()) throw InputError(name, 1, 1, "empty file: expected a .map header 'type octile'");
-  for (std::size_t k = 0; k < lines.size() && k < 4; ++k)
-    for (std::size_t c = 0; c < lines[k].text.size(); ++c)
-      if (detail::is_binary_byte(lines[k].text[c]))
+  // Lines are read one at a time (no table of lines: a file of newlines costs nothing).
+  detail::LineCursor cursor(text, false);
+  detail::Line header[4];
+  std::size_t have = 0;
+  while (have < 4 && cursor.next(header[have])) ++have;
+  for (std::size_t k = 0; k < have; ++k)
+    for (std::size_t c = 0; c < header[k].text.size(); ++c)
+      if (detail::is_binary_byte(header[k].text[c]))
         throw InputError(name, static_cast<int>(k) + 1, static_cast<int>(c) + 1,
-                         "unexpected " + detail::show_char(lines[k].text[c]) + " in the .map header (binary file?)");
+                         "unexpected " + detail::show_char(header[k].text[c]) + " in the .map header (binary file?)");
+  auto at = [&](std::size_t k) -> std::string_view { return k < have ? header[k].text : std::string_view{}; };
   std::string_view key, value;
   if (!split_header(at(0), key, value) || key != "type")
     throw InputError(name, 1, 1, "missing .map header: the first line must be 'type <name>' (e.g. 'type octile')");
   std::int64_t height = -1, width = -1;
   for (std::size_t k = 1; k <= 2; ++k) {
     const int ln = static_cast<int>(k) + 1;
-    if (k >= lines.size()) throw InputError(name, ln, 1, "truncated .map header: expected 'height H' and 'width W'");
+    if (k >= have) throw InputError(name, ln, 1, "truncated .map header: expected 'height H' and 'width W'");
     if (!split_header(at(k), key, value) || (key != "height" && key != "width"))
       throw InputError(name, ln, 1, "bad .map header line: expected 'height H' or 'width W'");
     std::int64_t& slot = key == "height" ? height : width;
@@ -53,18 +57,19 @@ World parse_map(std::string_view text, const std::string& name, bool swamp_water
     }
     if (slot == 0) throw InputError(name, ln, vcol, std::string(key) + " must be positive");
   }
-  if (lines.size() < 4) throw InputError(name, 4, 1, "truncated .map header: expected the line 'map'");
+  if (have < 4) throw InputError(name, 4, 1, "truncated .map header: expected the line 'map'");
   if (at(3) != "map") throw InputError(name, 4, 1, "bad .map header: expected the line 'map'");
   detail::check_grid_size(width, height, 1, name, 2, 1);
 
   std::vector<CellKind> kinds(static_cast<std::size_t>(width * height), CellKind::Obstacle);
   std::int64_t free_cells = 0;
   for (std::int64_t y = 0; y < height; ++y) {
-    const std::size_t k = static_cast<std::size_t>(4 + y);
-    if (k >= lines.size() || (k + 1 == lines.size() && lines[k].text.empty() && y < height))
-      throw InputError(name, static_cast<int>(k) + 1, 1,
-                       "truncated map: expected " + std::to_string(height) + " rows, found " + std::to_string(y));
-    const auto row = lines[k].text;
+    const int ln = static_cast<int>(5 + y);
+    detail::Line line;
+    // A missing row, or an empty last line (the file ends with a blank line), is a short map.
+    if (!cursor.next(line) || (cursor.done() && line.text.empty()))
+      throw InputError(name, ln, 1, "truncated map: expected " + detail::count_of(height, "row") + ", found " + std::to_string(y));
+    const auto row = line.text;
     for (std::size_t x = 0; x < row.size() && static_cast<std::int64_t>(x) < width; ++x) {
       const char c = row[x];
       CellKind kind = CellKind::Obstacle;
@@ -73,31 +78,30 @@ World parse_map(std::string_view text, const std::string& name, bool swamp_water
         case '@': case 'O': case 'T': break;
         case 'S': case 'W': kind = swamp_water_blocked ? CellKind::Obstacle : CellKind::Free; break;
         default:
-          throw InputError(name, static_cast<int>(k) + 1, static_cast<int>(x) + 1,
+          throw InputError(name, ln, static_cast<int>(x) + 1,
                            "unknown map character " + detail::show_char(c) + " (expected . G @ O T S W)");
       }
       kinds[static_cast<std::size_t>(static_cast<std::int64_t>(x) + width * y)] = kind;
       if (kind != CellKind::Obstacle) ++free_cells;
     }
     if (static_cast<std::int64_t>(row.size()) != width)
-      throw InputError(name, static_cast<int>(k) + 1,
-                       static_cast<int>(std::min<std::int64_t>(static_cast<std::int64_t>(row.size()), width)) + 1,
-                       "row " + std::to_string(y) + " has " + std::to_string(row.size()) + " cells, expected width " +
+      throw InputError(name, ln, static_cast<int>(std::min<std::int64_t>(static_cast<std::int64_t>(row.size()), width)) + 1,
+                       "row " + std::to_string(y) + " has " + detail::count_of(static_cast<std::int64_t>(row.size()), "cell") + ", expected width " +
                            std::to_string(width));
   }
-  for (std::size_t k = static_cast<std::size_t>(4 + height); k < lines.size(); ++k) {
-    const auto rest = lines[k].text;
-    if (rest.find_first_not_of(" \t") != std::string_view::npos)
-      throw InputError(name, static_cast<int>(k) + 1, 1,
-                       "extra data after the " + std::to_string(height) + " rows the header announced");
-  }
+  for (detail::Line rest; cursor.next(rest);)
+    if (rest.text.find_first_not_of(" \t") != std::string_view::npos)
+      throw InputError(name, rest.number, 1, "extra data after the " + detail::count_of(height, "row") + " the header announced");
   detail::require_free_cell(free_cells, name, 5, 1);
   return World(static_cast<int>(width), static_cast<int>(height), 1, std::move(kinds));
 }
 
 std::string format_map(const World& world) {
   if (world.layers() > 1 || world.dimensions() == 3)
-    throw InputError("a .map file holds only 2D worlds (this one has " + std::to_string(world.layers()) + " layers)");
+    throw InputError("a .map file holds only 2D worlds (this one " +
+                     (world.layers() == 1 ? std::string("is 3D with one layer")
+                                          : "has " + std::to_string(world.layers()) + " layers") +
+                     ")");
   std::string out = "type octile\nheight " + std::to_string(world.height()) + "\nwidth " +
                     std::to_string(world.width()) + "\nmap\n";
   for (int y = 0; y < world.height(); ++y) {

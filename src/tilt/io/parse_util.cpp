@@ -6,23 +6,18 @@
 
 namespace tilt::io::detail {
 
-std::vector<Line> split_lines(std::string_view text, bool strip) {
-  std::vector<Line> out;
-  std::size_t pos = 0;
-  int number = 0;
-  while (pos < text.size()) {
-    const std::size_t e = text.find('\n', pos);
-    std::string_view l = text.substr(pos, e == std::string_view::npos ? std::string_view::npos : e - pos);
-    pos = e == std::string_view::npos ? text.size() : e + 1;
-    ++number;
-    if (strip) {
-      while (!l.empty() && (l.back() == '\r' || l.back() == ' ')) l.remove_suffix(1);
-    } else if (!l.empty() && l.back() == '\r') {
-      l.remove_suffix(1);
-    }
-    out.push_back({l, number});
+bool LineCursor::next(Line& line) {
+  if (pos_ >= text_.size()) return false;
+  const std::size_t e = text_.find('\n', pos_);
+  std::string_view l = text_.substr(pos_, e == std::string_view::npos ? std::string_view::npos : e - pos_);
+  pos_ = e == std::string_view::npos ? text_.size() : e + 1;
+  if (strip_) {
+    while (!l.empty() && (l.back() == '\r' || l.back() == ' ')) l.remove_suffix(1);
+  } else if (!l.empty() && l.back() == '\r') {
+    l.remove_suffix(1);
   }
-  return out;
+  line = {l, ++number_};
+  return true;
 }
 
 std::pair<int, int> position_of(std::string_view text, std::size_t offset) {
@@ -54,6 +49,7 @@ bool is_binary_byte(char c) {
 }
 
 bool parse_small_uint(std::string_view s, std::int64_t& out) {
+  while (s.size() > 1 && s.front() == '0') s.remove_prefix(1);  // 0000000002 is 2, not absurd
   if (s.empty() || s.size() > 9) return false;
   std::int64_t v = 0;
   for (char c : s) {
@@ -73,6 +69,10 @@ void check_grid_size(std::int64_t w, std::int64_t h, std::int64_t l, const std::
                      "world too large: " + std::to_string(w) + " x " + std::to_string(h) +
                          (l > 1 ? " x " + std::to_string(l) : std::string()) + " cells (limit " +
                          std::to_string(max_grid_cells) + " grid cells)");
+}
+
+std::string count_of(std::int64_t n, std::string_view noun) {
+  return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
 }
 
 void require_free_cell(std::int64_t free_cells, const std::string& name, int line, int col) {

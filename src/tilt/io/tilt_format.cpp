@@ -51,14 +51,35 @@ std::optional<Designation> parse_coords(std::string_view v) {
 }  // namespace
 
 World parse_tilt(std::string_view text, const std::string& name) {
-  const auto lines = detail::split_lines(text, true);
-  std::vector<std::vector<Line>> layers(1);
-  std::vector<int> layer_start{1};  // line where each layer begins (for messages)
+  // Two passes over the lines, keeping no table of them (memory: the grid, not the text).
+  // Pass 1 reads the comments and measures the layers; the first bad layer is remembered
+  // and reported only after every line was checked for binary data, as a table of lines
+  // would have it.
   std::vector<std::pair<std::string, std::string>> metadata;
   std::optional<Designation> deliver;
   bool declared_3d = false, no_particles = false;
-
-  for (const auto& l : lines) {
+  std::int64_t width = 0, height = 0, depth = 0;
+  int first_row_line = 0;  // the first row of layer 1 (for messages)
+  std::optional<InputError> bad_layer;
+  // The layer being read: where it starts, its first row, its rows up to the last non-empty
+  // one (empty lines at the end of a layer, e.g. before `---` or at the end, are not rows).
+  int layer_start = 1, layer_first_row = 0;
+  std::int64_t rows = 0, rows_kept = 0;
+  auto close_layer = [&] {
+    ++depth;
+    if (depth == 1) height = rows_kept, first_row_line = layer_first_row;
+    if (bad_layer) return;
+    const std::string z = std::to_string(depth);
+    if (rows_kept == 0) {
+      bad_layer = InputError(name, layer_start, 1, "layer " + z + " has no grid rows");
+    } else if (rows_kept != height) {
+      bad_layer = InputError(name, layer_first_row, 1,
+                             "layer " + z + " has " + detail::count_of(rows_kept, "row") + " but layer 1 has " +
+                                 std::to_string(height) + " (all layers need the same height)");
+    }
+  };
+  detail::LineCursor cursor(text, true);
+  for (Line l; cursor.next(l);) {
     // Binary data anywhere gives one clear message at the first bad byte.
     for (std::size_t c = 0; c < l.text.size(); ++c)
       if (detail::is_binary_byte(l.text[c]))
@@ -94,56 +115,51 @@ World parse_tilt(std::string_view text, const std::string& name) {
       continue;
     }
     if (l.text == "---") {
-      layers.emplace_back();
-      layer_start.push_back(l.number + 1);
+      close_layer();
+      layer_start = l.number + 1;
+      layer_first_row = 0;
+      rows = rows_kept = 0;
       continue;
     }
-    layers.back().push_back(l);
+    if (rows++ == 0) layer_first_row = l.number;
+    if (!l.text.empty()) rows_kept = rows;
+    width = std::max<std::int64_t>(width, static_cast<std::int64_t>(l.text.size()));
   }
-  // Empty lines at the end of a layer (e.g. before `---` or at the end of the file) are not rows.
-  for (auto& layer : layers)
-    while (!layer.empty() && layer.back().text.empty()) layer.pop_back();
-
-  const std::int64_t height = static_cast<std::int64_t>(layers.front().size());
-  if (layers.size() == 1 && height == 0) throw InputError(name, 1, 1, "empty world: no grid rows");
-  std::int64_t width = 0;
-  for (std::size_t z = 0; z < layers.size(); ++z) {
-    if (layers[z].empty())
-      throw InputError(name, layer_start[z], 1, "layer " + std::to_string(z + 1) + " has no grid rows");
-    if (static_cast<std::int64_t>(layers[z].size()) != height)
-      throw InputError(name, layers[z].front().number, 1,
-                       "layer " + std::to_string(z + 1) + " has " + std::to_string(layers[z].size()) +
-                           " rows but layer 1 has " + std::to_string(height) + " (all layers need the same height)");
-    for (const auto& row : layers[z]) width = std::max<std::int64_t>(width, static_cast<std::int64_t>(row.text.size()));
-  }
-  const auto depth = static_cast<std::int64_t>(layers.size());
-  if (width == 0) throw InputError(name, layers.front().front().number, 1, "world has no free cell");
+  close_layer();
+  if (depth == 1 && height == 0) throw InputError(name, 1, 1, "empty world: no grid rows");
+  if (bad_layer) throw *bad_layer;
+  if (width == 0) throw InputError(name, first_row_line, 1, "world has no free cell");
   detail::check_grid_size(width, height, depth, name, 1, 1);
 
+  // Pass 2: the cells.
   std::vector<CellKind> kinds(static_cast<std::size_t>(width * height * depth), CellKind::Obstacle);
   std::vector<std::int32_t> particles;
-  std::int64_t free_cells = 0;
-  for (std::int64_t z = 0; z < depth; ++z) {
-    for (std::int64_t y = 0; y < height; ++y) {
-      const Line& row = layers[static_cast<std::size_t>(z)][static_cast<std::size_t>(y)];
-      for (std::size_t x = 0; x < row.text.size(); ++x) {
-        const auto i = static_cast<std::int32_t>(static_cast<std::int64_t>(x) + width * (y + height * z));
-        const char c = row.text[x];
-        switch (c) {
-          case '#': break;
-          case '.': kinds[static_cast<std::size_t>(i)] = CellKind::Free; break;
-          case 'o': kinds[static_cast<std::size_t>(i)] = CellKind::Free; particles.push_back(i); break;
-          case 'T': kinds[static_cast<std::size_t>(i)] = CellKind::Target; break;
-          case '*': kinds[static_cast<std::size_t>(i)] = CellKind::Target; particles.push_back(i); break;
-          default:
-            throw InputError(name, row.number, static_cast<int>(x) + 1,
-                             "unknown character " + detail::show_char(c) + " (expected # . o T * or ; comment)");
-        }
-        if (c != '#') ++free_cells;
-      }
+  std::int64_t free_cells = 0, z = 0, y = 0;
+  detail::LineCursor cells(text, true);
+  for (Line row; cells.next(row);) {
+    if (!row.text.empty() && row.text.front() == ';') continue;
+    if (row.text == "---") {
+      ++z, y = 0;
+      continue;
     }
+    for (std::size_t x = 0; x < row.text.size(); ++x) {  // only kept rows are non-empty: y < height
+      const auto i = static_cast<std::int32_t>(static_cast<std::int64_t>(x) + width * (y + height * z));
+      const char c = row.text[x];
+      switch (c) {
+        case '#': break;
+        case '.': kinds[static_cast<std::size_t>(i)] = CellKind::Free; break;
+        case 'o': kinds[static_cast<std::size_t>(i)] = CellKind::Free; particles.push_back(i); break;
+        case 'T': kinds[static_cast<std::size_t>(i)] = CellKind::Target; break;
+        case '*': kinds[static_cast<std::size_t>(i)] = CellKind::Target; particles.push_back(i); break;
+        default:
+          throw InputError(name, row.number, static_cast<int>(x) + 1,
+                           "unknown character " + detail::show_char(c) + " (expected # . o T * or ; comment)");
+      }
+      if (c != '#') ++free_cells;
+    }
+    ++y;
   }
-  detail::require_free_cell(free_cells, name, layers.front().front().number, 1);
+  detail::require_free_cell(free_cells, name, first_row_line, 1);
   if (no_particles && !particles.empty())
     throw InputError(name, 1, 1, "'; particles none' but the grid marks particles (o or *)");
 

@@ -3,17 +3,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "tilt/core/input_error.hpp"
-#include "tilt/io/parse_util.hpp"
+#include "tilt/io/file_io.hpp"
 
 namespace tilt::io {
 namespace {
-
-// Largest file the readers accept (a .tilt of max_grid_cells plus line ends fits).
-constexpr std::uintmax_t max_file_bytes = std::uintmax_t{1} << 29;
 
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
@@ -82,25 +77,7 @@ World parse_world(std::string_view bytes, const std::string& name, const ReadOpt
   return w;
 }
 
-World read_world(const std::string& path, const ReadOptions& o) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, 0, "cannot open: no such file");
-  if (std::filesystem::is_directory(status)) throw InputError(path, 0, 0, "cannot read: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot open for reading");
-  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > max_file_bytes)
-    throw InputError(path, 0, 0, "file too large (limit " + std::to_string(max_file_bytes) + " bytes)");
-  std::string bytes;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    bytes.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (bytes.size() > max_file_bytes)
-      throw InputError(path, 0, 0, "file too large (limit " + std::to_string(max_file_bytes) + " bytes)");
-  }
-  if (in.bad()) throw InputError(path, 0, 0, "read error");
-  return parse_world(bytes, path, o);
-}
+World read_world(const std::string& path, const ReadOptions& o) { return parse_world(read_input(path), path, o); }
 
 void write_world(const World& world, const std::string& path, std::optional<Format> format, MoveKind move) {
   const Format f = format ? *format : format_from_extension(path).value_or(Format::Tilt);
@@ -113,11 +90,7 @@ void write_world(const World& world, const std::string& path, std::optional<Form
     case Format::Synchro: text = format_synchro(world, move); break;
     case Format::Png: throw InputError(path, 0, 0, "writing PNG is not supported (use .pbm or .pgm)");
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path, 0, 0, "cannot open for writing");
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) throw InputError(path, 0, 0, "write failed");
+  write_output(path, text);
 }
 
 World keep_largest_component(const World& world) {

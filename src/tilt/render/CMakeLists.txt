@@ -16,4 +16,4 @@ add_library(tilt_render
 )
 target_include_directories(tilt_render PUBLIC ${PROJECT_SOURCE_DIR}/src
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(tilt_render PUBLIC tilt_core PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+target_link_libraries(tilt_render PUBLIC tilt_core PRIVATE tilt_io PkgConfig::CAIRO nlohmann_json::nlohmann_json)

@@ -1,10 +1,9 @@
 // Plan files: letters, whitespace and comment lines.
 #include "tilt/render/plan_file.hpp"
 
-#include <fstream>
-#include <sstream>
-
+#include "tilt/core/escaped_byte.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/io/file_io.hpp"
 
 namespace tilt::render {
 
@@ -30,7 +29,7 @@ Plan parse_plan_text(const std::string& text, int dimensions, const std::string&
     line_start = false;
     auto d = from_letter(c);
     if (!d || (dimensions < 3 && (*d == Direction::Front || *d == Direction::Back))) {
-      std::string shown = (c >= 32 && c < 127) ? std::string(1, c) : "\\x" + std::to_string(static_cast<unsigned char>(c));
+      const std::string shown = escaped_byte(c);
       throw InputError(name, line, col,
                        "'" + shown + "' is not a move (use u d l r" + std::string(dimensions >= 3 ? " f b" : "") + ")");
     }
@@ -40,11 +39,7 @@ Plan parse_plan_text(const std::string& text, int dimensions, const std::string&
 }
 
 Plan read_plan_file(const std::string& path, int dimensions) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot read plan file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_plan_text(ss.str(), dimensions, path);
+  return parse_plan_text(io::read_input(path), dimensions, path);
 }
 
 }  // namespace tilt::render
