@@ -167,21 +167,36 @@ TEST(Wkt, ConvexPolygonsMatchCornerTest) {
     for (const auto& p : hull) wkt += std::to_string(p.first) + " " + std::to_string(p.second) + ",";
     wkt += std::to_string(hull[0].first) + " " + std::to_string(hull[0].second) + "))";
     const double s = std::uniform_int_distribution<int>(1, 6)(rng) / 4.0;
-    const World w = rasterize_wkt(wkt, "convex", s);
-    double minx = 1e9, maxy = -1e9;
-    for (const auto& p : hull) minx = std::min(minx, p.first), maxy = std::max(maxy, p.second);
+    double minx = 1e9, maxx = -1e9, miny = 1e9, maxy = -1e9;
+    for (const auto& p : hull)
+      minx = std::min(minx, p.first), maxx = std::max(maxx, p.first), miny = std::min(miny, p.second),
+      maxy = std::max(maxy, p.second);
     auto inside = [&](double x, double y) {  // counter-clockwise hull: left of or on every edge
       for (std::size_t i = 0; i < hull.size(); ++i)
         if (cross(hull[i], hull[(i + 1) % hull.size()], std::pair{x, y}) < 0) return false;
       return true;
     };
+    auto expect_free = [&](int c, int r) {
+      const double x0 = minx + c * s, x1 = x0 + s, y1 = maxy - r * s, y0 = y1 - s;
+      return inside(x0, y0) && inside(x1, y0) && inside(x0, y1) && inside(x1, y1);
+    };
+    const int W = static_cast<int>(std::ceil((maxx - minx) / s)), H = static_cast<int>(std::ceil((maxy - miny) / s));
+    int expected_free = 0;
+    for (int r = 0; r < H; ++r)
+      for (int c = 0; c < W; ++c) expected_free += expect_free(c, r);
+    // A polygon too thin for one cell is refused ("no free cell"), never written as a world
+    // without a free cell; the corner test must agree that no square fits.
+    if (expected_free == 0) {
+      EXPECT_THROW((void)rasterize_wkt(wkt, "convex", s), InputError) << wkt << " cell size " << s;
+      continue;
+    }
+    const World w = rasterize_wkt(wkt, "convex", s);
+    ASSERT_EQ(w.width(), W);
+    ASSERT_EQ(w.height(), H);
     for (int r = 0; r < w.height(); ++r)
-      for (int c = 0; c < w.width(); ++c) {
-        const double x0 = minx + c * s, x1 = x0 + s, y1 = maxy - r * s, y0 = y1 - s;
-        const bool expect = inside(x0, y0) && inside(x1, y0) && inside(x0, y1) && inside(x1, y1);
-        ASSERT_EQ(w.is_free(w.index(c, r)), expect) << "seed " << seed << " polygon " << k << " " << wkt
-                                                     << " cell size " << s << " cell " << c << "," << r;
-      }
+      for (int c = 0; c < w.width(); ++c)
+        ASSERT_EQ(w.is_free(w.index(c, r)), expect_free(c, r)) << "seed " << seed << " polygon " << k << " " << wkt
+                                                                << " cell size " << s << " cell " << c << "," << r;
   }
 }
 
@@ -193,6 +208,30 @@ TEST(Wkt, BadInputThrowsInputError) {
   EXPECT_THROW(rasterize_wkt("POLYGON((0 0,1 0,1 1,0 0))", "x", 0.0), InputError);
   EXPECT_THROW(rasterize_wkt("POLYGON((0 0,1 0,1 1,0 0))", "x", -1.0), InputError);
   EXPECT_THROW(rasterize_wkt("POLYGON((0 0,100000 0,100000 100000,0 0))", "x", 1.0), InputError);  // grid too big
+  // Issue 24: invalid polygons, and a cell size that leaves no free cell.
+  auto message = [](const std::string& wkt, double s) {
+    try {
+      (void)rasterize_wkt(wkt, "p.wkt", s);
+    } catch (const InputError& e) {
+      return e.located();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("POLYGON((0 0,10 0,10 10,4 -2,0 10,0 0))", 1.0),
+            "p.wkt:1:1: invalid polygon: its outer ring intersects itself (not a simple polygon)");
+  EXPECT_EQ(message("POLYGON((0 0,10 0,10 10,0 10,0 0),(2 2,8 2,2 8,8 8,2 2))", 1.0),
+            "p.wkt:1:1: invalid polygon: hole 1 intersects itself (not a simple polygon)");
+  EXPECT_EQ(message("POLYGON((0 0,10 0,10 10,0 10,0 0),(5 5,15 5,15 6,5 6,5 5))", 1.0),
+            "p.wkt:1:1: invalid polygon: a hole crosses or touches the outer ring or another hole along an edge");
+  EXPECT_EQ(message("POLYGON((0 0,10 0,10 10,0 10,0 0),(2 2,5 2,5 5,2 5,2 2),(4 4,7 4,7 7,4 7,4 4))", 1.0),
+            "p.wkt:1:1: invalid polygon: a hole crosses or touches the outer ring or another hole along an edge");
+  EXPECT_EQ(message("MULTIPOLYGON(((0 0,1 0,1 1,0 0)),((0 0,10 0,10 10,0 10,0 0),(20 20,21 20,21 21,20 21,20 20)))", 1.0),
+            "p.wkt:1:1: invalid polygon 2: hole 1 lies outside the outer ring");
+  EXPECT_EQ(message("POLYGON((0 0,1 0,1 1,0 1,0 0))", 5.0).rfind("p.wkt:1:1: cell size 5 gives a 1 x 1 grid with no free cell", 0), 0u);
+  // Still valid: repeated points, a hole sharing a vertex with the outer ring, either orientation.
+  EXPECT_EQ(rasterize_wkt("POLYGON((0 0,0 0,4 0,4 4,0 4,0 0))", "p.wkt", 1.0).free_count(), 16);
+  EXPECT_EQ(rasterize_wkt("POLYGON((0 0,0 4,4 4,4 0,0 0),(0 0,2 1,1 2,0 0))", "p.wkt", 1.0).free_count(), 12);
+  EXPECT_EQ(rasterize_wkt("POLYGON((0 0,4 0,4 4,0 4,0 0),(1 1,1 3,3 3,3 1,1 1))", "p.wkt", 1.0).free_count(), 12);
   try {
     rasterize_wkt("CIRCLE(1)", "shape.wkt", 1.0);
     FAIL();

@@ -11,6 +11,7 @@
 #include <CGAL/IO/WKT.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/Surface_sweep_2_algorithms.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
@@ -34,10 +35,39 @@ struct PolyE {
   std::vector<RingE> holes;
 };
 
+// Repeated consecutive points (valid WKT) are dropped, so that only a real self-contact
+// makes a ring not simple.
 RingE to_exact(const CGAL::Polygon_2<Ki>& r) {
   RingE out;
-  for (auto v = r.vertices_begin(); v != r.vertices_end(); ++v) out.push_back(Ke::Point_2(v->x(), v->y()));
+  for (auto v = r.vertices_begin(); v != r.vertices_end(); ++v) {
+    const Ke::Point_2 p(v->x(), v->y());
+    if (out.is_empty() || p != *std::prev(out.vertices_end())) out.push_back(p);
+  }
+  while (out.size() > 1 && *out.vertices_begin() == *std::prev(out.vertices_end())) out.erase(std::prev(out.vertices_end()));
   return out;
+}
+
+// OGC validity as far as rasterising needs it (see wkt.hpp): every ring simple, no two
+// rings crossing, overlapping or touching inside an edge, every hole inside its outer ring.
+// The sweep (CGAL::do_curves_intersect) reports intersections in the edges' interiors only,
+// so rings may still share a vertex.
+std::string invalidity(const PolyE& p) {
+  if (!p.outer.is_simple()) return "its outer ring intersects itself (not a simple polygon)";
+  for (std::size_t k = 0; k < p.holes.size(); ++k)
+    if (!p.holes[k].is_simple()) return "hole " + std::to_string(k + 1) + " intersects itself (not a simple polygon)";
+  if (p.holes.empty()) return {};
+  std::vector<Ke::Segment_2> edges(p.outer.edges_begin(), p.outer.edges_end());
+  for (const auto& h : p.holes) edges.insert(edges.end(), h.edges_begin(), h.edges_end());
+  if (CGAL::do_curves_intersect(edges.begin(), edges.end()))
+    return "a hole crosses or touches the outer ring or another hole along an edge";
+  for (std::size_t k = 0; k < p.holes.size(); ++k)
+    for (auto v = p.holes[k].vertices_begin(); v != p.holes[k].vertices_end(); ++v) {
+      const auto side = CGAL::bounded_side_2(p.outer.vertices_begin(), p.outer.vertices_end(), *v);
+      if (side == CGAL::ON_BOUNDARY) continue;  // a shared vertex: decide on another one
+      if (side == CGAL::ON_UNBOUNDED_SIDE) return "hole " + std::to_string(k + 1) + " lies outside the outer ring";
+      break;
+    }
+  return {};
 }
 
 // A number for an error line: integers without decimals, others with up to 6 significant digits.
@@ -109,6 +139,8 @@ World rasterize_wkt(std::string_view text, const std::string& name, double cell_
       area -= std::abs(h->area());
       ++wi.holes;
     }
+    if (const auto why = invalidity(pe); !why.empty())
+      throw fail("invalid polygon" + (polys.size() > 1 ? " " + std::to_string(wi.polygons + 1) : std::string()) + ": " + why);
     exact.push_back(std::move(pe));
     wi.area += area;
     ++wi.polygons;
@@ -122,18 +154,23 @@ World rasterize_wkt(std::string_view text, const std::string& name, double cell_
     }
   }
   wi.min_x = min_x, wi.min_y = min_y, wi.max_x = max_x, wi.max_y = max_y;
-  const double cols = std::ceil((max_x - min_x) / cell_size), rows = std::ceil((max_y - min_y) / cell_size);
+  const double w = max_x - min_x, h = max_y - min_y;
+  if (!std::isfinite(w) || !std::isfinite(h))
+    throw fail("the polygons span " + number(w) + " x " + number(h) + ": coordinates too large for a grid");
+  const double cols = std::ceil(w / cell_size), rows = std::ceil(h / cell_size);
   if (cols < 1 || rows < 1) throw fail("cell size " + number(cell_size) + " gives an empty grid");
   const std::int64_t limit = std::min<std::int64_t>(max_cells, max_grid_cells);
   if (cols * rows > static_cast<double>(limit)) {
-    // The smallest cell size (3 significant digits, rounded up) whose grid fits.
-    const double w = max_x - min_x, h = max_y - min_y;
-    double s = std::max({std::sqrt(w * h / static_cast<double>(limit)), w / static_cast<double>(limit), h / static_cast<double>(limit)});
+    // The smallest cell size whose grid fits, by bisection: the cell count never grows with
+    // the size, one cell of size max(w, h) always fits and one of max(w, h) / (2 limit) never
+    // does. (A search stepping up from sqrt(w h / limit) spun for ever once w h overflowed.)
     auto fits = [&](double t) { return std::ceil(w / t) * std::ceil(h / t) <= static_cast<double>(limit); };
-    while (!fits(s)) s *= 1.001;
-    const double step = std::pow(10.0, std::floor(std::log10(s)) - 2);
-    s = std::ceil(s / step) * step;
-    while (!fits(s)) s += step;
+    double lo = std::max(w, h) / (2.0 * static_cast<double>(limit)), hi = std::max(w, h);
+    for (int k = 0; k < 200 && hi - lo > hi * 1e-12; ++k) (fits(lo + (hi - lo) / 2) ? hi : lo) = lo + (hi - lo) / 2;
+    // Rounded up to 3 significant digits (still fits: larger cells, fewer of them).
+    const double step = std::pow(10.0, std::floor(std::log10(hi)) - 2);
+    double s = std::ceil(hi / step) * step;
+    if (!fits(s)) s = hi;
     throw fail("cell size " + number(cell_size) + " gives a " + number(cols) + " x " + number(rows) + " grid, over the " +
                std::to_string(limit) + "-cell limit for WKT input; a cell size of at least " + number(s) + " fits");
   }
@@ -218,9 +255,14 @@ World rasterize_wkt(std::string_view text, const std::string& name, double cell_
       }
     }
   }
+  // A cell larger than the polygons' parts leaves no square inside them: say so here rather
+  // than write a world with no free cell that every reader refuses.
+  if (std::find(kinds.begin(), kinds.end(), CellKind::Free) == kinds.end())
+    throw fail("cell size " + number(cell_size) + " gives a " + number(cols) + " x " + number(rows) +
+               " grid with no free cell: no cell square lies inside a polygon (the polygons span " + number(w) + " x " +
+               number(h) + "; use a smaller cell size)");
   if (info) *info = wi;
-  World w(W, H, 1, std::move(kinds));
-  return w;
+  return World(W, H, 1, std::move(kinds));
 }
 
 World read_wkt_world(const std::string& path, double cell_size, WktInfo* info, std::int64_t max_cells) {

@@ -39,7 +39,8 @@ struct WktInfo {
 /// Reads a WKT POLYGON or MULTIPOLYGON (may span several lines) and rasterises it at cell
 /// size `cell_size` (> 0) by the rule above; every free cell holds a particle. Throws
 /// InputError naming `name` for unreadable WKT, an empty or degenerate polygon, a bad cell
-/// size, or a grid over `max_cells` (at most max_grid_cells). `info` (optional) receives
+/// size, a grid over `max_cells` (at most max_grid_cells), or a grid without a free cell
+/// (a cell size too large for the polygons). `info` (optional) receives
 /// the polygon summary.
 World rasterize_wkt(std::string_view text, const std::string& name, double cell_size, WktInfo* info = nullptr,
                     std::int64_t max_cells = max_wkt_cells);
