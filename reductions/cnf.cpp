@@ -6,6 +6,10 @@
 
 namespace tilt::reductions {
 
+std::string counted(std::int64_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 bool satisfies(const Cnf& f, const Assignment& a) {
   for (const auto& c : f.clauses) {
     bool sat = false;
@@ -54,7 +58,7 @@ Assignment parse_assignment(const std::string& text, int variables) {
     const long v = std::labs(lit);
     if (v > variables)
       throw InputError("--assignment", 1, col,
-                       "literal " + token + " is out of range (the formula has " + std::to_string(variables) + " variables)");
+                       "literal " + token + " is out of range (the formula has " + counted(variables, "variable") + ")");
     const int sign = lit > 0 ? 1 : -1;
     auto& s = seen[static_cast<std::size_t>(v)];
     if (s == -sign) throw InputError("--assignment", 1, col, "variable " + std::to_string(v) + " is given both signs");

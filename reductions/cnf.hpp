@@ -27,6 +27,9 @@ std::size_t max_width(const Cnf& f);
 /// for a non-numeric token, a literal out of range, or a variable given both signs.
 Assignment parse_assignment(const std::string& text, int variables);
 
+/// "1 clause", "3 clauses": a count with its noun, for messages.
+std::string counted(std::int64_t n, const std::string& noun);
+
 /// The assignment as DIMACS literals "1 -2 3".
 std::string to_string(const Assignment& a);
 

@@ -93,8 +93,13 @@ Cnf parse_dimacs(std::string_view text, const std::string& name) {
                          toks.size() > 4 ? "unexpected text after 'p cnf VARIABLES CLAUSES'"
                                          : "expected 'p cnf VARIABLES CLAUSES'");
       std::int64_t v = 0, c = 0;
-      if (!parse_int(toks[2].text, v) || v < 0 || v > 100000000)
+      if (!parse_int(toks[2].text, v) || v < 0)
         throw InputError(name, line_no, toks[2].col, "bad variable count '" + show(toks[2].text) + "' in the header");
+      // Checked before anything is sized by it (Z3 makes one constant per declared variable).
+      if (v > max_dimacs_variables)
+        throw InputError(name, line_no, toks[2].col,
+                         "the header declares " + counted(v, "variable") + ", over the limit of " +
+                             std::to_string(max_dimacs_variables));
       if (!parse_int(toks[3].text, c) || c < 0 || c > 1000000000)
         throw InputError(name, line_no, toks[3].col, "bad clause count '" + show(toks[3].text) + "' in the header");
       f.variables = static_cast<int>(v);
@@ -119,7 +124,7 @@ Cnf parse_dimacs(std::string_view text, const std::string& name) {
       if (lit > f.variables || -lit > f.variables)
         throw InputError(name, t.line, t.col,
                          "literal " + std::string(t.text) + " is out of range (the header declares " +
-                             std::to_string(f.variables) + " variables)");
+                             counted(f.variables, "variable") + ")");
       clause.push_back(static_cast<int>(lit));
     }
   }
@@ -127,7 +132,7 @@ Cnf parse_dimacs(std::string_view text, const std::string& name) {
   if (!clause.empty()) f.clauses.push_back(std::move(clause));  // missing final 0
   if (static_cast<std::int64_t>(f.clauses.size()) != declared)
     throw InputError(name, header_line, header_col,
-                     "the header declares " + std::to_string(declared) + " clauses but the file has " +
+                     "the header declares " + counted(declared, "clause") + " but the file has " +
                          std::to_string(f.clauses.size()));
   return f;
 }

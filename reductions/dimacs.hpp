@@ -16,10 +16,11 @@ namespace tilt::reductions {
 /// bytes per byte of text (a vector per clause), and a formula whose world fits the grid
 /// limit has well under a million literal occurrences (a few MB of text).
 inline constexpr std::uint64_t max_dimacs_bytes = std::uint64_t{1} << 25;
-/// Most variables a header may declare (10^6): every consumer sizes tables by the declared
-/// count (Z3 in `reduce --verify` makes one constant per variable, ~8 GB for 10^8), while a
-/// formula whose reduction fits a world has at most a few hundred occurring variables.
-inline constexpr std::int64_t max_dimacs_variables = 1000000;
+/// Most variables a header may declare (10^5): consumers size tables by the declared
+/// count (Z3 in `reduce --verify` makes one constant per variable: 1.7 GB and 18 s for 10^6,
+/// ~8 GB for 10^8), while a formula whose reduction fits a world has fewer than 200
+/// occurring variables.
+inline constexpr std::int64_t max_dimacs_variables = 100000;
 
 /// Parses DIMACS CNF text; `name` appears in error messages. Throws InputError for: no
 /// header, a malformed or second header, a non-numeric token, a literal out of range, an

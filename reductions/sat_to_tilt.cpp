@@ -5,6 +5,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "tilt/core/input_error.hpp"
+
 namespace tilt::reductions {
 namespace {
 
@@ -29,21 +31,23 @@ struct Canvas {
   }
 };
 
+// Columns are planned in 64 bits and drawn in int once the grid is known to fit (20,000
+// clauses overflowed an int width).
 struct PlannedBranch {
   int literal = 0, rank = 0;
   bool positive = true;
-  int x_a = 0, x_s = 0, x0 = 0;  // entry column, stopper column, chooser centre
+  std::int64_t x_s = 0, x0 = 0;  // stopper column, chooser centre
 };
 
 struct PlannedClause {
   int formula_clause = -1;
-  int x_tall = 0;
+  std::int64_t x_tall = 0;
   std::vector<PlannedBranch> branches;
 };
 
 }  // namespace
 
-Reduction reduce(const Cnf& f) {
+Reduction reduce(const Cnf& f, const std::string& name) {
   Reduction r;
   r.formula = f;
   // Ranks: occurring variables in increasing index order.
@@ -74,12 +78,24 @@ Reduction reduce(const Cnf& f) {
   for (std::size_t j = 0; j < f.clauses.size(); ++j) ext.push_back({static_cast<int>(j), f.clauses[j]});
 
   // Rows.
-  int max_rows = 1;
-  for (const auto& [_, lits] : ext) max_rows = std::max(max_rows, std::max<int>(1, static_cast<int>(lits.size()) - 1));
-  const int y_t = 1;                     // t-rows (D arrives at their left end)
-  const int y_c0 = y_t + 4 * max_rows + 4;  // chooser tops (level 0)
-  const int y_x = y_c0 + 2 * K + 5;          // exit cells X (one above the door bottoms)
-  const int y_m = y_x + 3;                   // merge rows
+  std::int64_t max_rows = 1;
+  for (const auto& [_, lits] : ext) max_rows = std::max<std::int64_t>(max_rows, static_cast<std::int64_t>(lits.size()) - 1);
+  const std::int64_t height64 = 1 + 4 * max_rows + 4 + 2 * std::int64_t{K} + 5 + 3 + 2;  // y_m + 2 below
+  // Checked as the columns are planned, so a formula far too large stops early (and plans
+  // no branch it will not draw).
+  auto check_size = [&](std::int64_t columns) {
+    if (columns * height64 <= max_grid_cells) return;
+    throw InputError(name, 0, 0,
+                     "formula too large for a world: its reduction needs a grid of at least " + std::to_string(columns) +
+                         " x " + std::to_string(height64) + " cells, over the limit of " +
+                         std::to_string(max_grid_cells) + " grid cells (" + counted(r.ranks, "occurring variable") +
+                         ", widest clause " + counted(static_cast<std::int64_t>(max_width(f)), "literal") + ")");
+  };
+  check_size(1);
+  const int y_t = 1;                                          // t-rows (D arrives at their left end)
+  const int y_c0 = y_t + 4 * static_cast<int>(max_rows) + 4;  // chooser tops (level 0)
+  const int y_x = y_c0 + 2 * K + 5;                           // exit cells X (one above the door bottoms)
+  const int y_m = y_x + 3;                                    // merge rows
   const int height = y_m + 2;
   r.row_top = y_t;
   r.row_choosers = y_c0;
@@ -91,34 +107,36 @@ Reduction reduce(const Cnf& f) {
   // negative ones to the left (right valve = door). The exit row leaves the door column on
   // the side away from the chooser.
   std::vector<PlannedClause> plan;
-  int x = 1;
+  std::int64_t x = 1;
   for (const auto& [fc, lits] : ext) {
     PlannedClause pc;
     pc.formula_clause = fc;
     pc.x_tall = x;
-    int X = x + 4, last_end = x;
+    std::int64_t X = x + 4, last_end = x;
     for (int lit : lits) {
       PlannedBranch b;
       b.literal = lit;
       b.rank = r.rank_of[static_cast<std::size_t>(std::abs(lit))];
       b.positive = lit > 0;
-      const int i = b.rank;
+      const std::int64_t i = b.rank;
       if (b.positive) {
         b.x_s = X + 3;
         b.x0 = b.x_s + 2 * i + 1;
-        last_end = std::max(b.x0 + 2 * i + 1, b.x_s + 4);
+        last_end = std::max<std::int64_t>(b.x0 + 2 * i + 1, b.x_s + 4);
       } else {
         b.x0 = X + 2 * i + 1;
         b.x_s = b.x0 + 2 * i + 1;
         last_end = b.x_s + 4;
       }
       X = last_end + 5;
+      check_size(last_end + 2);
       pc.branches.push_back(b);
     }
     plan.push_back(pc);
     x = last_end + 3;
   }
-  const int x_final = x;
+  check_size(x + 2);
+  const int x_final = static_cast<int>(x);
   const int width = x_final + 2;
 
   Canvas cv(width, height);
@@ -127,16 +145,17 @@ Reduction reduce(const Cnf& f) {
   for (std::size_t j = 0; j < plan.size(); ++j) {
     const auto& pc = plan[j];
     const int w = static_cast<int>(pc.branches.size());
-    const int next_tall = j + 1 < plan.size() ? plan[j + 1].x_tall : x_final;
-    auto xs = [&](int k) { return pc.branches[static_cast<std::size_t>(k)].x_s; };
+    const int next_tall = static_cast<int>(j + 1 < plan.size() ? plan[j + 1].x_tall : x_final);
+    const int x_tall = static_cast<int>(pc.x_tall);
+    auto xs = [&](int k) { return static_cast<int>(pc.branches[static_cast<std::size_t>(k)].x_s); };
     ClauseGadget g;
     g.formula_clause = pc.formula_clause;
-    g.entry = cv.at(pc.x_tall, y_t);
+    g.entry = cv.at(x_tall, y_t);
     // Tall column (D climbs it from the previous merge row, or starts at its bottom).
-    cv.column(pc.x_tall, y_t, y_m);
+    cv.column(x_tall, y_t, y_m);
     // t-row and the drop to the first selector row.
     const int t_end = xs(0) + 2;
-    cv.row(pc.x_tall, t_end, y_t);
+    cv.row(x_tall, t_end, y_t);
     cv.column(t_end, y_t, y_t + 4);
     // Selector chain: row q has the door column of branch q at its left end; its right end
     // drops to the middle of row q+1, and the last row ends at the last branch's column.
@@ -163,20 +182,20 @@ Reduction reduce(const Cnf& f) {
       const auto& b = pc.branches[static_cast<std::size_t>(k)];
       const int q = (w == 1) ? 1 : std::min(k + 1, w - 1);
       const int top_y = y_t + 4 * q;
-      const int i = b.rank, x0 = b.x0, p = 2 * i - 1;
+      const int i = b.rank, x0 = static_cast<int>(b.x0), x_s = static_cast<int>(b.x_s), p = 2 * i - 1;
       const int yi = y_c0 + 2 * i;
       Branch br;
       br.literal = b.literal;
-      br.top = cv.at(b.x_s, top_y);
+      br.top = cv.at(x_s, top_y);
       // Door column: spike, selector cell, ..., valve entry E at yi, ..., exit X, bottom B.
-      cv.column(b.x_s, top_y - 2, y_x + 1);
-      br.a = cv.at(b.x_s, yi);  // the valve entry E of the door side
-      br.c = cv.at(b.x_s, y_x);
-      br.s = cv.at(b.x_s, y_x + 1);
+      cv.column(x_s, top_y - 2, y_x + 1);
+      br.a = cv.at(x_s, yi);  // the valve entry E of the door side
+      br.c = cv.at(x_s, y_x);
+      br.s = cv.at(x_s, y_x + 1);
       // Exit row away from the chooser, then the one-way drop to the merge row.
       const int dir = b.positive ? -1 : 1;
-      const int y_col = b.x_s + 3 * dir;
-      cv.row(std::min(b.x_s, y_col), std::max(b.x_s, y_col), y_x);
+      const int y_col = x_s + 3 * dir;
+      cv.row(std::min(x_s, y_col), std::max(x_s, y_col), y_x);
       cv.column(y_col, y_x - 2, y_m);
       br.exit_bottom = cv.at(y_col, y_x);
       min_y = std::min(min_y, y_col);
@@ -202,7 +221,7 @@ Reduction reduce(const Cnf& f) {
       cv.column(dummy_x, yi - 2, yi + 2);
       auto collect = [&](int cx) {
         std::vector<std::int32_t> cells;
-        const int y0 = cx == b.x_s ? top_y - 2 : yi - 2, y1 = cx == b.x_s ? y_x + 1 : yi + 2;
+        const int y0 = cx == x_s ? top_y - 2 : yi - 2, y1 = cx == x_s ? y_x + 1 : yi + 2;
         for (int y = y0; y <= y1; ++y) cells.push_back(cv.at(cx, y));
         return cells;
       };
@@ -221,7 +240,7 @@ Reduction reduce(const Cnf& f) {
   cv.column(x_final, y_t, y_m);
   r.target = cv.at(x_final, y_t);
   cv.kinds[static_cast<std::size_t>(r.target)] = CellKind::Target;
-  r.designated = cv.at(plan.empty() ? x_final : plan[0].x_tall, y_m);
+  r.designated = cv.at(plan.empty() ? x_final : static_cast<int>(plan[0].x_tall), y_m);
   particles.push_back(r.designated);
   std::sort(particles.begin(), particles.end());
 

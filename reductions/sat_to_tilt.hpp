@@ -71,8 +71,10 @@ struct Reduction {
 };
 
 /// Builds the world for `f` (any clause widths; empty clauses are rejected with
-/// std::invalid_argument since the reader never produces them).
-Reduction reduce(const Cnf& f);
+/// std::invalid_argument since the reader never produces them). A formula whose world would
+/// exceed max_grid_cells is bad input: InputError(name, ...) naming the size and the limit,
+/// raised before anything of that size is allocated.
+Reduction reduce(const Cnf& f, const std::string& name = {});
 
 /// Size of a reduction: the numbers `tiltlab reduce --json` reports.
 struct ReductionSize {

@@ -1,6 +1,6 @@
 # Peak memory of the readers on adversarial input (operator new counts live bytes; a
 # library test, so it does not need the program).
-tilt_add_test(test_reader_memory SOURCES reader_memory_test.cpp LIBS tilt_io)
+tilt_add_test(test_reader_memory SOURCES reader_memory_test.cpp LIBS tilt_io tilt_reductions)
 
 # Limits under load, determinism and independent replay, all through the `tiltlab` program
 # (tilt_add_cli_test from tests/cli). The limit tests take a few seconds each (2 s limits).

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -74,6 +75,25 @@ TEST(ReaderLimits, EndlessStandardInputStopsAtEachReadersCap) {
   // A regular file given as standard input is read like any file.
   const auto r = tiltlab_with_stdin("info /dev/stdin --json", "'" + world + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(ReaderLimits, FormulasTooLargeForAWorldAreBadInput) {
+  // Valid formulas that used to exit 2 (too many cells, out of memory, a width overflow).
+  for (int n : {300, 3000, 20000}) {
+    std::string cnf = "p cnf " + std::to_string(n) + " " + std::to_string(n) + "\n";
+    for (int v = 1; v <= n; ++v) cnf += std::to_string(v) + " 0\n";
+    const auto path = write_file("units" + std::to_string(n) + ".cnf", cnf);
+    const auto r = tiltlab({"reduce", path, "-o", (scratch() / "u.tilt").string()});
+    EXPECT_EQ(r.exit_code, 1) << n << ": " << r.err;
+    EXPECT_NE(r.err.find("formula too large for a world"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  std::string cnf = "p cnf 1 1\n";
+  for (int k = 0; k < 1000000; ++k) cnf += "1 ";
+  const auto path = write_file("wide.cnf", cnf + "0\n");
+  const auto r = tiltlab({"reduce", path, "-o", (scratch() / "w.tilt").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("widest clause 1000000 literals"), std::string::npos) << r.err;
 }
 
 // Enable when main.cpp calls tilt::io::finish_stdout() after the command (see the issue 24

@@ -4,7 +4,8 @@
 // the fixes the .tilt reader kept a 24-byte table entry per line and another per row (about
 // 51 bytes per byte of a file of newlines: 3.0 GB for 60 MB), `---` lines one vector per
 // layer, the .map reader a table of every line, the PNG reader allocated the declared image
-// before finding the data missing or the world too large.
+// before finding the data missing or the world too large, and the reduction drew a canvas
+// for a world it then refused (or overflowed an int width).
 #include <malloc.h>
 
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include <new>
 #include <string>
 
+#include "reductions/sat_to_tilt.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/file_io.hpp"
 #include "tilt/io/world_io.hpp"
@@ -94,6 +96,29 @@ TEST(ReaderMemory, PngSizeIsCheckedBeforeDecoding) {
   tilt::io::ReadOptions o;
   o.resize_width = o.resize_height = 64;
   EXPECT_EQ(tilt::io::parse_png(big, "b.png", o).free_count(), 64 * 64);
+}
+
+// Formulas too large for a world are bad input, refused before the canvas is drawn.
+TEST(ReaderMemory, ReductionTooLargeForAWorldAllocatesLittle) {
+  auto units = [](int n) {
+    tilt::reductions::Cnf f{n, {}};
+    for (int v = 1; v <= n; ++v) f.clauses.push_back({v});
+    return f;
+  };
+  for (int n : {300, 3000, 20000}) {
+    const auto f = units(n);
+    std::string err;
+    EXPECT_LT(peak_of([&] { (void)tilt::reductions::reduce(f, "u.cnf"); }, &err), 16 * MiB) << n;
+    EXPECT_EQ(err.rfind("u.cnf: formula too large for a world: its reduction needs a grid of at least ", 0), 0u) << err;
+    EXPECT_NE(err.find(std::to_string(n) + " occurring variables"), std::string::npos) << err;
+  }
+  // One clause of 10^6 literals (one variable, so the grid is tall rather than wide).
+  tilt::reductions::Cnf wide{1, {std::vector<int>(1000000, 1)}};
+  std::string err;
+  EXPECT_LT(peak_of([&] { (void)tilt::reductions::reduce(wide, "w.cnf"); }, &err), 16 * MiB);
+  EXPECT_NE(err.find("widest clause 1000000 literals"), std::string::npos) << err;
+  // The largest formula of unit clauses that fits is still built.
+  EXPECT_GT(tilt::reductions::reduce(units(40)).world.free_count(), 0);
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ TEST(Dimacs, BadInputsGiveExactLines) {
   EXPECT_EQ(error_of("p cnf 3 1\n1 x 0\n"), "f.cnf:2:3: 'x' is not a literal (expected an integer)");
   EXPECT_EQ(error_of("p cnf 3 1\n1 2.5 0\n"), "f.cnf:2:3: '2.5' is not a literal (expected an integer)");
   EXPECT_EQ(error_of("p cnf 3 3\n1 0\n2 0\n"), "f.cnf:1:9: the header declares 3 clauses but the file has 2");
-  EXPECT_EQ(error_of("p cnf 3 1\n1 0\n2 0\n"), "f.cnf:1:9: the header declares 1 clauses but the file has 2");
+  EXPECT_EQ(error_of("p cnf 3 1\n1 0\n2 0\n"), "f.cnf:1:9: the header declares 1 clause but the file has 2");
   EXPECT_EQ(error_of("p cnf 3 2\n1 0\n 0\n"), "f.cnf:3:2: empty clause (a 0 that closes no literal)");
   EXPECT_EQ(error_of("p cnf 3\n"), "f.cnf:1:8: expected 'p cnf VARIABLES CLAUSES'");
   EXPECT_EQ(error_of("p dnf 3 1\n"), "f.cnf:1:3: expected 'p cnf VARIABLES CLAUSES'");
