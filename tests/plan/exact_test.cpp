@@ -20,6 +20,7 @@
 #include "tilt/core/engine.hpp"
 #include "tilt/generate/polyomino.hpp"
 #include "tilt/plan/bfs.hpp"
+#include "tilt/plan/exact/test_hooks.hpp"
 #include "tilt/plan/exact_search.hpp"
 
 namespace tilt {

@@ -3,6 +3,8 @@ add_library(tilt_plan
   plan_result.cpp
   free_space.cpp collect_ab.cpp sticky_target.cpp merge_words.cpp greedy.cpp plan_shortening.cpp beam.cpp
   bfs.cpp exact_search.cpp
+  exact/automaton.cpp exact/merge_tables.cpp exact/quadruples.cpp exact/bounds.cpp exact/upper_bounds.cpp
+  exact/small_search.cpp exact/large_search.cpp
 )
 target_include_directories(tilt_plan PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_plan PUBLIC tilt_core tilt_analysis Threads::Threads)

@@ -61,14 +61,4 @@ struct ExactOptions {
 PlanResult exact_search(const Engine& engine, const Bitset& start, const Limits& limits,
                         const ExactOptions& options = {});
 
-namespace detail {
-/// Test hook (small particles): builds the merge-distance tables and the fourth-cell lists
-/// of ExactOptions::fourth_cells for the engine's world and counts list entries that
-/// disagree with the quadruple table (wrong cell or value, out of order — by value, then
-/// larger cell first —, a wrong length, or an unlisted cell that should have been listed
-/// before the last one); -1 when no lists were
-/// built (large particles, fewer than 8 free cells).
-long fourth_list_errors(const Engine& engine, int fourth_cells);
-}  // namespace detail
-
 }  // namespace tilt::plan

@@ -1,0 +1,422 @@
+// The quadruple merge-distance table and the fourth-cell lists (see merge_tables.hpp),
+// built on up to four threads.
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "tilt/plan/exact/merge_tables.hpp"
+#include "tilt/plan/exact/test_hooks.hpp"
+
+namespace tilt::plan::exact {
+namespace {
+
+
+// Sorts four values with a five-comparator network (branch-free min/max: the quadruple
+// BFS sorts every preimage it generates, hundreds of millions for 150 cells).
+inline void sort4(std::int32_t* y) {
+  auto cs = [&](int a, int b) {
+    const std::int32_t lo = std::min(y[a], y[b]), hi = std::max(y[a], y[b]);
+    y[a] = lo;
+    y[b] = hi;
+  };
+  cs(0, 1);
+  cs(2, 3);
+  cs(0, 2);
+  cs(1, 3);
+  cs(1, 2);
+}
+
+// The table builds' threads: work(t) for t in [0, threads) on up to four threads, this
+// one included (the search's Lanes are not used: a build is one long step per thread).
+unsigned build_threads() { return std::max(1u, std::min(4u, std::thread::hardware_concurrency())); }
+template <class F>
+void run_build_threads(unsigned threads, F&& work) {
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0u);
+  for (auto& th : pool) th.join();
+}
+
+// A build's deadline (`seconds` absolute on `clock`, 0 = none), checked by every thread;
+// once passed it stays passed, so that all threads stop and the build is dropped.
+class BuildDeadline {
+ public:
+  BuildDeadline(const Deadline& clock, double seconds) : clock_(clock), seconds_(seconds) {}
+  bool past() {
+    if (late_.load(std::memory_order_relaxed)) return true;
+    if (seconds_ > 0 && clock_.elapsed() > seconds_) late_.store(true, std::memory_order_relaxed);
+    return late_.load(std::memory_order_relaxed);
+  }
+  /// Whether some thread found the deadline passed (without looking at the clock again).
+  bool stopped() const { return late_.load(std::memory_order_relaxed); }
+
+ private:
+  const Deadline& clock_;
+  double seconds_;
+  std::atomic<bool> late_{false};
+};
+
+using Buckets = std::vector<std::vector<std::uint64_t>>;
+
+std::uint64_t bytes_of(const Buckets& lists) {
+  std::uint64_t b = 0;
+  for (const auto& v : lists) b += v.capacity() * 8;
+  return b;
+}
+std::uint64_t pack4(std::uint64_t i, std::uint64_t j, std::uint64_t k, std::uint64_t l) {
+  return i | (j << 16) | (k << 32) | (l << 48);
+}
+void unpack4(std::uint64_t pk, std::int32_t* y) {
+  for (int x = 0; x < 4; ++x) y[x] = static_cast<std::int32_t>((pk >> (16 * x)) & 0xFFFF);
+}
+
+// One build of the quadruple table (see build_quads): the seeds, then one BFS level at a
+// time, each split over the build threads.
+class QuadBuild {
+ public:
+  QuadBuild(const Automaton& A, Tables& T, const Deadline& clock, double seconds, std::uint64_t& held)
+      : A_(A), T_(T), Q_(T.quad), deadline_(clock, seconds), held_(held), base_(held_bytes(A, T)),
+        threads_(build_threads()), next_local_(threads_) {}
+
+  // Whether the table was completed (else it is dropped).
+  bool run() {
+    const auto n = static_cast<std::uint64_t>(A_.n);
+    Q_.b4.resize(n + 1);
+    for (std::uint64_t k = 0; k <= n; ++k) Q_.b4[k] = k >= 4 ? k * (k - 1) * (k - 2) * (k - 3) / 24 : 0;
+    Q_.table.assign(n * (n - 1) * (n - 2) * (n - 3) / 24, 255);
+    Buckets bucket = seed();
+    if (deadline_.past()) return drop();
+    for (std::uint32_t d = 1; d < 254; ++d) {
+      if (deadline_.past()) return drop();
+      level(bucket, d);
+      if (deadline_.past()) return drop();
+      std::vector<std::uint64_t>().swap(bucket[d]);
+    }
+    if (!bucket[254].empty()) {
+      Q_.saturated = true;
+      for (auto& v : Q_.table)
+        if (v == 255) v = 254;
+    }
+    return Q_.built = true;
+  }
+
+ private:
+  bool drop() {
+    decltype(Q_.table)().swap(Q_.table);
+    return false;
+  }
+  void note_held(std::uint64_t list_bytes) { held_ = std::max(held_, base_ + Q_.table.capacity() + list_bytes); }
+  std::size_t index(const std::int32_t* y) const {  // y ascending
+    return Q_.b4[static_cast<std::size_t>(y[3])] + tri3(static_cast<std::uint64_t>(y[2])) +
+           tri2(static_cast<std::uint64_t>(y[1])) + static_cast<std::size_t>(y[0]);
+  }
+  // The distance of i < j < k < l when one command maps it onto at most three cells
+  // (inf16 when no command does, or the image never merges).
+  std::uint32_t seed_value(std::int32_t i, std::int32_t j, std::int32_t k, std::int32_t l) const {
+    const MergeTables& all = T_.all;
+    const std::uint32_t dead3 = all.saturated ? 256 : 255;
+    std::uint32_t best = inf16;
+    for (int a = 0; a < A_.letters; ++a) {
+      std::int32_t x[4] = {A_.step(a, i), A_.step(a, j), A_.step(a, k), A_.step(a, l)};
+      if (x[0] != x[1] && x[0] != x[2] && x[0] != x[3] && x[1] != x[2] && x[1] != x[3] && x[2] != x[3]) continue;
+      std::sort(x, x + 4);
+      const int u = static_cast<int>(std::unique(x, x + 4) - x);
+      std::uint32_t v;
+      if (u == 1) v = 1;
+      else if (u == 2) v = all.d(x[0], x[1]) == inf16 ? inf16 : 1u + all.d(x[0], x[1]);
+      else if (u == 3) {
+        const std::uint32_t tv = all.t3(x[0], x[1], x[2]);
+        v = tv >= dead3 ? inf16 : 1u + tv;
+      } else continue;
+      best = std::min(best, v);
+    }
+    return best;
+  }
+  // Seeds: thread t takes the largest cells l with l % threads == t (interleaved, so the
+  // slices are about equal), each into its own buckets; then merged.
+  Buckets seed() {
+    std::vector<Buckets> local(threads_, Buckets(256));
+    run_build_threads(threads_, [&](unsigned t) {
+      for (std::int32_t l = 3 + static_cast<std::int32_t>(t); l < A_.n; l += static_cast<std::int32_t>(threads_)) {
+        if (deadline_.past()) return;
+        std::size_t idx = Q_.b4[static_cast<std::size_t>(l)];
+        for (std::int32_t k = 2; k < l; ++k)
+          for (std::int32_t j = 1; j < k; ++j)
+            for (std::int32_t i = 0; i < j; ++i, ++idx) {
+              std::uint32_t best = seed_value(i, j, k, l);
+              if (best >= inf16) continue;
+              if (best > 254) best = 254;
+              Q_.table[idx] = static_cast<std::uint8_t>(best);
+              local[t][best].push_back(pack4(i, j, k, l));
+            }
+      }
+    });
+    std::uint64_t b = 0;
+    for (const auto& lb : local) b += bytes_of(lb);
+    note_held(b);
+    Buckets bucket(256);
+    if (deadline_.stopped()) return bucket;
+    for (auto& lb : local)
+      for (std::size_t d = 0; d < 256; ++d) {
+        bucket[d].insert(bucket[d].end(), lb[d].begin(), lb[d].end());
+        std::vector<std::uint64_t>().swap(lb[d]);
+      }
+    return bucket;
+  }
+  // The preimages of the entries of bucket[d] that are still at d go to bucket[d + 1].
+  void level(Buckets& bucket, std::uint32_t d) {
+    const auto& cur = bucket[d];
+    const std::size_t per = (cur.size() + threads_ - 1) / threads_;
+    run_build_threads(threads_, [&](unsigned t) {
+      const std::size_t lo = std::min(cur.size(), t * per), hi = std::min(cur.size(), lo + per);
+      level_slice(cur, lo, hi, d, next_local_[t]);
+    });
+    note_held(bytes_of(bucket) + bytes_of(next_local_));
+    if (deadline_.stopped()) return;
+    for (auto& v : next_local_) {
+      bucket[d + 1].insert(bucket[d + 1].end(), v.begin(), v.end());
+      v.clear();
+    }
+  }
+  // Chunks with software prefetching: the table is far larger than the caches and every
+  // step is a random access, so the loads of a chunk are issued together. The updates
+  // are relaxed atomic byte stores (two threads lowering the same entry both write d + 1,
+  // at worst queueing it twice).
+  void level_slice(const std::vector<std::uint64_t>& cur, std::size_t lo, std::size_t hi, std::uint32_t d,
+                   std::vector<std::uint64_t>& out) {
+    constexpr std::size_t chunk = 64;
+    const auto n = static_cast<std::size_t>(A_.n);
+    std::vector<std::pair<std::size_t, std::uint64_t>> pending;
+    std::size_t own[chunk];
+    for (std::size_t e0 = lo; e0 < hi; e0 += chunk) {
+      if (deadline_.past()) return;
+      const std::size_t e1 = std::min(hi, e0 + chunk);
+      for (std::size_t e = e0; e < e1; ++e) {
+        std::int32_t y[4];
+        unpack4(cur[e], y);
+        own[e - e0] = index(y);
+        __builtin_prefetch(Q_.table.data() + own[e - e0]);
+      }
+      pending.clear();
+      for (std::size_t e = e0; e < e1; ++e) {
+        if (std::atomic_ref<std::uint8_t>(Q_.table[own[e - e0]]).load(std::memory_order_relaxed) != d) continue;
+        std::int32_t c[4];
+        unpack4(cur[e], c);
+        for (int a = 0; a < A_.letters; ++a) {
+          const std::size_t base = static_cast<std::size_t>(a) * n;
+          const auto* pb = A_.pre_begin.data() + base;
+          for (auto p = pb[c[0]]; p < pb[c[0] + 1]; ++p)
+            for (auto q = pb[c[1]]; q < pb[c[1] + 1]; ++q)
+              for (auto r = pb[c[2]]; r < pb[c[2] + 1]; ++r)
+                for (auto s = pb[c[3]]; s < pb[c[3] + 1]; ++s) {
+                  std::int32_t y[4] = {A_.pre[p], A_.pre[q], A_.pre[r], A_.pre[s]};
+                  sort4(y);
+                  const std::size_t qi = index(y);
+                  __builtin_prefetch(Q_.table.data() + qi, 1);
+                  pending.emplace_back(qi, pack4(y[0], y[1], y[2], y[3]));
+                }
+        }
+      }
+      for (const auto& [qi, pk] : pending) {
+        std::atomic_ref<std::uint8_t> slot(Q_.table[qi]);
+        if (slot.load(std::memory_order_relaxed) <= d + 1) continue;
+        slot.store(static_cast<std::uint8_t>(d + 1), std::memory_order_relaxed);
+        out.push_back(pk);
+      }
+    }
+  }
+
+  const Automaton& A_;
+  Tables& T_;
+  Quadruples& Q_;
+  BuildDeadline deadline_;
+  std::uint64_t& held_;
+  const std::uint64_t base_;  // what the automaton and tables held before
+  const unsigned threads_;
+  Buckets next_local_;  // per thread, kept between levels
+};
+
+// Quadruple merge distances, built like the triples (seeds: quadruples that one command
+// maps onto at most three cells; then a bucketed backward BFS over preimages). Only for
+// worlds where the table and its buckets fit the memory budget. Both the seeding and
+// each BFS level are split over the machine's cores (up to four threads): each thread
+// seeds its own slice of the table, and the BFS updates are relaxed atomic byte stores
+// (two threads lowering the same entry both write d + 1, at worst queueing it twice).
+// `seconds`: absolute deadline on `clock` (0 = none), checked by every thread every 64
+// entries (a level of a 300-cell table takes seconds); an unfinished table is dropped.
+// `held`: raised to the most bytes the build held at once (the table and its buckets),
+// so that the caller's peak includes a table that was dropped.
+void build_quads(const Automaton& A, Tables& T, std::uint64_t memory_limit, const Deadline& clock, double seconds,
+                 std::uint64_t& held) {
+  if (!T.all.has_triples || A.n < 4) return;
+  const auto n = static_cast<std::uint64_t>(A.n);
+  const std::uint64_t count = n * (n - 1) * (n - 2) * (n - 3) / 24;
+  const std::uint64_t bytes = count * (1 + 10);  // table + bucket entries (estimate)
+  if (count > max_quadruples || (memory_limit && held_bytes(A, T) + bytes > memory_limit)) return;
+  QuadBuild(A, T, clock, seconds, held).run();
+}
+
+// The fourth-cell lists (Automaton::fourths) once the quadruple table exists, when they
+// fit `memory_limit` (128 bytes a triple: 70 MB for 150 cells, 570 MB for 300), on up to
+// four threads; dropped when the deadline passes before they are complete.
+// The values of every fourth cell x for the triples a < b < c of one pair b < c, all a
+// at once, read in the table's order (consecutive a are consecutive entries):
+// val[a * n + x] = D4({a, b, c, x}) (0 for x in the triple).
+void fourth_values(const Automaton& A, const Quadruples& Q, std::uint64_t ub, std::uint64_t uc,
+                   std::vector<std::uint8_t>& val) {
+  const auto n = static_cast<std::uint64_t>(A.n);
+  val.assign(ub * n, 0);
+  for (std::uint64_t x = 0; x < n; ++x) {
+    if (x == ub || x == uc) continue;
+    std::uint8_t* out = val.data() + x;
+    if (x > uc) {
+      const std::uint8_t* q = Q.table.data() + Q.b4[x] + tri3(uc) + tri2(ub);
+      for (std::uint64_t a = 0; a < ub; ++a) out[a * n] = q[a];
+    } else if (x > ub) {
+      const std::uint8_t* q = Q.table.data() + Q.b4[uc] + tri3(x) + tri2(ub);
+      for (std::uint64_t a = 0; a < ub; ++a) out[a * n] = q[a];
+    } else {  // x < b: (x, a, b, c) for a > x, (a, x, b, c) for a < x
+      const std::uint64_t top = Q.b4[uc] + tri3(ub);
+      for (std::uint64_t a = 0; a < x; ++a) out[a * n] = Q.table[top + tri2(x) + a];
+      for (std::uint64_t a = x + 1; a < ub; ++a) out[a * n] = Q.table[top + tri2(a) + x];
+    }
+  }
+}
+
+// One list from the n values v of a triple: counting selection of the k largest values,
+// ties to the larger cell (best_fourth's fall-back breaks ties the same way), in value order.
+void select_fourths(const std::uint8_t* v, std::uint64_t n, std::size_t list_size, Fourths& f) {
+  std::uint8_t top = 0;  // the largest value (the three cells' own entries are 0)
+  for (std::uint64_t x = 0; x < n; ++x) top = std::max(top, v[x]);
+  // Two histograms (alternate cells): consecutive increments of one counter wait on each
+  // other. The three cells' own zero entries are counted too; the cut never reaches 0
+  // (every D4 is at least 1 and k <= n - 3), so they are never listed.
+  std::uint32_t hist[2][256];
+  std::fill(hist[0], hist[0] + top + 1, 0);
+  std::fill(hist[1], hist[1] + top + 1, 0);
+  std::uint64_t x2 = 0;
+  for (; x2 + 1 < n; x2 += 2) {
+    ++hist[0][v[x2]];
+    ++hist[1][v[x2 + 1]];
+  }
+  if (x2 < n) ++hist[0][v[x2]];
+  const std::size_t k = std::min<std::size_t>(n - 3, list_size);
+  std::uint32_t offset[256];
+  std::size_t above = 0;
+  int cut = top;  // the smallest value listed
+  for (; cut > 0 && above + hist[0][cut] + hist[1][cut] < k; --cut) {
+    offset[cut] = static_cast<std::uint32_t>(above);
+    above += hist[0][cut] + hist[1][cut];
+  }
+  offset[cut] = static_cast<std::uint32_t>(above);
+  offset[0] = static_cast<std::uint32_t>(k);  // values below the cut: slot k, a dummy
+  // Without branches: every cell is written, the unlisted ones to the dummy slot.
+  std::uint16_t cell[Fourths::size + 1];
+  std::uint8_t value[Fourths::size + 1];
+  for (std::uint64_t x = n; x-- > 0;) {
+    const std::uint8_t vx = v[x];
+    const std::size_t idx = vx >= cut ? vx : 0;
+    const std::uint32_t e = offset[idx];
+    const std::size_t slot = e < k ? e : k;
+    cell[slot] = static_cast<std::uint16_t>(x);
+    value[slot] = vx;
+    offset[idx] = e + (e < k);
+  }
+  f.count = static_cast<std::uint8_t>(k);
+  std::copy(cell, cell + k, f.cell);
+  std::copy(value, value + k, f.value);
+}
+
+// The fourth-cell lists once the quadruple table exists, when they fit `memory_limit`
+// (128 bytes a triple), on up to four threads; dropped when the deadline passes before
+// they are complete.
+void build_fourths(const Automaton& A, Tables& T, std::uint64_t memory_limit, const Deadline& clock, double seconds,
+                   int fourth_cells) {
+  const auto n = static_cast<std::uint64_t>(A.n);
+  const std::uint64_t triples = n * (n - 1) * (n - 2) / 6;
+  if (!T.quad.built || n < 8 || fourth_cells <= 0 ||
+      (memory_limit && held_bytes(A, T) + triples * sizeof(Fourths) > memory_limit))
+    return;
+  const auto list_size = static_cast<std::size_t>(std::min(fourth_cells, Fourths::size));
+  T.quad.fourths.resize(triples);
+  const unsigned threads = build_threads();
+  BuildDeadline deadline(clock, seconds);
+  run_build_threads(threads, [&](unsigned t) {
+    std::vector<std::uint8_t> val;
+    for (std::int32_t c = 2 + static_cast<std::int32_t>(t); c < A.n; c += static_cast<std::int32_t>(threads)) {
+      if (deadline.past()) return;
+      const auto uc = static_cast<std::uint64_t>(c);
+      for (std::uint64_t ub = 1; ub < uc; ++ub) {
+        fourth_values(A, T.quad, ub, uc, val);
+        for (std::uint64_t a = 0; a < ub; ++a)
+          select_fourths(val.data() + a * n, n, list_size, T.quad.fourths[tri3(uc) + tri2(ub) + a]);
+      }
+    }
+  });
+  if (deadline.stopped()) decltype(T.quad.fourths)().swap(T.quad.fourths);  // unfinished: not used
+}
+
+// The disagreements of one triple's list with the table (see fourth_list_errors).
+long list_errors(const Automaton& A, const Quadruples& Q, const std::int32_t* t, int fourth_cells) {
+  const std::int32_t a = t[0], b = t[1], c = t[2];
+  const Fourths& f = Q.fourths_of(t);
+  long errors = 0;
+  const int want = std::min(std::min(fourth_cells, Fourths::size), A.n - 3);
+  if (f.count != want) ++errors;
+  std::vector<bool> listed(static_cast<std::size_t>(A.n), false);
+  for (int e = 0; e < f.count; ++e) {
+    const std::int32_t x = f.cell[e];
+    if (x == a || x == b || x == c || x >= A.n || listed[static_cast<std::size_t>(x)]) {
+      ++errors;
+      continue;
+    }
+    listed[static_cast<std::size_t>(x)] = true;
+    if (f.value[e] != Q.q4(a, b, c, x)) ++errors;
+    if (e > 0 && (f.value[e] > f.value[e - 1] || (f.value[e] == f.value[e - 1] && x > f.cell[e - 1]))) ++errors;
+  }
+  // No unlisted cell beats the list, nor ties with its last value from a larger cell.
+  const std::uint32_t last = f.count ? f.value[f.count - 1] : 0;
+  const std::int32_t last_cell = f.count ? f.cell[f.count - 1] : -1;
+  for (std::int32_t x = 0; x < A.n; ++x) {
+    if (x == a || x == b || x == c || listed[static_cast<std::size_t>(x)]) continue;
+    const std::uint32_t v = Q.q4(a, b, c, x);
+    if (v > last || (v == last && x > last_cell)) ++errors;
+  }
+  return errors;
+}
+
+}  // namespace
+
+void build_quadruple_bounds(const Automaton& A, Tables& T, const std::function<std::uint64_t()>& budget,
+                            const Deadline& clock, double seconds, std::uint64_t& held, int fourth_cells) {
+  build_quads(A, T, budget(), clock, seconds, held);
+  build_fourths(A, T, budget(), clock, seconds, fourth_cells);
+}
+
+}  // namespace tilt::plan::exact
+
+namespace tilt::plan::detail {
+
+long fourth_list_errors(const Engine& engine, int fourth_cells) {
+  using namespace exact;
+  if (engine.model().size != ParticleSize::Small) return -1;
+  const Automaton A = build_automaton(engine);
+  Tables T;
+  T.all.cost_mask = (1u << A.letters) - 1;
+  build_pairs(A, T.all, 0);
+  const Deadline clock(0);
+  build_triples(A, T.all, 0, clock, 0);
+  std::uint64_t held = 0;
+  build_quadruple_bounds(A, T, [] { return std::uint64_t{0}; }, clock, 0, held, fourth_cells);
+  if (T.quad.fourths.empty()) return -1;
+  long errors = 0;
+  for (std::int32_t c = 2; c < A.n; ++c)
+    for (std::int32_t b = 1; b < c; ++b)
+      for (std::int32_t a = 0; a < b; ++a) {
+        const std::int32_t t[3] = {a, b, c};
+        errors += list_errors(A, T.quad, t, fourth_cells);
+      }
+  return errors;
+}
+
+}  // namespace tilt::plan::detail

@@ -1,0 +1,15 @@
+#pragma once
+// Internal to the exact solver: what the tests look into (not part of exact_search.hpp).
+#include "tilt/core/engine.hpp"
+
+namespace tilt::plan::detail {
+
+/// Small particles: builds the merge-distance tables and the fourth-cell lists of
+/// ExactOptions::fourth_cells for the engine's world and counts list entries that
+/// disagree with the quadruple table (wrong cell or value, out of order — by value, then
+/// larger cell first —, a wrong length, or an unlisted cell that should have been listed
+/// before the last one); -1 when no lists were built (large particles, fewer than 8 free
+/// cells).
+long fourth_list_errors(const Engine& engine, int fourth_cells);
+
+}  // namespace tilt::plan::detail
