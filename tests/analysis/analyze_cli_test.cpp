@@ -73,7 +73,7 @@ TEST(AnalyzeCli, Fig3bBottlesTrappedUnderMaximalOnly) {
   EXPECT_EQ(no["witness"]["regions"][0], nlohmann::json::parse("[[2,3],[4,3],[2,5],[4,5]]"));
   EXPECT_EQ(no["facts"]["pair_graph_built"], true);
   const auto yes = analyze_json({instance("fig3b_bottles.tilt"), "--model", "discrete"}, 10);
-  EXPECT_EQ(yes["reason"], "all_pairs_mergeable");
+  EXPECT_EQ(yes["reason"], "discrete_connected");
   EXPECT_EQ(yes["facts"]["every_configuration_collectable"], true);
   // Text output names the verdict, reason and witness in words.
   const auto t = run_tiltlab({"analyze", instance("fig3b_bottles.tilt"), "--model", "maximal"});

@@ -32,14 +32,14 @@ TEST(Fig3Instances, VerdictsMatchTheReadme) {
       {"fig3a_disconnected.tilt", Discrete, Large, Verdict::NotCollectable, Reason::Disconnected, 0},
       {"fig3a_disconnected.tilt", Maximal, Large, Verdict::NotCollectable, Reason::Disconnected, 0},
       {"fig3b_bottles.tilt", Maximal, Small, Verdict::NotCollectable, Reason::Trapped, 0},
-      {"fig3b_bottles.tilt", Discrete, Small, Verdict::Collectable, Reason::AllPairsMergeable, 0},
+      {"fig3b_bottles.tilt", Discrete, Small, Verdict::Collectable, Reason::DiscreteConnected, 0},
       {"fig3b_bottles.tilt", Maximal, Large, Verdict::NotCollectable, Reason::Exhausted, 6},
       {"fig3b_bottles.tilt", Discrete, Large, Verdict::Collectable, Reason::Found, 0},
       {"fig3b_bottles_full.tilt", Maximal, Small, Verdict::NotCollectable, Reason::Trapped, 0},
-      {"fig3b_bottles_full.tilt", Discrete, Small, Verdict::Collectable, Reason::AllPairsMergeable, 0},
+      {"fig3b_bottles_full.tilt", Discrete, Small, Verdict::Collectable, Reason::DiscreteConnected, 0},
       {"fig3d_large.tilt", Maximal, Large, Verdict::NotCollectable, Reason::Exhausted, 7},
       {"fig3d_large.tilt", Discrete, Large, Verdict::Collectable, Reason::Found, 0},
-      {"fig3d_large.tilt", Discrete, Small, Verdict::Collectable, Reason::AllPairsMergeable, 0},
+      {"fig3d_large.tilt", Discrete, Small, Verdict::Collectable, Reason::DiscreteConnected, 0},
       {"fig3d_large.tilt", Maximal, Small, Verdict::Collectable, Reason::AllPairsMergeable, 0},
   };
   for (const auto& e : table) {

@@ -2,7 +2,8 @@
 // four models: every verdict that finishes within the limits is checked — plans by the
 // independent validator, the component count against the io library's summary, trapped
 // witnesses by an independent forward closure of the two witness cells (disjoint reachable
-// sets), and the discrete-moves theorem on every connected world where the pair graph fits.
+// sets), and the discrete-moves theorem (Theorem 1, decided at once) against the pair graph
+// on every connected world where the pair graph fits.
 // Skipped cleanly when ../shared is absent. Built twice: the default executable checks the
 // small worlds (.map files up to 10 kB), test_analysis_long (CTest label `long`) the big
 // ones (warehouse, Boston, bootybay, maze512, leaf).
@@ -56,11 +57,12 @@ void check_world(const std::filesystem::path& path, double seconds) {
       }
       EXPECT_EQ(a.facts.components, summary.components) << where;
       if (a.reason == Reason::Disconnected) EXPECT_GT(summary.components, 1) << where;
-      if (summary.components == 1 && size == ParticleSize::Small && move == MoveKind::Discrete &&
-          a.facts.pair_graph_built) {
-        // The theorem, proved by the pair graph on a real world.
+      if (summary.components == 1 && size == ParticleSize::Small && move == MoveKind::Discrete) {
+        // Theorem 1 decides at once; where the pair graph fits, it must prove the same.
         EXPECT_EQ(a.verdict, Verdict::Collectable) << where;
-        EXPECT_EQ(a.reason, Reason::AllPairsMergeable) << where;
+        EXPECT_EQ(a.reason, Reason::DiscreteConnected) << where;
+        const Analysis b = analyze(w, model, limits, AnalyzeOptions{.theory_first = false});
+        if (b.facts.pair_graph_built) EXPECT_EQ(b.reason, Reason::AllPairsMergeable) << where;
       }
       if (a.reason == Reason::Trapped || a.reason == Reason::UnmergeablePair) {
         ASSERT_EQ(a.witness_cells.size(), 2u) << where;

@@ -4,8 +4,10 @@
 // and 3D) with random partial particle sets, all four models (large particles also with
 // sticky targets). Every verdict must be decisive here and equal the oracle; witnesses and
 // plans are checked too. The theorem "small particles with discrete moves are collectable
-// in every bounded connected world" is checked on larger random connected worlds: it must
-// come out of the pair graph (reason all_pairs_mergeable), not from a search.
+// in every bounded connected world" is checked on larger random connected worlds: with
+// theory_first off it must come out of the pair graph (reason all_pairs_mergeable), not
+// from a search. The theory-first verdicts (Theorems 1 and 4) are compared with the
+// search-based ones and with the oracle on every random world.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -89,14 +91,17 @@ TEST(Verdict, EqualsBruteForceOnRandomSmallWorlds) {
         for (bool sticky : {false, true}) {
           if (sticky && (size == ParticleSize::Small || world.targets().empty())) continue;
           const Model model{move, size, sticky};
-          const Analysis a = analyze(world, model, Limits{});
+          const Analysis a = analyze(world, model, Limits{}, AnalyzeOptions{.theory_first = false});
+          const Analysis t = analyze(world, model, Limits{});
           const bool expect = brute_collectable(world, model);
           const std::string where = "seed " + std::to_string(seed) + " world " + std::to_string(k) + " " +
                                     std::string(to_string(move)) + "/" + std::string(to_string(size)) +
                                     (sticky ? "/sticky" : "") + " reason " + std::string(to_string(a.reason));
           ASSERT_NE(a.verdict, Verdict::Unknown) << where;
           ASSERT_EQ(a.verdict == Verdict::Collectable, expect) << where;
+          ASSERT_EQ(t.verdict, a.verdict) << where << " theory-first reason " << to_string(t.reason);
           ++reasons[std::string(to_string(a.reason))];
+          ++reasons["theory:" + std::string(to_string(t.reason))];
           (expect ? yes : no)++;
           if (a.plan) {
             const auto v = checkers::validate(world, model, *a.plan, Goal{});
@@ -124,7 +129,7 @@ TEST(Verdict, EqualsBruteForceOnRandomSmallWorlds) {
   EXPECT_GT(no, 100);
   // The random worlds exercise every criterion.
   for (const char* r : {"already_collected", "disconnected", "trapped", "unmergeable_pair", "all_pairs_mergeable",
-                        "found", "exhausted"})
+                        "found", "exhausted", "theory:discrete_connected", "theory:sticky_delivery"})
     EXPECT_TRUE(reasons.count(r)) << "no random world was decided by " << r;
 }
 
@@ -179,10 +184,14 @@ TEST(Verdict, SmallDiscreteCollectableInEveryConnectedWorld) {
     opt.obstacle_density = std::uniform_real_distribution<double>(0.0, 0.6)(rng);
     opt.particle_density = k % 2 ? 1.0 : 0.3;
     const World world = test::random_world(rng, opt);
-    const Analysis a = analyze(world, Model{MoveKind::Discrete, ParticleSize::Small, false}, Limits{});
+    const Analysis a = analyze(world, Model{MoveKind::Discrete, ParticleSize::Small, false}, Limits{},
+                               AnalyzeOptions{.theory_first = false});
     ASSERT_EQ(a.verdict, Verdict::Collectable) << "seed " << seed << " world " << k;
     EXPECT_TRUE(a.reason == Reason::AllPairsMergeable || a.reason == Reason::AlreadyCollected)
         << "seed " << seed << " world " << k << " reason " << to_string(a.reason);
+    const Analysis t = analyze(world, Model{MoveKind::Discrete, ParticleSize::Small, false}, Limits{});
+    EXPECT_TRUE(t.reason == Reason::DiscreteConnected || t.reason == Reason::AlreadyCollected)
+        << "seed " << seed << " world " << k << " reason " << to_string(t.reason);
     if (world.particles().size() > 1) {
       EXPECT_EQ(a.facts.every_configuration_collectable, true) << "seed " << seed << " world " << k;
     }
@@ -226,6 +235,28 @@ TEST(Verdict, LimitsGiveUnknown) {
   const Analysis b = analyze(big, Model{MoveKind::Maximal, ParticleSize::Small, false}, tight);
   EXPECT_EQ(b.verdict, Verdict::Unknown);
   EXPECT_FALSE(b.facts.pair_graph_built);
+}
+
+// A 200,000-cell room is decided by the theorems alone: no pair table is built (it would
+// need 80 GB), for a connected room (Theorem 1) and for one split by a wall (Fig. 3a).
+TEST(Verdict, TheoryDecidesHugeWorldsWithoutPairTable) {
+  const int W = 500, H = 400;
+  std::vector<CellKind> kinds(static_cast<std::size_t>(W) * H, CellKind::Free);
+  const World open(W, H, 1, kinds);
+  const Model small{MoveKind::Discrete, ParticleSize::Small, false};
+  const Analysis a = analyze(open, small, Limits{});
+  EXPECT_EQ(a.verdict, Verdict::Collectable);
+  EXPECT_EQ(a.reason, Reason::DiscreteConnected);
+  EXPECT_FALSE(a.facts.pair_graph_built);
+  EXPECT_EQ(a.facts.every_configuration_collectable, true);
+  for (int y = 0; y < H; ++y) kinds[static_cast<std::size_t>(y) * W + W / 2] = CellKind::Obstacle;
+  const World split(W, H, 1, kinds);
+  const Analysis b = analyze(split, small, Limits{});
+  EXPECT_EQ(b.verdict, Verdict::NotCollectable);
+  EXPECT_EQ(b.reason, Reason::Disconnected);
+  EXPECT_FALSE(b.facts.pair_graph_built);
+  ASSERT_EQ(b.witness_regions.size(), 2u);
+  EXPECT_EQ(b.witness_regions[0].size() + b.witness_regions[1].size(), static_cast<std::size_t>(W - 1) * H);
 }
 
 TEST(TransitionGraph, DiscreteComponentsAreClosedClasses) {

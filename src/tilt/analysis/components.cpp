@@ -1,38 +1,37 @@
-// Free-space components with Boost.Graph: an undirected adjacency list over dense free-cell
-// indices, one edge per pair of adjacent free cells, then boost::connected_components.
+// Free-space components by one flood fill over the World's neighbour tables (an explicit
+// stack, dense free-cell indices). It replaced boost::connected_components over an
+// adjacency_list: building that graph cost 0.6 s on the 203,603-cell leaf, the fill costs
+// one pass over the cells (the analysis decides such worlds by theory in milliseconds).
 #include "tilt/analysis/components.hpp"
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/connected_components.hpp>
 
 namespace tilt::analysis {
 
 Components free_components(const World& world) {
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
   const auto n = static_cast<std::size_t>(world.free_count());
-  Graph g(n);
   const auto& free = world.free_cells();
-  // Each adjacency once: towards larger grid index (down, right, back).
-  for (std::size_t k = 0; k < n; ++k)
-    for (auto d : {Direction::Down, Direction::Right, Direction::Back}) {
-      if (world.dimensions() < 3 && d == Direction::Back) continue;
-      const auto nb = world.neighbour(free[k], d);
-      if (nb != no_cell) boost::add_edge(k, static_cast<std::size_t>(world.dense(nb)), g);
-    }
   Components c;
-  c.dense_component.assign(n, 0);
-  std::vector<int> raw(n, 0);
-  const int count = n ? boost::connected_components(g, raw.data()) : 0;
-  // Renumber by smallest member (BGL numbers by DFS start, which is vertex order too, but
-  // the documented order should not depend on that).
-  std::vector<std::int32_t> remap(static_cast<std::size_t>(count), -1);
-  std::int32_t next = 0;
-  c.sizes.assign(static_cast<std::size_t>(count), 0);
+  c.dense_component.assign(n, -1);
+  std::vector<std::int32_t> stack;
+  // Components numbered in order of their smallest cell: the scan visits cells in order.
   for (std::size_t k = 0; k < n; ++k) {
-    auto& r = remap[static_cast<std::size_t>(raw[k])];
-    if (r < 0) r = next++;
-    c.dense_component[k] = r;
-    ++c.sizes[static_cast<std::size_t>(r)];
+    if (c.dense_component[k] >= 0) continue;
+    const auto id = static_cast<std::int32_t>(c.sizes.size());
+    c.sizes.push_back(0);
+    c.dense_component[k] = id;
+    stack.assign(1, static_cast<std::int32_t>(k));
+    while (!stack.empty()) {
+      const auto v = static_cast<std::size_t>(stack.back());
+      stack.pop_back();
+      ++c.sizes.back();
+      for (auto d : world.directions()) {
+        const auto nb = world.neighbour(free[v], d);
+        if (nb == no_cell) continue;
+        const auto u = world.dense(nb);
+        if (c.dense_component[static_cast<std::size_t>(u)] >= 0) continue;
+        c.dense_component[static_cast<std::size_t>(u)] = id;
+        stack.push_back(u);
+      }
+    }
   }
   return c;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Connected components of the free space (cells adjacent by an edge in 2D, a face in 3D),
-// computed with boost::connected_components. Particles in different components can never
+// computed by one flood fill. Particles in different components can never
 // meet, whatever the model: the first impossibility criterion (paper Fig. 3a).
 #include <cstdint>
 #include <vector>

@@ -37,11 +37,30 @@ std::string_view to_string(Reason r) {
     case Reason::Trapped: return "trapped";
     case Reason::UnmergeablePair: return "unmergeable_pair";
     case Reason::AllPairsMergeable: return "all_pairs_mergeable";
+    case Reason::DiscreteConnected: return "discrete_connected";
+    case Reason::StickyDelivery: return "sticky_delivery";
     case Reason::Found: return "found";
     case Reason::Exhausted: return "exhausted";
     case Reason::LimitReached: return "limit_reached";
   }
   return "limit_reached";
+}
+
+std::string_view source(Reason r) {
+  switch (r) {
+    case Reason::AlreadyCollected: return "the initial configuration";
+    case Reason::Disconnected: return "paper Fig. 3a (free-space components)";
+    case Reason::NoTarget: return "free-space components (sticky target)";
+    case Reason::Trapped: return "paper Fig. 3b (closed classes of the single-particle graph)";
+    case Reason::UnmergeablePair: return "pair graph: necessary condition (docs/theory.md step 3)";
+    case Reason::AllPairsMergeable: return "pair graph: sufficient condition (docs/theory.md step 4)";
+    case Reason::DiscreteConnected: return "paper Theorem 1 (CollectAB collects any connected swarm)";
+    case Reason::StickyDelivery: return "paper Theorem 4 (nearest particle first, at most m*D commands)";
+    case Reason::Found: return "exact search (a validated plan)";
+    case Reason::Exhausted: return "exact search (the reachable configurations)";
+    case Reason::LimitReached: return "a limit";
+  }
+  return "a limit";
 }
 
 namespace {
@@ -172,12 +191,19 @@ inline std::uint64_t tri(std::uint32_t i, std::uint32_t j) {
 
 }  // namespace
 
-Analysis analyze(const World& world, const Model& model_in, const Limits& limits) {
+Analysis analyze(const World& world, const Model& model_in, const Limits& limits, const AnalyzeOptions& options) {
   const Deadline deadline(limits.max_seconds);
   Analysis a;
-  const Engine engine(world, model_in);
-  const Model& model = engine.model();
-  const Bitset start = engine.start();
+  // The engine (masks, stop tables, segments: several passes over the grid) is built only
+  // for the criteria that simulate; small particles start on the world's particles.
+  Model model = model_in;
+  if (!model.large() || world.targets().empty()) model.sticky = false;  // as the Engine resolves it
+  std::optional<Engine> engine_store;
+  const auto engine = [&]() -> const Engine& {
+    if (!engine_store) engine_store.emplace(world, model);
+    return *engine_store;
+  };
+  const Bitset start = model.large() ? engine().start() : world.initial();
   std::vector<std::int32_t> particles;
   start.for_each([&](std::size_t i) { particles.push_back(static_cast<std::int32_t>(i)); });
   a.facts.free_cells = world.free_count();
@@ -199,8 +225,10 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
   // when a cheaper criterion decides first.
   std::optional<PairGraph> g;
   bool pair_graph_tried = false;
-  auto pair_facts = [&]() {
+  // `needed`: the verdict depends on the table; otherwise it is built only for small worlds.
+  auto pair_facts = [&](bool needed) {
     if (model.large() || pair_graph_tried) return;
+    if (!needed && world.free_count() > pair_facts_max_cells) return;
     pair_graph_tried = true;
     a.facts.pair_graph_bytes_needed = PairGraph::table_bytes(world.free_count());
     Limits pg_limits = limits;
@@ -229,7 +257,7 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
     a.facts.every_configuration_collectable = all;
   };
 
-  if (engine.collected(start)) {
+  if (model.large() ? engine().collected(start) : particles.size() <= 1) {
     a.verdict = Verdict::Collectable;
     a.reason = Reason::AlreadyCollected;
     a.plan = Plan{};
@@ -262,15 +290,44 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
         a.explanation = "the particles at " + cell_text(world, q) + " and " + cell_text(world, p) +
                         " lie in different components of the free space (" +
                         std::to_string(comp.count()) + " components), so they can never meet";
-        pair_facts();
+        pair_facts(false);
         return finish();
       }
+  }
+
+  if (options.theory_first && !model.maximal()) {
+    // The particles share a component (checked above), so the paper's theorems decide.
+    if (model.sticky) {
+      // Theorem 4 (sticky_target.hpp): the particle nearest to a target is never blocked on
+      // its shortest path, so delivering the nearest one each time delivers all.
+      a.verdict = Verdict::Collectable;
+      a.reason = Reason::StickyDelivery;
+      a.explanation = "every particle's free-space component holds a target cell, so delivering the particle "
+                      "nearest to a target along a shortest path, again and again, delivers all " +
+                      std::to_string(particles.size()) + " (paper Theorem 4, at most m*D commands)";
+      return finish();
+    }
+    if (!model.large()) {
+      // Theorem 1: CollectAB(a, b) merges any two particles of one bounded component, so
+      // the swarm is collected after at most m - 1 merges (docs/theory.md).
+      a.verdict = Verdict::Collectable;
+      a.reason = Reason::DiscreteConnected;
+      a.facts.sccs = comp.count();  // discrete moves: every component is one closed class
+      a.facts.closed_classes = comp.count();
+      a.facts.occupied_closed_classes = 1;
+      a.explanation = "all " + std::to_string(particles.size()) +
+                      " particles lie in one component of a bounded world and moves are discrete, so "
+                      "CollectAB merges any two of them and m - 1 merges collect the swarm (paper Theorem 1)";
+      pair_facts(false);  // small worlds only; the tests check that it agrees
+      if (!a.facts.every_configuration_collectable) a.facts.every_configuration_collectable = true;
+      return finish();
+    }
   }
 
   if (model.large()) {
     // Exhaustive search over occupancy bitsets (particles are indistinguishable, so the
     // bitset is the canonical configuration); nothing is pruned.
-    apply_search(a, search(engine, start, limits, deadline, [](const Bitset&) { return false; }), model);
+    apply_search(a, search(engine(), start, limits, deadline, [](const Bitset&) { return false; }), model);
     return finish();
   }
 
@@ -301,12 +358,12 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
       a.explanation = "the particles at " + cell_text(world, p) + " and " + cell_text(world, q) +
                       " are trapped in different closed regions that no " + std::string(to_string(model.move)) +
                       " move leaves (" + std::to_string(occupied) + " occupied traps), so they can never meet";
-      pair_facts();
+      pair_facts(false);
       return finish();
     }
   }
 
-  pair_facts();
+  pair_facts(true);
   if (!g) {
     a.verdict = Verdict::Unknown;
     a.reason = Reason::LimitReached;
@@ -413,7 +470,7 @@ Analysis analyze(const World& world, const Model& model_in, const Limits& limits
         if (g->distance(cells[i], cells[j]) < 0) return true;
     return false;
   };
-  apply_search(a, search(engine, start, limits, deadline, dead), model);
+  apply_search(a, search(engine(), start, limits, deadline, dead), model);
   if (a.verdict == Verdict::Unknown)
     a.explanation += "; every pair of initial particles is mergeable but some reachable pair is not, so the "
                      "pairwise conditions do not decide";

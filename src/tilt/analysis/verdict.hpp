@@ -29,6 +29,8 @@ enum class Reason {
   Trapped,            ///< small: particles in two different closed classes (Fig. 3b)
   UnmergeablePair,    ///< small: two initial particles can never merge (necessary condition)
   AllPairsMergeable,  ///< small: every pair reachable from the particles is mergeable (sufficient)
+  DiscreteConnected,  ///< small, discrete: all particles in one component (paper Theorem 1, CollectAB)
+  StickyDelivery,     ///< large, discrete, sticky: every particle's component has a target (Theorem 4)
   Found,              ///< the configuration search found a collecting plan
   Exhausted,          ///< the configuration search exhausted the reachable set without one (Fig. 3d)
   LimitReached        ///< a limit stopped the analysis before a criterion decided
@@ -37,8 +39,12 @@ enum class Reason {
 /// "collectable" / "not_collectable" / "unknown".
 std::string_view to_string(Verdict v);
 /// "already_collected", "disconnected", "no_target", "trapped", "unmergeable_pair",
-/// "all_pairs_mergeable", "found", "exhausted", "limit_reached".
+/// "all_pairs_mergeable", "discrete_connected", "sticky_delivery", "found", "exhausted",
+/// "limit_reached".
 std::string_view to_string(Reason r);
+/// Where the criterion's proof comes from, in words: "paper Theorem 1 (CollectAB)",
+/// "paper Fig. 3a", "pair graph (docs/theory.md step 4)", "exact search", ...
+std::string_view source(Reason r);
 
 /// The facts the analysis established on the way (absent = not computed).
 struct Facts {
@@ -77,10 +83,23 @@ struct Analysis {
   Facts facts;                         ///< what was established on the way
 };
 
+/// Options of analyze().
+struct AnalyzeOptions {
+  /// Decide from the paper's theorems (Theorem 1, Theorem 4) as soon as the components are
+  /// known, before any pair table or search; false runs only the pair-graph and search
+  /// criteria (the differential tests compare the two).
+  bool theory_first = true;
+};
+
+/// Worlds up to this many free cells get the pair-graph facts even when a cheaper
+/// criterion decided (the table then costs at most ~4 MiB); larger ones only when needed.
+inline constexpr std::int32_t pair_facts_max_cells = 2048;
+
 /// Analyses whether the world's particles can be collected under `model` (SPEC.md goals:
 /// small — one cell; large — one connected set; sticky — all delivered), within `limits`
 /// (max_nodes bounds the configurations stored by the search; max_memory_mb bounds the
-/// pair graph and the search; max_seconds the whole analysis).
-Analysis analyze(const World& world, const Model& model, const Limits& limits);
+/// pair graph and the search; max_seconds the whole analysis). With theory_first a world
+/// decided by a theorem costs one pass over its cells (components), whatever its size.
+Analysis analyze(const World& world, const Model& model, const Limits& limits, const AnalyzeOptions& options = {});
 
 }  // namespace tilt::analysis
