@@ -23,6 +23,7 @@
 #include "tilt/plan/exact_search.hpp"
 #include "tilt/plan/greedy.hpp"
 #include "tilt/plan/plan_shortening.hpp"
+#include "tilt/plan/scale_planner.hpp"
 #include "tilt/plan/sticky_target.hpp"
 
 namespace tilt::cli {
@@ -128,7 +129,7 @@ int run_collect(const CollectCliOptions& o) {
   if (algo == "collect_ab" && !small) throw InputError("--algorithm", 0, 0, "collect_ab (Alg. 2) is defined for small particles");
   if (algo == "sticky" && !sticky_ok)
     throw InputError("--algorithm", 0, 0, "sticky (Theorem 4) needs --particles large, --model discrete and target cells in the world");
-  if (cell && (algo == "collect_ab" || algo == "bfs"))
+  if (cell && (algo == "collect_ab" || algo == "bfs" || algo == "scale"))
     throw InputError("--cell", 0, 0, "--cell applies to --algorithm exact, greedy, beam and auto");
 
   plan::PlanResult r;
@@ -155,6 +156,8 @@ int run_collect(const CollectCliOptions& o) {
     r = *ab;
   } else if (algo == "sticky") {
     r = plan::collect_sticky(engine, start, limits, bound);
+  } else if (algo == "scale") {  // issue 22's scale planner; the lead wires it into the front door
+    r = plan::scale_collect(engine, start, limits);
   } else if (algo == "greedy" || algo == "beam") {
     if (small) {
       if (algo == "beam") {
@@ -296,8 +299,8 @@ void add_collect(CLI::App& app, Runner& run) {
   cmd->add_option("WORLD", o->path, "World file (.tilt, .map, .pbm, .pgm, .png)")->required();
   cmd->add_option("--algorithm", o->algorithm,
                   "auto (exact when small enough, else greedy), bfs (paper Alg. 1), exact, collect_ab (paper Alg. 2), "
-                  "greedy (fast), beam (thorough), sticky (Theorem 4, large particles)")
-      ->check(CLI::IsMember({"auto", "bfs", "exact", "collect_ab", "greedy", "beam", "sticky"}))
+                  "greedy (fast), beam (thorough), sticky (Theorem 4, large particles), scale (linear-time, small + discrete)")
+      ->check(CLI::IsMember({"auto", "bfs", "exact", "collect_ab", "greedy", "beam", "sticky", "scale"}))
       ->capture_default_str();
   cmd->add_option("--strategy", o->strategy,
                   "collect_ab: closest, furthest, connect_to_first (default), random, first_to_last; "

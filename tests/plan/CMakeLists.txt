@@ -1,2 +1,3 @@
 tilt_add_test(test_plan SOURCES exact_test.cpp LIBS tilt_plan tilt_checkers tilt_generate)
 tilt_add_test(test_plan_heuristics SOURCES heuristics_test.cpp LIBS tilt_plan tilt_checkers tilt_analysis tilt_generate)
+tilt_add_test(test_plan_scale SOURCES scale_test.cpp LIBS tilt_plan tilt_checkers tilt_analysis tilt_generate)
