@@ -25,7 +25,9 @@ namespace tilt::plan {
 /// Options of scale_lower_bound().
 struct ScaleBoundOptions {
   std::size_t samples = 8;                ///< far-apart particles for the gathering radius
-  std::uint64_t pair_nodes = 1u << 21;    ///< pair states the merge-distance search may store
+  /// Pair states the merge-distance search may store (2^18: ~0.5 s; 2^21 took 3-4 s on the
+  /// leaf and the 10^5-cell maps and raised no bound but the leaf's, by one).
+  std::uint64_t pair_nodes = 1u << 18;
 };
 
 /// A proven lower bound and where it comes from.

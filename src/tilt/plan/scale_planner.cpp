@@ -243,6 +243,19 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
   if (!in_one_component(free_components(world), start))
     return finish(Status::Infeasible, "the particles lie in different components of the free space");
 
+  // The bound first, so that every result carries it (a tenth of the time when limited).
+  result.lower_bound = 1;
+  std::string bound_note;
+  if (options.lower_bound) {
+    Limits rest = limits;
+    if (limits.max_seconds > 0) rest.max_seconds = 0.1 * limits.max_seconds;
+    const auto lb = scale_lower_bound(engine, start, rest, bound_options);
+    result.lower_bound = std::max<std::uint64_t>(1, lb.value);
+    bound_note = "; lower bound " + std::to_string(result.lower_bound) + " (gathering radius " +
+                 std::to_string(lb.radius) + ", pair merge distance " + (lb.pair_exact ? "= " : ">= ") +
+                 std::to_string(lb.pair_depth) + ")";
+  }
+
   Swarm swarm(engine, start);
   LocalSearch search(world);
   std::size_t merge_steps = 0, pair_rounds = 0;
@@ -353,15 +366,7 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
       limited = true;
     }
   }
-  result.lower_bound = 1;
-  if (options.lower_bound) {
-    Limits rest = limits;
-    if (limits.max_seconds > 0) rest.max_seconds = std::max(0.001, limits.max_seconds - deadline.elapsed());
-    const auto lb = scale_lower_bound(engine, start, rest, bound_options);
-    result.lower_bound = std::max<std::uint64_t>(1, lb.value);
-    note += "; lower bound " + std::to_string(result.lower_bound) + " (gathering radius " + std::to_string(lb.radius) +
-            ", pair merge distance " + (lb.pair_exact ? "= " : ">= ") + std::to_string(lb.pair_depth) + ")";
-  }
+  note += bound_note;
   return finish(limited ? Status::LimitReached : Status::Found, note);
 }
 
