@@ -62,7 +62,9 @@ void check_world(const std::filesystem::path& path, double seconds) {
         EXPECT_EQ(a.verdict, Verdict::Collectable) << where;
         EXPECT_EQ(a.reason, Reason::DiscreteConnected) << where;
         const Analysis b = analyze(w, model, limits, AnalyzeOptions{.theory_first = false});
-        if (b.facts.pair_graph_built) EXPECT_EQ(b.reason, Reason::AllPairsMergeable) << where;
+        if (b.facts.pair_graph_built) {
+          EXPECT_EQ(b.reason, Reason::AllPairsMergeable) << where;
+        }
       }
       if (a.reason == Reason::Trapped || a.reason == Reason::UnmergeablePair) {
         ASSERT_EQ(a.witness_cells.size(), 2u) << where;

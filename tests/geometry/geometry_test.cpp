@@ -12,6 +12,7 @@
 #include "tilt/core/input_error.hpp"
 #include "tilt/geometry/free_space.hpp"
 #include "tilt/geometry/wkt.hpp"
+#include "tilt/io/world_summary.hpp"
 
 namespace tilt::geometry {
 namespace {
@@ -68,6 +69,7 @@ TEST(FreeSpace, AreaPerimeterHolesMatchOracles) {
     EXPECT_EQ(g->area, w.free_count()) << "seed " << seed << " world " << k;
     EXPECT_EQ(g->perimeter, sides) << "seed " << seed << " world " << k;
     EXPECT_EQ(g->holes, oracle_holes(w)) << "seed " << seed << " world " << k;
+    EXPECT_EQ(io::summarize(w).holes, g->holes) << "seed " << seed << " world " << k;  // the linear count
     holes_seen += g->holes;
     // One polygon per component, each with its own cell count as area.
     std::int64_t sum = 0;

@@ -1,25 +1,18 @@
 #include "tilt/io/world_summary.hpp"
 
 #include <algorithm>
+#include <span>
 
 namespace tilt::io {
 namespace {
 
-// Free-space graph over dense indices with a reusable BFS (stamped distances, so a BFS
-// costs only the size of its component).
+// Breadth-first search over the free cells with stamped distances (a search costs only
+// the size of its component). Neighbours come from the World's own tables, so the summary
+// adds 12 bytes per free cell and no adjacency copy (8000 x 8000 worlds: docs/benchmarks.md).
 class FreeGraph {
  public:
-  explicit FreeGraph(const World& w) : k_(static_cast<int>(w.directions().size())) {
+  explicit FreeGraph(const World& w) : w_(w), dirs_(w.directions()) {
     const auto n = static_cast<std::size_t>(w.free_count());
-    adj_.assign(n * static_cast<std::size_t>(k_), -1);
-    for (std::size_t v = 0; v < n; ++v) {
-      const auto i = w.free_cells()[v];
-      int slot = 0;
-      for (const auto d : w.directions()) {
-        const auto nb = w.neighbour(i, d);
-        if (nb != no_cell) adj_[v * static_cast<std::size_t>(k_) + static_cast<std::size_t>(slot++)] = w.dense(nb);
-      }
-    }
     dist_.assign(n, 0);
     stamp_.assign(n, 0);
     queue_.resize(n);
@@ -33,16 +26,19 @@ class FreeGraph {
     queue_[tail++] = s;
     stamp_[static_cast<std::size_t>(s)] = cur_;
     dist_[static_cast<std::size_t>(s)] = 0;
+    const auto& free = w_.free_cells();
     while (head < tail) {
       const std::int32_t v = queue_[head++];
       const std::int32_t dv = dist_[static_cast<std::size_t>(v)] + 1;
-      const std::int32_t* a = &adj_[static_cast<std::size_t>(v) * static_cast<std::size_t>(k_)];
-      for (int j = 0; j < k_ && a[j] >= 0; ++j) {
-        const auto u = static_cast<std::size_t>(a[j]);
+      const std::int32_t cell = free[static_cast<std::size_t>(v)];
+      for (const auto d : dirs_) {
+        const auto nb = w_.neighbour(cell, d);
+        if (nb == no_cell) continue;
+        const auto u = static_cast<std::size_t>(w_.dense(nb));
         if (stamp_[u] != cur_) {
           stamp_[u] = cur_;
           dist_[u] = dv;
-          queue_[tail++] = a[j];
+          queue_[tail++] = static_cast<std::int32_t>(u);
         }
       }
     }
@@ -54,11 +50,14 @@ class FreeGraph {
   std::int32_t order(std::size_t k) const { return queue_[k]; }
   std::size_t reached() const { return reached_; }
   std::int32_t dist(std::int32_t v) const { return dist_[static_cast<std::size_t>(v)]; }
+  // Distances of the last BFS by dense index (valid on its component).
+  const std::vector<std::int32_t>& distances() const { return dist_; }
   std::int64_t visits() const { return visits_; }
 
  private:
-  int k_;
-  std::vector<std::int32_t> adj_, dist_, queue_;
+  const World& w_;
+  std::span<const Direction> dirs_;
+  std::vector<std::int32_t> dist_, queue_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t cur_ = 0;
   std::size_t reached_ = 0;
@@ -80,25 +79,37 @@ Bounds ifub(FreeGraph& g, std::int32_t start, std::int64_t skip_below, std::int6
     return g.bfs(s);
   };
   // 4-sweep: a -> farthest r1 -> farthest a2; the middle of the r1-a2 path is the start u.
-  run(start);
+  // The budget is checked after every sweep too (one sweep over a 38 M-cell component is
+  // 38 M visits): any eccentricity e gives diameter in [e, 2e].
+  const auto over = [&] { return budget > 0 && g.visits() >= budget; };
+  const std::int64_t e_start = run(start);
+  b.lower = e_start;
+  b.upper = 2 * e_start;
+  if (over()) {
+    b.out_of_budget = true;
+    return b;
+  }
   const std::int32_t r1 = g.order(g.reached() - 1);
   const std::int64_t e_r1 = run(r1);
-  b.lower = e_r1;
+  b.lower = std::max(b.lower, e_r1);
+  b.upper = std::min(b.upper, 2 * e_r1);
+  if (over()) {
+    b.out_of_budget = true;
+    return b;
+  }
   const std::int32_t a2 = g.order(g.reached() - 1);
-  // Distances from r1, kept as sorted (cell, distance) pairs: the next BFS overwrites them.
-  std::vector<std::pair<std::int32_t, std::int32_t>> dist_r1;
-  dist_r1.reserve(g.reached());
-  for (std::size_t k = 0; k < g.reached(); ++k) dist_r1.emplace_back(g.order(k), g.dist(g.order(k)));
-  std::sort(dist_r1.begin(), dist_r1.end());
+  const std::vector<std::int32_t> dist_r1 = g.distances();  // the next BFS overwrites them
   b.lower = std::max(b.lower, run(a2));
+  if (over()) {
+    b.out_of_budget = true;
+    return b;
+  }
   std::int32_t u = a2;
   {
     const std::int64_t half = e_r1 / 2;
     for (std::size_t k = 0; k < g.reached(); ++k) {
       const auto c = g.order(k);
-      if (g.dist(c) != e_r1 - half) continue;
-      const auto it = std::lower_bound(dist_r1.begin(), dist_r1.end(), std::pair<std::int32_t, std::int32_t>{c, -1});
-      if (it != dist_r1.end() && it->first == c && it->second == half) {
+      if (g.dist(c) == e_r1 - half && dist_r1[static_cast<std::size_t>(c)] == half) {
         u = c;
         break;
       }
@@ -139,6 +150,43 @@ Bounds ifub(FreeGraph& g, std::int32_t start, std::int64_t skip_below, std::int6
   }
   b.upper = b.lower;  // the loop ends only when the bounds meet: exact
   return b;
+}
+
+// 8-connected obstacle regions that do not reach the grid border (outside counts as
+// obstacle): the holes of the free space's polygons (docs/theory.md, "Geometry"). One
+// depth-first flood fill over the obstacle cells with a bit per cell.
+std::int64_t count_holes(const World& w) {
+  const std::int64_t W = w.width(), H = w.height();
+  std::vector<std::uint64_t> seen(static_cast<std::size_t>((W * H + 63) / 64), 0);
+  const auto test_set = [&](std::int64_t i) {
+    auto& word = seen[static_cast<std::size_t>(i >> 6)];
+    const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+    const bool was = word & bit;
+    word |= bit;
+    return was;
+  };
+  std::vector<std::int32_t> stack;
+  std::int64_t holes = 0;
+  for (std::int64_t start = 0; start < W * H; ++start) {
+    if (w.is_free(static_cast<std::int32_t>(start)) || test_set(start)) continue;
+    bool border = false;
+    stack.assign(1, static_cast<std::int32_t>(start));
+    while (!stack.empty()) {
+      const std::int64_t c = stack.back();
+      stack.pop_back();
+      const std::int64_t x = c % W, y = c / W;
+      if (x == 0 || y == 0 || x == W - 1 || y == H - 1) border = true;
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const std::int64_t nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+          const std::int64_t j = nx + W * ny;
+          if (!w.is_free(static_cast<std::int32_t>(j)) && !test_set(j)) stack.push_back(static_cast<std::int32_t>(j));
+        }
+    }
+    holes += !border;
+  }
+  return holes;
 }
 
 }  // namespace
@@ -184,6 +232,7 @@ WorldSummary summarize(const World& world, std::int64_t max_bfs_visits) {
   }
   s.diameter_upper = std::max(upper, s.diameter);
   s.diameter_exact = s.diameter_upper == s.diameter;
+  if (world.dimensions() == 2) s.holes = count_holes(world);
   return s;
 }
 

@@ -6,7 +6,8 @@
 // a 4-sweep picks a central start u; eccentricities of cells far from u, level by level,
 // raise the lower bound until it exceeds twice the next level — a proof of exactness that
 // usually needs a handful of BFS runs instead of one per cell. With a work limit the
-// answer may stay a proven interval [lower, upper].
+// answer may stay a proven interval [lower, upper]. Memory: 12 bytes per free cell plus a
+// bit per grid cell for the holes, beyond the World itself.
 #include <cstdint>
 
 #include "tilt/core/world.hpp"
@@ -21,6 +22,9 @@ struct WorldSummary {
   std::int64_t diameter_upper = 0;     ///< proven upper bound (== diameter when exact)
   bool diameter_exact = false;         ///< whether diameter is proven exact
   std::int64_t bfs_runs = 0;           ///< breadth-first searches the diameter needed
+  /// Holes of the free space (8-connected obstacle regions not reaching the border, the
+  /// count geometry::free_space_geometry finds with CGAL, in linear time); -1 for 3D.
+  std::int64_t holes = -1;
 };
 
 /// Computes the summary. `max_bfs_visits` bounds the diameter's work in visited cells
