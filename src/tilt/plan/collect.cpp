@@ -19,12 +19,13 @@
 #include "tilt/plan/collect_ab.hpp"
 #include "tilt/plan/exact_search.hpp"
 #include "tilt/plan/greedy.hpp"
+#include "tilt/plan/scale_planner.hpp"
 
 namespace tilt::plan {
 
 namespace {
 
-constexpr std::array<std::pair<Algorithm, std::string_view>, 7> algorithm_table{{
+constexpr std::array<std::pair<Algorithm, std::string_view>, 8> algorithm_table{{
     {Algorithm::Auto, "auto"},
     {Algorithm::Bfs, "bfs"},
     {Algorithm::Exact, "exact"},
@@ -32,6 +33,7 @@ constexpr std::array<std::pair<Algorithm, std::string_view>, 7> algorithm_table{
     {Algorithm::Greedy, "greedy"},
     {Algorithm::Beam, "beam"},
     {Algorithm::Sticky, "sticky"},
+    {Algorithm::Scale, "scale"},
 }};
 
 // Worlds up to this many free cells get the pair-merge lower bound even when the chosen
@@ -182,7 +184,9 @@ void check_request(const Run& run) {
     throw InputError("--algorithm", 0, 0, "collect_ab (Alg. 2) is defined for small particles");
   if (a == Algorithm::Sticky && !run.sticky_ok)
     throw InputError("--algorithm", 0, 0, "sticky (Theorem 4) needs --particles large, --model discrete and target cells in the world");
-  if (q.cell && (a == Algorithm::CollectAb || a == Algorithm::Bfs))
+  if (a == Algorithm::Scale && (!run.small || run.model.maximal()))
+    throw InputError("--algorithm", 0, 0, "scale handles small particles with discrete moves");
+  if (q.cell && (a == Algorithm::CollectAb || a == Algorithm::Bfs || a == Algorithm::Scale))
     throw InputError("--cell", 0, 0, "--cell applies to --algorithm exact, greedy, beam and auto");
   if (q.cell && a == Algorithm::Greedy && (q.strategy == "eppstein" || q.strategy == "rate"))
     throw InputError("--cell", 0, 0, "--cell is not supported by the pair-graph greedy; use --strategy backward");
@@ -284,6 +288,10 @@ PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
       note = "large particles without a sticky target: exact search within the limits";
       return staged(run.exact(l, std::nullopt), budget, l);
     }
+    case Algorithm::Scale: {
+      const Limits l = budget.stage();
+      return staged(scale_collect(run.engine, run.start, l), budget, l);
+    }
     case Algorithm::Auto: break;
   }
   // auto
@@ -311,6 +319,12 @@ PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
     PlanResult r = staged(run.exact(el, g.has_plan ? std::optional<Plan>(g.plan) : std::nullopt), whole, el);
     carry_bounds(r, g);  // the exact search's nodes are the ones reported
     return r;
+  }
+  if (run.world.free_count() > auto_scale_cells && !run.model.maximal() && !q.cell) {
+    note = "auto: " + std::to_string(run.world.free_count()) + " free cells > " + std::to_string(auto_scale_cells) +
+           " -> the scale planner";
+    const Limits l = budget.stage();
+    return staged(scale_collect(run.engine, run.start, l), budget, l);
   }
   note = "auto: " + std::to_string(run.world.free_count()) + " free cells > " + std::to_string(auto_exact_cells) + " -> greedy";
   std::string fallback;
