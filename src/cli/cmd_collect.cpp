@@ -17,6 +17,7 @@
 #include "tilt/analysis/pair_graph.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/plan/anytime.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
 #include "tilt/plan/collect_ab.hpp"
@@ -157,14 +158,13 @@ int run_collect(const CollectCliOptions& o) {
     r = plan::collect_sticky(engine, start, limits, bound);
   } else if (algo == "greedy" || algo == "beam") {
     if (small) {
-      if (algo == "beam") {
-        plan::BeamOptions bo;
-        bo.width = o.width ? o.width : plan::thorough_beam_width;
-        bo.cell = cell;
-        Progress progress("beam");  // drawn only when stderr is a terminal
-        bo.progress = &progress;
-        r = plan::beam_collect_shortened(engine, start, limits, bo);
-        r.algorithm = "beam";
+      if (algo == "beam") {  // the anytime thorough planner (anytime.hpp); the lead redoes this dispatch
+        plan::ThoroughOptions to;
+        to.width = o.width;
+        to.cell = cell;
+        Progress progress("thorough");  // drawn only when stderr is a terminal
+        to.progress = &progress;
+        r = plan::thorough_collect(engine, start, limits, to);
       } else if (o.strategy == "eppstein" || o.strategy == "rate") {
         if (cell) throw InputError("--cell", 0, 0, "--cell is not supported by the pair-graph greedy; use --strategy backward");
         r = run_pair_greedy(w, engine, start, limits, o.strategy == "eppstein" ? plan::GreedyRule::Eppstein : plan::GreedyRule::Rate);

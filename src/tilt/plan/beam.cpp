@@ -212,6 +212,11 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   result.algorithm = "beam";
   result.strategy = "backward_preimage";
   const auto finish = [&](Status s, std::string_view note) { return finished(result, s, note, deadline.elapsed()); };
+  // The deadline or the caller's stop flag; `why` names which, for the note.
+  const auto halted = [&] { return deadline.expired() || (options.stop && options.stop->load(std::memory_order_relaxed)); };
+  const auto why = [&](const std::string& where) {
+    return (deadline.expired() ? "time limit reached " : "stopped on request ") + where;
+  };
   if (engine.model().large()) return finish(Status::LimitReached, "backward beam search is for small particles only");
   const std::size_t need = start.count();
   result.lower_bound = need > 1 ? 1 : 0;
@@ -222,7 +227,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
 
   const Preimage pre(engine);
   // Setting up costs O(grid) per command and seed; on 10^5-cell grids that is noticeable.
-  if (deadline.expired()) return finish(Status::LimitReached, "time limit reached while setting up the beam");
+  if (halted()) return finish(Status::LimitReached, why("while setting up the beam"));
   const std::size_t W = pre.words();
   std::size_t width = std::max<std::size_t>(1, options.width);
   const auto bytes_for = [&](std::size_t b) { return static_cast<double>(b) * 5.0 * static_cast<double>(W) * 8.0 + 64.0 * b; };
@@ -253,14 +258,13 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (std::size_t i = 0; i < scored.size() && i < width; ++i) seeds.push_back(scored[i].second);
   }
-  if (deadline.expired()) return finish(Status::LimitReached, "time limit reached while choosing the seeds");
+  if (halted()) return finish(Status::LimitReached, why("while choosing the seeds"));
   // width x grid/8 bytes of single-cell sets (100 MB on a 512 x 512 grid): filled in
   // pieces, with the clock read between them.
   std::vector<std::uint64_t> cur;
   cur.reserve(seeds.size() * W);
   for (std::size_t i = 0; i < seeds.size(); ++i) {
-    if ((i & 63) == 63 && deadline.expired())
-      return finish(Status::LimitReached, "time limit reached while setting up the seeds");
+    if ((i & 63) == 63 && halted()) return finish(Status::LimitReached, why("while setting up the seeds"));
     const auto c = static_cast<std::size_t>(seeds[i]);
     cur.insert(cur.end(), W, 0);
     cur[i * W + (c >> 6)] |= std::uint64_t{1} << (c & 63);
@@ -281,8 +285,8 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   const std::uint64_t* s = start.words();
 
   const auto stopped_at = [&](std::size_t depth, std::size_t p) {
-    return "time limit reached at depth " + std::to_string(depth) + " (" + std::to_string(p) + " of " +
-           std::to_string(cur_count) + " sets expanded)";
+    return why("at depth " + std::to_string(depth) + " (" + std::to_string(p) + " of " + std::to_string(cur_count) +
+               " sets expanded)");
   };
   std::size_t best_cover = 0;  // most start cells covered by a kept set so far
   const auto show = [&](std::size_t depth) {
@@ -297,7 +301,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   };
   if (options.progress) options.progress->finish();  // a new run: the next update draws at once
   for (std::size_t depth = 1; depth <= max_depth; ++depth) {
-    if (deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, 0));
+    if (halted()) return finish(Status::LimitReached, stopped_at(depth, 0));
     show(depth);
     if (limits.max_horizon && depth > limits.max_horizon)
       return finish(Status::LimitReached, "plan length limit (max_horizon) reached");
@@ -317,7 +321,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
         return finish(Status::LimitReached, "node limit reached");
       // One expansion costs a few passes over the grid's words: read the clock every time
       // on big grids, every 64 expansions on small ones.
-      if ((W >= 256 || (p & 63) == 0) && deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, p));
+      if ((W >= 256 || (p & 63) == 0) && halted()) return finish(Status::LimitReached, stopped_at(depth, p));
       if ((p & (W >= 256 ? 15 : 255)) == 0) show(depth);  // Progress reads its clock every 64 calls
       ++result.nodes_expanded;
       const std::uint64_t* parent = cur.data() + p * W;
@@ -375,7 +379,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     }
     if (made == 0) return finish(Status::LimitReached, "the beam died out (every preimage empty or unchanged)");
     // Selecting and copying the kept sets moves width x grid/8 bytes: not after the deadline.
-    if (deadline.expired()) return finish(Status::LimitReached, stopped_at(depth, cur_count));
+    if (halted()) return finish(Status::LimitReached, stopped_at(depth, cur_count));
     // Keep the best `width`: largest |P| + cover_weight * |P & start|, then most covered, then first made.
     order.resize(made);
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -481,6 +485,7 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     const auto before = r.plan.size();
     ShortenOptions so;
     so.progress = options.progress;
+    so.stop = options.stop;
     if (narrow) {  // the fast heuristic: a lighter post-optimisation (leaf: 1,125 moves in 0.4 s of
       so.window = 96;  // shortening; window 48 with segments up to 6 gave 1,157, the full pass 1,121 in 1.5 s)
       so.max_passes = 2;

@@ -14,6 +14,7 @@
 // graph. A plan found here is always re-checked forwards with the Engine. Each expansion
 // is two passes over the grid's words: the preimage, then its size, covered start cells,
 // change flag and hash together.
+#include <atomic>
 #include <cstddef>
 #include <optional>
 
@@ -40,6 +41,8 @@ struct BeamOptions {
   /// beam_collect_shortened only: use the fast heuristic's settings (light post-optimisation,
   /// no narrow pre-run, named "greedy"). Unset: when width <= greedy_beam_width.
   std::optional<bool> fast;
+  /// Polled wherever the clock is read: once true, the search stops as at a time limit.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Backward beam search (see above) for small particles, discrete or maximal moves.

@@ -135,22 +135,22 @@ class Config {
   Cells cells_;
 };
 
-// Reads the deadline only after about `every` units of work (cells stepped), so the check
-// costs nothing on small configurations and stops big ones within milliseconds.
+// Reads the deadline (and the stop flag) only after about `every` units of work (cells
+// stepped), so the check costs nothing on small configurations and stops big ones within
+// milliseconds.
 class Watch {
  public:
-  explicit Watch(const Deadline& deadline) : deadline_(deadline) {}
+  Watch(const Deadline& deadline, const std::atomic<bool>* stop) : deadline_(deadline), stop_(stop) {}
   /// Adds `units` of work; whether the deadline has passed (sticky once true).
   bool tick(std::size_t units) {
     work_ += units + 1;
     if (work_ < every) return stopped_;
     work_ = 0;
-    if (deadline_.expired()) stopped_ = true;
-    return stopped_;
+    return expired();
   }
   /// Reads the clock now.
   bool expired() {
-    if (deadline_.expired()) stopped_ = true;
+    if (deadline_.expired() || (stop_ && stop_->load(std::memory_order_relaxed))) stopped_ = true;
     return stopped_;
   }
   bool stopped() const { return stopped_; }
@@ -158,6 +158,7 @@ class Watch {
  private:
   static constexpr std::size_t every = std::size_t{1} << 15;
   const Deadline& deadline_;
+  const std::atomic<bool>* stop_;
   std::size_t work_ = 0;
   bool stopped_ = false;
 };
@@ -249,7 +250,7 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
 Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& input, const Limits& limits,
                   const ShortenOptions& options, ShortenReport* report_out) {
   const Deadline deadline(limits.max_seconds);
-  Watch watch(deadline);
+  Watch watch(deadline, options.stop);
   ShortenReport local;
   ShortenReport& report = report_out ? *report_out : local;
   report = {};
@@ -306,6 +307,79 @@ Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& input, 
     if (!improved) break;
   }
   return done(plan);
+}
+
+Plan splice_plans(const Engine& engine, const Bitset& start, const Plan& a, const Plan& b, const Limits& limits,
+                  const std::atomic<bool>* stop) {
+  const Deadline deadline(limits.max_seconds);
+  const auto halted = [&] { return deadline.expired() || (stop && stop->load(std::memory_order_relaxed)); };
+  const World& world = engine.world();
+  const double bytes = static_cast<double>(a.size() + b.size() + 2) * static_cast<double>(start.word_count()) * 8.0;
+  if (engine.model().large() || engine.sticky() || bytes > static_cast<double>(max_splice_mb) * (1 << 20)) return a;
+  // c[i]: the configuration after a's first i commands.
+  std::vector<Bitset> c(a.size() + 1, start);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    c[i + 1] = c[i];
+    engine.apply(c[i + 1], a[i]);
+  }
+  Bitset end_b = start;
+  engine.apply(end_b, b);
+  if (c.back().count() != 1 || end_b.count() != 1) return a;
+  // p[j]: the cells from which b[j, end) ends on b's final cell.
+  std::vector<Bitset> p(b.size() + 1, end_b);
+  for (std::size_t j = b.size(); j-- > 0;) {
+    if ((j & 63) == 0 && halted()) return a;
+    p[j] = Bitset(start.size());
+    for (auto q : world.free_cells())
+      if (p[j + 1].test(static_cast<std::size_t>(small_step(engine, q, b[j])))) p[j].set(static_cast<std::size_t>(q));
+  }
+  // The best single jump from a into b: shortest i + (|b| - j) with c[i] inside p[j];
+  // (|a|, |b|) and (0, 0) always qualify. A plan spliced with itself starts at (0, 0).
+  std::size_t best = std::min(a.size(), b.size()), bi = a.size() <= b.size() ? a.size() : 0,
+              bj = a.size() <= b.size() ? b.size() : 0;
+  if (a == b) {
+    bi = 0;
+    bj = 0;
+  } else {
+    for (std::size_t i = 0; i <= a.size() && i < best; ++i) {
+      if ((i & 15) == 0 && halted()) break;
+      // Only j > i + |b| - best can give a shorter plan; the largest j that fits is the best for this i.
+      const std::size_t lo = i + b.size() + 1 > best ? i + b.size() + 1 - best : 0;
+      for (std::size_t j = b.size() + 1; j-- > lo;) {
+        if (c[i].subset_of(p[j])) {
+          best = i + b.size() - j;
+          bi = i;
+          bj = j;
+          break;
+        }
+      }
+    }
+  }
+  // Then along b from bj, greedily: jump ahead to the furthest m' whose preimage holds the
+  // configuration reached (deleting b[m, m')), else take the next letter.
+  Plan out(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(bi));
+  Bitset x = c[bi];
+  for (std::size_t m = bj; m < b.size();) {
+    if ((m & 15) == 0 && halted()) {
+      out.insert(out.end(), b.begin() + static_cast<std::ptrdiff_t>(m), b.end());
+      return out;
+    }
+    std::size_t to = m;
+    for (std::size_t j = b.size(); j > m; --j) {
+      if (x.subset_of(p[j])) {
+        to = j;
+        break;
+      }
+    }
+    if (to > m) {
+      m = to;
+      continue;
+    }
+    engine.apply(x, b[m]);
+    out.push_back(b[m]);
+    ++m;
+  }
+  return out;
 }
 
 }  // namespace tilt::plan

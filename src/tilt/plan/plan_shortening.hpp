@@ -10,6 +10,7 @@
 // this is proved (subset within a window of steps, or by simulation to the end), so the
 // result always collects when the input did. Large particles: each deletion is checked by
 // simulating to the end (engine.collected()).
+#include <atomic>
 #include <cstddef>
 
 #include "tilt/analysis/pair_graph.hpp"
@@ -31,6 +32,8 @@ struct ShortenOptions {
   std::size_t max_trial_work = 0;
   const analysis::PairGraph* pairs = nullptr;  ///< enables the two-cell tail replacement
   Progress* progress = nullptr;  ///< optional live line: pass, position, current length
+  /// Polled with the clock: once true, it stops as at a time limit (stopped_by_limit).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// What a shorten_plan() run did.
@@ -47,5 +50,20 @@ struct ShortenReport {
 /// and returns the shortest plan proved so far (always collecting).
 Plan shorten_plan(const Engine& engine, const Bitset& start, const Plan& plan, const Limits& limits,
                   const ShortenOptions& options = {}, ShortenReport* report = nullptr);
+
+/// Small particles: a plan a[0, i) + b[j, end) (the shortest such jump from a into b),
+/// then along b deletes every segment b[m, m') it can while walking from the jump, taking
+/// the furthest m' each time. Each step is proved: the configuration reached lies inside the
+/// preimage of b's final cell under b[m', end) (motion is pointwise, so the rest of b
+/// still collects it). With a == b only the deletions, with no window. Both plans must
+/// collect from `start` into one cell; the result is never longer than the shorter of a
+/// and b. Returns `a` unchanged when either does not collect, when the configurations
+/// (one grid bitset per step of either plan) would take more than max_splice_mb, or when
+/// limits.max_seconds or `stop` ends it before the jump is chosen. Cost: |a| + |b| steps of
+/// the swarm and of every free cell, and up to |a| x |b| subset tests of grid bitsets.
+Plan splice_plans(const Engine& engine, const Bitset& start, const Plan& a, const Plan& b, const Limits& limits,
+                  const std::atomic<bool>* stop = nullptr);
+/// Memory cap of splice_plans() (MiB of configurations).
+inline constexpr std::size_t max_splice_mb = 256;
 
 }  // namespace tilt::plan

@@ -1,0 +1,275 @@
+// The anytime thorough planner (plan::thorough_collect). Every plan it returns is replayed
+// by the independent validator; it is never longer than the fast heuristic's plan (the
+// same call as `collect --algorithm greedy`) and never shorter than the optimum of the
+// paper's BFS; a claim of optimality agrees with the BFS; the stop flag ends a long run
+// with the best plan so far. The shared worlds (../shared/worlds) are checked against
+// the fast heuristic: the small ones here, all of them in test_plan_anytime_long.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <thread>
+
+#include "checkers/plan_validator.hpp"
+#include "support/test_support.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/generate/polyomino.hpp"
+#include "tilt/io/world_io.hpp"
+#include "tilt/plan/anytime.hpp"
+#include "tilt/plan/beam.hpp"
+#include "tilt/plan/bfs.hpp"
+#include "tilt/plan/plan_shortening.hpp"
+
+namespace tilt {
+namespace {
+
+constexpr Model small_discrete{MoveKind::Discrete, ParticleSize::Small, false};
+constexpr Model small_maximal{MoveKind::Maximal, ParticleSize::Small, false};
+
+// The fast heuristic exactly as thorough_collect (and `collect --algorithm greedy`) runs it.
+plan::PlanResult greedy(const Engine& e, const Limits& limits, std::optional<std::int32_t> cell = std::nullopt) {
+  plan::BeamOptions o;
+  o.width = plan::greedy_width(e.world());
+  o.fast = true;
+  o.cell = cell;
+  return plan::beam_collect_shortened(e, e.start(), limits, o);
+}
+
+void expect_valid(const World& w, const Model& m, const plan::PlanResult& r, const std::string& what,
+                  std::optional<std::int32_t> cell = std::nullopt) {
+  ASSERT_TRUE(r.has_plan) << what << ": " << r.note;
+  Goal goal;
+  goal.cell = cell;
+  const auto v = checkers::validate(w, m, r.plan, goal);
+  EXPECT_TRUE(v.ok) << what << ": plan " << to_string(r.plan) << " fails: " << v.reason;
+}
+
+void check_against_bfs(const Model& m, int worlds) {
+  for (int seed = 1; seed <= worlds; ++seed) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    test::RandomWorldOptions o;
+    o.max_width = 6;
+    o.max_height = 6;
+    o.connected = true;
+    o.particle_density = seed % 3 == 0 ? 0.5 : 1.0;
+    const World w = test::random_world(rng, o);
+    const Engine e(w, m);
+    const std::string what = "seed " + std::to_string(seed);
+    const auto best = plan::paper_bfs(e, e.start(), Limits{});
+    plan::ThoroughOptions to;
+    to.budget_seconds = 0.2;
+    // Alternate the exact solver off, so that the beams and suffix re-plans are checked too.
+    to.exact = seed % 2 == 0;
+    const auto r = plan::thorough_collect(e, e.start(), Limits{}, to);
+    if (best.status == plan::Status::Infeasible) {
+      EXPECT_FALSE(r.status == plan::Status::Found && r.has_plan) << what;
+      continue;
+    }
+    ASSERT_EQ(best.status, plan::Status::Found) << what;
+    expect_valid(w, m, r, what);
+    const auto g = greedy(e, Limits{});
+    if (g.has_plan) {
+      EXPECT_LE(r.plan.size(), g.plan.size()) << what;
+    }
+    EXPECT_GE(r.plan.size(), best.plan.size()) << what;
+    EXPECT_LE(r.lower_bound, best.plan.size()) << what;
+    if (r.optimal) {
+      EXPECT_EQ(r.plan.size(), best.plan.size()) << what;
+    }
+  }
+}
+
+TEST(Thorough, DiscreteAgreesWithBfsAndBeatsGreedy) { check_against_bfs(small_discrete, 40); }
+TEST(Thorough, MaximalAgreesWithBfsAndBeatsGreedy) { check_against_bfs(small_maximal, 40); }
+
+TEST(Thorough, EveryMoveAloneKeepsPlansValid) {
+  // A world too big for the exact solver and the BFS: beam restarts and the splices with
+  // post-optimisation each on their own, then together.
+  const World w = generate::random_polyomino(1500, 3);
+  const Engine e(w, small_discrete);
+  const auto g = greedy(e, Limits{});
+  ASSERT_TRUE(g.has_plan);
+  for (int variant = 0; variant < 3; ++variant) {
+    plan::ThoroughOptions to;
+    to.budget_seconds = 0.5;
+    to.restarts = variant != 1;
+    to.shorten = variant != 0;
+    std::size_t last = 0, calls = 0;
+    to.on_improve = [&](double, std::size_t len) {
+      if (calls++ > 0) {
+        EXPECT_LT(len, last) << "variant " << variant;  // every report improves
+      }
+      last = len;
+    };
+    const auto r = plan::thorough_collect(e, e.start(), Limits{}, to);
+    expect_valid(w, small_discrete, r, "variant " + std::to_string(variant));
+    EXPECT_LE(r.plan.size(), g.plan.size());
+    EXPECT_EQ(r.plan.size(), last) << "the last report is the plan returned";
+  }
+}
+
+TEST(Thorough, RequestedCell) {
+  const World w = generate::random_polyomino(60, 5);
+  const Engine e(w, small_discrete);
+  const auto cell = w.free_cells()[w.free_cells().size() / 2];
+  plan::ThoroughOptions to;
+  to.cell = cell;
+  to.budget_seconds = 0.3;
+  const auto r = plan::thorough_collect(e, e.start(), Limits{}, to);
+  expect_valid(w, small_discrete, r, "cell", cell);
+  const auto g = greedy(e, Limits{}, cell);
+  if (g.has_plan) {
+    EXPECT_LE(r.plan.size(), g.plan.size());
+  }
+}
+
+TEST(Thorough, StopFlagReturnsTheBestPlanSoFar) {
+  // The budget is far longer than the test: only the flag can end the run early.
+  const World w = generate::random_polyomino(3000, 7);
+  const Engine e(w, small_discrete);
+  std::atomic<bool> stop{false};
+  plan::ThoroughOptions to;
+  to.stop = &stop;
+  Limits l;
+  l.max_seconds = 3600;
+  std::size_t reports = 0;
+  to.on_improve = [&](double, std::size_t) { ++reports; };
+  std::thread raiser([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    stop = true;
+  });
+  const auto r = plan::thorough_collect(e, e.start(), l, to);
+  raiser.join();
+  expect_valid(w, small_discrete, r, "stopped");
+  EXPECT_NE(r.note.find("stopped on request"), std::string::npos) << r.note;
+  EXPECT_GE(reports, 1u);
+}
+
+TEST(Thorough, ProgressShowsBestLengthAndLowerBound) {
+  const World w = generate::random_polyomino(400, 11);
+  const Engine e(w, small_discrete);
+  std::FILE* sink = std::tmpfile();
+  Progress progress("thorough", Progress::Mode::Always, sink, 0.0);
+  plan::ThoroughOptions to;
+  to.progress = &progress;
+  to.budget_seconds = 0.3;
+  const auto r = plan::thorough_collect(e, e.start(), Limits{}, to);
+  expect_valid(w, small_discrete, r, "progress");
+  const auto& st = progress.state();
+  ASSERT_TRUE(st.upper.has_value());
+  EXPECT_EQ(*st.upper, r.plan.size());
+  ASSERT_TRUE(st.lower.has_value());
+  EXPECT_EQ(*st.lower, r.lower_bound);
+  EXPECT_GT(r.lower_bound, 1u);  // the pair bound on a world of 400 cells
+  std::fclose(sink);
+}
+
+TEST(Thorough, LargeParticlesAreRefused) {
+  const World w = generate::random_polyomino(30, 1);
+  const Engine e(w, Model{MoveKind::Discrete, ParticleSize::Large, false});
+  const auto r = plan::thorough_collect(e, e.start(), Limits{});
+  EXPECT_EQ(r.status, plan::Status::LimitReached);
+  EXPECT_FALSE(r.has_plan);
+}
+
+// splice_plans against brute force: every jump a[0, i) + b[j, end) simulated to the end.
+TEST(SplicePlans, NeverLongerThanTheBestJumpAndAlwaysCollects) {
+  for (int seed = 1; seed <= 60; ++seed) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    test::RandomWorldOptions o;
+    o.max_width = 7;
+    o.max_height = 7;
+    o.connected = true;
+    const World w = test::random_world(rng, o);
+    const Model m = seed % 2 ? small_discrete : small_maximal;
+    const Engine e(w, m);
+    const std::string what = "seed " + std::to_string(seed);
+    // Two collecting plans: a random prefix followed by the greedy plan from there.
+    std::vector<Plan> plans;
+    for (int k = 0; k < 2; ++k) {
+      const Plan prefix = test::random_plan(rng, w, 3 + static_cast<std::size_t>(rng() % 8));
+      Bitset c = e.start();
+      e.apply(c, prefix);
+      plan::BeamOptions bo;
+      bo.width = 4;
+      const auto r = plan::beam_collect(e, c, Limits{}, bo);
+      if (!r.has_plan) break;
+      Plan p = prefix;
+      p.insert(p.end(), r.plan.begin(), r.plan.end());
+      plans.push_back(p);
+    }
+    if (plans.size() < 2) continue;
+    const auto collects = [&](const Plan& p) {
+      Bitset c = e.start();
+      e.apply(c, p);
+      return c.count() == 1;
+    };
+    for (int pair = 0; pair < 3; ++pair) {
+      const Plan& a = plans[pair == 1 ? 1 : 0];
+      const Plan& b = plans[pair == 0 ? 1 : pair == 1 ? 0 : 0];  // pair 2: a plan with itself
+      std::size_t brute = std::min(a.size(), b.size());
+      for (std::size_t i = 0; i <= a.size(); ++i)
+        for (std::size_t j = 0; j <= b.size(); ++j) {
+          Plan p(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(i));
+          p.insert(p.end(), b.begin() + static_cast<std::ptrdiff_t>(j), b.end());
+          // Only the jumps the splice can prove: the configuration inside b's preimage.
+          Bitset c = e.start();
+          e.apply(c, Plan(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(i)));
+          Bitset end_b = e.start();
+          e.apply(end_b, b);
+          bool inside = true;
+          c.for_each([&](std::size_t q) {
+            Bitset one(c.size());
+            one.set(q);
+            e.apply(one, Plan(b.begin() + static_cast<std::ptrdiff_t>(j), b.end()));
+            inside = inside && one == end_b;
+          });
+          // With itself the greedy walk's deletions need not include the best single one.
+          if (inside && pair != 2) brute = std::min(brute, p.size());
+        }
+      const auto s = plan::splice_plans(e, e.start(), a, b, Limits{});
+      EXPECT_TRUE(collects(s)) << what << " pair " << pair;
+      EXPECT_LE(s.size(), brute) << what << " pair " << pair;
+      Goal goal;
+      EXPECT_TRUE(checkers::validate(w, m, s, goal).ok) << what;
+    }
+  }
+}
+
+// Every world of ../shared/worlds with at most `max_cells` free cells (largest component):
+// the thorough plan is valid and never longer than the fast heuristic's.
+void check_shared_worlds(std::int32_t max_cells, double budget) {
+  const auto root = test::shared_path("worlds");
+  if (!root) GTEST_SKIP() << "../shared/worlds not found";
+  int checked = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(*root)) {
+    if (entry.path().extension() != ".map") continue;
+    io::ReadOptions ro;
+    ro.largest_component = true;
+    const World w = io::read_world(entry.path().string(), ro);
+    if (w.free_count() > max_cells) continue;
+    const Engine e(w, small_discrete);
+    const std::string what = entry.path().filename().string();
+    const auto g = greedy(e, Limits{});
+    plan::ThoroughOptions to;
+    to.budget_seconds = budget;
+    const auto r = plan::thorough_collect(e, e.start(), Limits{}, to);
+    expect_valid(w, small_discrete, r, what);
+    if (g.has_plan) {
+      EXPECT_LE(r.plan.size(), g.plan.size()) << what;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+#ifdef TILT_ANYTIME_LONG
+TEST(ThoroughSharedWorlds, NeverLongerThanGreedyOnEveryWorld) { check_shared_worlds(1 << 30, 5.0); }
+#else
+TEST(ThoroughSharedWorlds, NeverLongerThanGreedyOnSmallWorlds) { check_shared_worlds(1000, 0.3); }
+#endif
+
+}  // namespace
+}  // namespace tilt
