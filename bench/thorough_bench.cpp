@@ -122,6 +122,7 @@ void BM_Thorough(benchmark::State& state) {
     state.counters["greedy"] = g.has_plan ? static_cast<double>(g.plan.size()) : -1;
     state.counters["improvements"] = static_cast<double>(trace.size());
     auto& c = curves[k];
+    if (g.has_plan) c.greedy = static_cast<double>(g.plan.size());
     c.ends[budget] = {r.seconds, static_cast<double>(r.plan.size())};
     if (budget >= c.longest_budget) {
       c.longest = trace;
