@@ -39,6 +39,7 @@
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/outcome_json.hpp"
+#include "tilt/plan/anytime.hpp"
 #include "tilt/plan/collect.hpp"
 
 namespace tilt::cli {
@@ -121,6 +122,8 @@ void add_collect(CLI::App& app, Runner& run) {
   cmd->add_option("--plan-out", o->plan_out, "Write the plan (one line of move letters) to this file");
   add_world_options(cmd, o->world);
   cmd->footer("Without --max-seconds, auto gives its exact stage " + std::to_string(static_cast<int>(plan::auto_exact_seconds)) +
+              " s and beam (the anytime thorough planner) improves its plan for " +
+              std::to_string(static_cast<int>(plan::thorough_default_seconds)) +
               " s; every other algorithm runs until it finishes or another limit stops it. Ctrl-C stops the search "
               "and prints the best plan found. JSON fields: docs/json.md.");
   cmd->callback([o, &run] { run = [o] { return run_collect(*o); }; });

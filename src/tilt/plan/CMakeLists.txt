@@ -5,6 +5,7 @@ add_library(tilt_plan
   bfs.cpp exact_search.cpp scale_planner.cpp scale_bounds.cpp
   exact/automaton.cpp exact/merge_tables.cpp exact/quadruples.cpp exact/bounds.cpp exact/upper_bounds.cpp
   exact/small_search.cpp exact/large_search.cpp
+  anytime.cpp
   collect.cpp
 )
 target_include_directories(tilt_plan PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -14,6 +14,7 @@
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/outcome_json.hpp"
 #include "tilt/core/progress.hpp"
+#include "tilt/plan/anytime.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
 #include "tilt/plan/collect_ab.hpp"
@@ -79,13 +80,16 @@ struct Run {
     return r;
   }
 
+  // The thorough planner: anytime, seeded by the greedy plan, improving until its budget
+  // ends (thorough_default_seconds without a time limit; anytime.hpp).
   PlanResult beam(const Limits& limits) const {
-    BeamOptions bo;
-    bo.width = request.width ? request.width : thorough_beam_width;
-    bo.cell = request.cell;
+    ThoroughOptions to;
+    to.width = request.width;
+    to.cell = request.cell;
+    to.stop = budget.stop_flag();
     Progress progress("beam", request.progress ? Progress::Mode::Auto : Progress::Mode::Never);
-    bo.progress = &progress;
-    auto r = beam_collect_shortened(engine, start, limits, bo);
+    to.progress = &progress;
+    auto r = thorough_collect(engine, start, limits, to);
     r.algorithm = "beam";
     return r;
   }
