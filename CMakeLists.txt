@@ -13,6 +13,17 @@ option(TILT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TILT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TILT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TILT_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# The Python package (python/, pybind11) is built for Debian's /usr/bin/python3 unless
+# -DPython_EXECUTABLE=... names another interpreter (docs/python.md).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Interpreter the tiltlab Python package is built for")
+endif()
+find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+option(TILT_PYTHON "Build the tiltlab Python package (needs pybind11)" ${pybind11_FOUND})
 
 if(TILT_FUZZ)
   # Everything is instrumented for coverage; only the fuzz targets link libFuzzer's main.
@@ -58,6 +69,10 @@ if(TILT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+# After enable_testing(): python/ registers its pytest suites with CTest.
+if(TILT_PYTHON)
+  add_subdirectory(python)
 endif()
 if(TILT_FUZZ)
   add_subdirectory(fuzz)

@@ -1,0 +1,534 @@
+// The questions: analyze, smt, reduce / verify, generate, check bounds / worst (and
+// collect, through plan::collect). Each runs the library call off the GIL (Ctrl-C stops
+// it), replays every plan with the independent validator as the program does, and returns
+// the program's --json object as a dict. Where the program builds that object in
+// src/cli/cmd_*.cpp, the same fields are built here from the library's result.
+#include <algorithm>
+
+#include "binding.hpp"
+#include "checkers/bound_checkers.hpp"
+#include "checkers/plan_validator.hpp"
+#include "checkers/worst_search.hpp"
+#include "reductions/certificates.hpp"
+#include "reductions/dimacs.hpp"
+#include "reductions/sat_to_tilt.hpp"
+#include "reductions/world_search.hpp"
+#include "tilt/analysis/verdict.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/core/input_error.hpp"
+#include "tilt/core/limits.hpp"
+#include "tilt/generate/families.hpp"
+#include "tilt/io/world_io.hpp"
+#include "tilt/smt/bounded_planner.hpp"
+#include "tilt/smt/cnf_solver.hpp"
+
+namespace tilt::python {
+namespace {
+
+Limits make_limits(std::uint64_t max_nodes, std::uint64_t max_memory_mb, double max_seconds, std::uint32_t max_horizon = 0) {
+  if (!(max_seconds >= 0)) throw InputError("max_seconds", 0, 0, "expected max_seconds >= 0");
+  return Limits{max_nodes, max_memory_mb, max_seconds, max_horizon};
+}
+
+nlohmann::json limits_json(const Limits& l) {
+  return {{"max_nodes", l.max_nodes}, {"max_memory_mb", l.max_memory_mb}, {"max_seconds", l.max_seconds}};
+}
+
+// ------------------------------------------------------------------ analyze
+
+nlohmann::json facts_json(const analysis::Facts& f) {
+  nlohmann::json j;
+  j["free_cells"] = f.free_cells;
+  j["particles"] = f.particles;
+  j["components"] = f.components;
+  j["particle_components"] = f.particle_components;
+  auto opt = [&](const char* k, const auto& v) { j[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  opt("sccs", f.sccs);
+  opt("closed_classes", f.closed_classes);
+  opt("occupied_closed_classes", f.occupied_closed_classes);
+  j["pair_graph_built"] = f.pair_graph_built;
+  opt("pair_graph_bytes_needed", f.pair_graph_bytes_needed);
+  opt("pairs", f.pairs);
+  opt("mergeable_pairs", f.mergeable_pairs);
+  opt("unmergeable_pairs", f.unmergeable_pairs);
+  opt("max_merge_distance", f.max_merge_distance);
+  opt("initial_pairs_mergeable", f.initial_pairs_mergeable);
+  opt("reachable_pairs", f.reachable_pairs);
+  opt("reachable_pairs_mergeable", f.reachable_pairs_mergeable);
+  opt("every_configuration_collectable", f.every_configuration_collectable);
+  opt("merge_lower_bound", f.merge_lower_bound);
+  opt("configurations", f.configurations);
+  j["seconds"] = f.seconds;
+  return j;
+}
+
+// `tiltlab analyze --json` (built in src/cli/cmd_analyze.cpp).
+py::object analyze(const PyWorld& pw, const Model& model, std::uint64_t max_nodes, std::uint64_t max_memory_mb,
+                   double max_seconds, const py::object& progress) {
+  const World& w = pw.world;
+  const Limits limits = make_limits(max_nodes, max_memory_mb, max_seconds);
+  const nlohmann::json j = run_interruptible(
+      [&](const std::atomic<bool>&) {
+        const analysis::Analysis a = analysis::analyze(w, model, limits);
+        std::optional<bool> verified;
+        if (a.plan) {
+          const auto v = checkers::validate(w, model, *a.plan, Goal{});
+          verified = v.ok;
+          if (!v.ok) throw std::runtime_error("the analysis found a plan that the validator rejects: " + v.reason);
+        }
+        nlohmann::json j;
+        j["world"] = pw.name;
+        j["model"] = std::string(to_string(model.move));
+        j["particles"] = std::string(to_string(model.size));
+        j["sticky"] = model.sticky && !w.targets().empty();
+        j["verdict"] = std::string(to_string(a.verdict));
+        j["reason"] = std::string(to_string(a.reason));
+        j["explanation"] = a.explanation;
+        nlohmann::json cells = nlohmann::json::array(), regions = nlohmann::json::array();
+        for (auto c : a.witness_cells) cells.push_back(cell_json(w, c));
+        for (const auto& r : a.witness_regions) {
+          nlohmann::json region = nlohmann::json::array();
+          for (auto c : r) region.push_back(cell_json(w, c));
+          regions.push_back(std::move(region));
+        }
+        j["witness"] = {{"cells", cells}, {"regions", regions}};
+        j["plan"] = a.plan ? nlohmann::json(to_string(*a.plan)) : nlohmann::json(nullptr);
+        j["plan_length"] = a.plan ? nlohmann::json(a.plan->size()) : nlohmann::json(nullptr);
+        j["verified"] = verified ? nlohmann::json(*verified) : nlohmann::json(nullptr);
+        j["limits"] = limits_json(limits);
+        j["facts"] = facts_json(a.facts);
+        return j;
+      },
+      progress);
+  return to_python(j);
+}
+
+// ------------------------------------------------------------------ smt
+
+// `tiltlab smt --json` (built in src/cli/cmd_smt.cpp).
+py::object smt(const PyWorld& pw, const std::string& goal_name, const Model& model, const py::object& particle,
+               const py::object& cell, const py::object& target, std::uint32_t max_horizon, double max_seconds,
+               std::size_t max_memory_mb, bool prune, bool want_smt2, const py::object& progress) {
+  World w = pw.world;
+  const auto kind = parse_goal_kind(goal_name);
+  if (!kind) throw InputError("goal", 0, 0, "unknown goal '" + goal_name + "' (expected collect, deliver, occupy or reach)");
+  if (!(max_seconds >= 0)) throw InputError("max_seconds", 0, 0, "expected max_seconds >= 0");
+  Goal goal;
+  goal.kind = *kind;
+  if (!cell.is_none()) {
+    if (*kind != GoalKind::Collect && *kind != GoalKind::Occupy)
+      throw InputError("cell", 0, 0, "cell applies to goal 'collect' (small particles) and 'occupy'");
+    goal.cell = cell_index(w, cell, "cell");
+  }
+  if (*kind == GoalKind::Occupy && !goal.cell) throw InputError("cell", 0, 0, "goal 'occupy' needs cell=(x, y)");
+  if (!particle.is_none()) {
+    if (*kind != GoalKind::Deliver) throw InputError("particle", 0, 0, "particle applies to goal 'deliver'");
+    const auto i = cell_index(w, particle, "particle");
+    if (!w.initial().test(static_cast<std::size_t>(i))) throw InputError("particle", 0, 0, "that cell holds no particle");
+    w.set_designated(i);
+  }
+  if (*kind == GoalKind::Deliver) {
+    if (!w.designated())
+      throw InputError(pw.name, 0, 0, "goal 'deliver' needs a designated particle: particle=(x, y) or a '; deliver X,Y' line");
+    if (w.targets().empty()) throw InputError(pw.name, 0, 0, "goal 'deliver' needs target cells (T or *) in the world");
+  }
+  if (*kind == GoalKind::Reach) {
+    if (target.is_none()) throw InputError("target", 0, 0, "goal 'reach' needs target= (a World whose particles are the goal)");
+    const World& t = target.cast<const PyWorld&>().world;
+    if (t.width() != w.width() || t.height() != w.height() || t.layers() != w.layers())
+      throw InputError("target", 0, 0, "the goal world's size differs from the world's");
+    Bitset config(static_cast<std::size_t>(w.grid_size()));
+    for (auto i : t.particles()) {
+      if (!w.is_free(i)) throw InputError("target", 0, 0, "a goal particle sits on an obstacle of the world");
+      config.set(static_cast<std::size_t>(i));
+    }
+    goal.configuration = std::move(config);
+  } else if (!target.is_none()) {
+    throw InputError("target", 0, 0, "target applies to goal 'reach'");
+  }
+  smt::SmtOptions so;
+  so.model = model;
+  so.goal = goal;
+  so.designated = w.designated();
+  so.max_horizon = max_horizon;
+  so.max_seconds = max_seconds;
+  so.max_memory_mb = max_memory_mb;
+  so.prune_repeats = prune;
+  so.want_smt2 = want_smt2;
+  const nlohmann::json j = run_interruptible(
+      [&](const std::atomic<bool>&) {
+        const smt::SmtAnswer a = smt::solve_bounded(w, so);
+        bool verified = false;
+        if (a.status == smt::SmtStatus::Found) {
+          const auto v = checkers::validate(w, model, a.plan, goal);
+          verified = v.ok;
+          if (!verified || !a.engine_replay_ok)
+            throw std::runtime_error("Z3's plan " + to_string(a.plan) + " fails validation (" + v.reason + "); please report");
+        }
+        const Engine engine(w, model);
+        nlohmann::json j;
+        j["world"] = pw.name;
+        j["goal"] = goal_name;
+        j["model"] = std::string(to_string(model.move));
+        j["particles"] = std::string(to_string(model.size));
+        j["sticky"] = engine.sticky();
+        j["result"] = std::string(smt::to_string(a.status));
+        j["horizon"] = a.horizon;
+        j["max_horizon"] = max_horizon;
+        j["proven_none_up_to"] = a.proven_none_up_to;
+        if (a.status == smt::SmtStatus::Found) {
+          j["plan"] = to_string(a.plan);
+          j["length"] = a.plan.size();
+        } else {
+          j["plan"] = nullptr;
+        }
+        j["verified"] = verified;
+        j["seconds"] = a.seconds;
+        j["peak_memory_mb"] = a.peak_memory_mb;
+        if (!a.reason_unknown.empty()) j["reason"] = a.reason_unknown;
+        j["variables"] = a.variables;
+        j["clauses"] = a.clauses;
+        nlohmann::json per = nlohmann::json::array();
+        for (const auto& h : a.horizons)
+          per.push_back({{"horizon", h.horizon}, {"answer", h.answer}, {"seconds", h.seconds},
+                         {"variables", h.variables}, {"clauses", h.clauses}});
+        j["horizons"] = std::move(per);
+        nlohmann::json st;
+        st["conflicts"] = a.conflicts;
+        st["decisions"] = a.decisions;
+        st["propagations"] = a.propagations;
+        nlohmann::json all = nlohmann::json::object();
+        for (const auto& [k, v] : a.statistics) all[k] = v;
+        st["z3"] = std::move(all);
+        j["solver_stats"] = std::move(st);
+        if (want_smt2) j["smt2"] = a.smt2;
+        return j;
+      },
+      progress);
+  return to_python(j);
+}
+
+// ------------------------------------------------------------------ reduce / verify
+
+const Model kGadgetModel{MoveKind::Maximal, ParticleSize::Large, false};
+const Goal kDeliver{GoalKind::Deliver, {}, {}};
+
+// A formula given as a DIMACS path or as clauses (lists of DIMACS literals).
+reductions::Cnf formula_of(const py::object& formula, std::optional<int> variables) {
+  if (py::isinstance<py::str>(formula)) return reductions::read_dimacs(formula.cast<std::string>());
+  reductions::Cnf f;
+  try {
+    f.clauses = formula.cast<std::vector<std::vector<int>>>();
+  } catch (const py::cast_error&) {
+    throw InputError("formula", 0, 0, "expected a DIMACS file path or a list of clauses (lists of nonzero integers)");
+  }
+  int top = 0;
+  for (std::size_t c = 0; c < f.clauses.size(); ++c) {
+    if (f.clauses[c].empty()) throw InputError("formula", 0, 0, "clause " + std::to_string(c + 1) + " is empty");
+    for (int lit : f.clauses[c]) {
+      if (lit == 0) throw InputError("formula", 0, 0, "clause " + std::to_string(c + 1) + " has the literal 0");
+      top = std::max(top, std::abs(lit));
+    }
+  }
+  f.variables = variables.value_or(top);
+  if (f.variables < top) throw InputError("variables", 0, 0, "a literal names a variable above variables=" + std::to_string(f.variables));
+  return f;
+}
+
+std::string formula_name(const py::object& formula) {
+  return py::isinstance<py::str>(formula) ? formula.cast<std::string>() : std::string("<clauses>");
+}
+
+// `tiltlab reduce --json`'s size fields (built in src/cli/cmd_reduce.cpp).
+nlohmann::json size_json(const reductions::Reduction& r, const std::string& formula) {
+  const auto s = reductions::size_of(r);
+  nlohmann::json j;
+  j["formula"] = formula;
+  j["variables"] = r.formula.variables;
+  j["clauses"] = r.formula.clauses.size();
+  j["occurrences"] = s.occurrences;
+  j["occurring_variables"] = s.occurring_variables;
+  j["max_clause_width"] = reductions::max_width(r.formula);
+  j["width"] = s.width;
+  j["height"] = s.height;
+  j["cells"] = s.cells;
+  j["particles"] = s.particles;
+  j["designated"] = cell_json(r.world, r.designated);
+  j["target"] = cell_json(r.world, r.target);
+  j["gates"] = r.ranks;
+  return j;
+}
+
+// `tiltlab reduce FORMULA [--assignment A] --json` and the gadget world.
+py::tuple reduce(const py::object& formula, std::optional<int> variables, const py::object& assignment) {
+  using namespace reductions;
+  const Cnf f = formula_of(formula, variables);
+  const std::string name = formula_name(formula);
+  const Reduction r = reductions::reduce(f);
+  nlohmann::json j = size_json(r, name);
+  if (!assignment.is_none()) {
+    Assignment a;
+    if (py::isinstance<py::str>(assignment)) {
+      a = parse_assignment(assignment.cast<std::string>(), f.variables);
+    } else {
+      std::string text;
+      for (const auto& lit : assignment) text += std::to_string(lit.cast<int>()) + " ";
+      a = parse_assignment(text, f.variables);
+    }
+    j["assignment"] = to_string(a);
+    const bool sat = satisfies(f, a);
+    j["satisfied"] = sat;
+    if (sat) {
+      const auto fp = forward_plan(r, a);
+      if (!fp.ok) throw std::runtime_error("no forward plan for a satisfying assignment: " + fp.reason);
+      const auto v = checkers::validate(r.world, kGadgetModel, fp.plan, kDeliver);
+      if (!v.ok) throw std::runtime_error("the forward plan fails validation (" + v.reason + "); please report");
+      j["plan_length"] = fp.plan.size();
+      j["verified"] = true;
+      j["plan"] = to_string(fp.plan);
+    } else {
+      for (std::size_t c = 0; c < f.clauses.size(); ++c) {
+        Cnf one{f.variables, {f.clauses[c]}};
+        if (!satisfies(one, a)) {
+          j["unsatisfied_clause"] = c + 1;
+          break;
+        }
+      }
+      j["plan"] = nullptr;
+    }
+  }
+  return py::make_tuple(to_python(j), PyWorld{r.world, "<reduction of " + name + ">", {}});
+}
+
+// `tiltlab reduce FORMULA --verify --json`: Z3 on the formula, exhaustive search on the world.
+py::object verify(const py::object& formula, std::optional<int> variables, std::uint64_t max_nodes,
+                  std::uint64_t max_memory_mb, double max_seconds, const py::object& progress) {
+  using namespace reductions;
+  const Cnf f = formula_of(formula, variables);
+  const std::string name = formula_name(formula);
+  const Limits limits = make_limits(max_nodes, max_memory_mb, max_seconds);
+  const nlohmann::json j = run_interruptible(
+      [&](const std::atomic<bool>&) {
+        const Reduction r = reductions::reduce(f);
+        nlohmann::json j = size_json(r, name);
+        const auto z3 = smt::solve_cnf(f.variables, f.clauses, limits.max_seconds);
+        const auto search = search_delivery(r.world, limits);
+        const std::string formula_result = z3.result == smt::CnfAnswer::Result::Sat     ? "sat"
+                                           : z3.result == smt::CnfAnswer::Result::Unsat ? "unsat"
+                                                                                        : "unknown";
+        const bool delivered = search.status == DeliverySearch::Status::Delivered;
+        const bool decided = search.status != DeliverySearch::Status::LimitReached && z3.result != smt::CnfAnswer::Result::Unknown;
+        const bool agree = decided && (delivered == (z3.result == smt::CnfAnswer::Result::Sat));
+        j["formula_result"] = formula_result;
+        j["world_result"] = to_string(search.status);
+        j["configurations"] = search.configurations;
+        j["expanded"] = search.expanded;
+        j["seconds"] = search.seconds;
+        j["memory_mb"] = search.memory_mb;
+        if (!search.limit.empty()) j["limit"] = search.limit;
+        j["agree"] = decided ? nlohmann::json(agree) : nlohmann::json(nullptr);
+        bool verified = false;
+        if (delivered) {
+          const auto v = checkers::validate(r.world, kGadgetModel, search.plan, kDeliver);
+          verified = v.ok;
+          if (!v.ok) throw std::runtime_error("the search's plan fails validation (" + v.reason + "); please report");
+          const auto decoded = decode_plan(r, search.plan);
+          j["plan"] = to_string(search.plan);
+          j["plan_length"] = search.plan.size();
+          j["decoded_assignment"] = to_string(decoded);
+          j["decoded_satisfies"] = satisfies(f, decoded);
+          if (!satisfies(f, decoded)) throw std::runtime_error("a delivering plan decodes to a non-model; please report");
+        }
+        j["verified"] = verified;
+        if (z3.result == smt::CnfAnswer::Result::Sat) {
+          Assignment model(static_cast<std::size_t>(f.variables) + 1, false);
+          for (std::size_t v = 1; v < model.size() && v < z3.model.size(); ++v) model[v] = z3.model[v];
+          const auto fp = forward_plan(r, model);
+          const bool fwd = fp.ok && checkers::validate(r.world, kGadgetModel, fp.plan, kDeliver).ok;
+          j["forward_plan_length"] = fp.ok ? nlohmann::json(fp.plan.size()) : nlohmann::json(nullptr);
+          j["forward_verified"] = fwd;
+          if (!fwd) throw std::runtime_error("Z3's model gives no validated forward plan; please report");
+        }
+        j["verdict"] = !decided ? "unknown" : !agree ? "disagree" : delivered ? "satisfiable" : "unsatisfiable";
+        if (decided && !agree)
+          throw std::runtime_error("Z3 says " + formula_result + " but the world is " + to_string(search.status) + "; please report");
+        return j;
+      },
+      progress);
+  return to_python(j);
+}
+
+// ------------------------------------------------------------------ generate, check
+
+PyWorld generate_world(const std::string& family, int size, std::uint64_t seed, double loops, double density,
+                       const std::optional<std::string>& target) {
+  if (!generate::is_family(family)) {
+    std::string names;
+    for (const auto& n : generate::family_names()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError("family", 0, 0, "unknown family '" + family + "' (expected one of " + names + ")");
+  }
+  generate::FamilyOptions f;
+  f.loops = loops;
+  f.density = density;
+  if (target) {
+    const auto t = generate::parse_target_placement(*target);
+    if (!t) throw InputError("target", 0, 0, "expected 'none', 'centre', 'random' or 'corner', got '" + *target + "'");
+    f.target = t;
+  }
+  try {
+    return {generate::generate(family, size, seed, f), family + " size " + std::to_string(size) + " seed " + std::to_string(seed), {}};
+  } catch (const std::invalid_argument& e) {
+    throw InputError("size", 0, 0, e.what());
+  }
+}
+
+nlohmann::json fit_json(const checkers::LogLogFit& f) {
+  nlohmann::json j;
+  if (f.valid) {
+    j["fitted_exponent"] = f.slope;
+    j["exponent_ci"] = {f.ci_low, f.ci_high};
+  } else {
+    j["fitted_exponent"] = nullptr;
+    j["exponent_ci"] = nullptr;
+  }
+  return j;
+}
+
+// `tiltlab check bounds --json` (built in src/cli/cmd_check.cpp).
+py::object check_bounds(const std::vector<std::string>& families, const std::vector<std::string>& checker_list,
+                        std::optional<std::pair<int, int>> sizes, int seeds, bool quick, double max_seconds,
+                        const py::object& progress) {
+  checkers::SweepOptions s;
+  s.families = families;
+  s.checkers = checker_list;
+  for (const auto& f : s.families)
+    if (!generate::is_family(f)) throw InputError("families", 0, 0, "unknown family '" + f + "'");
+  const auto& names = checkers::checker_names();
+  for (const auto& c : s.checkers)
+    if (std::find(names.begin(), names.end(), c) == names.end()) throw InputError("checkers", 0, 0, "unknown checker '" + c + "'");
+  if (sizes) {
+    if (sizes->first < 1 || sizes->second < sizes->first) throw InputError("sizes", 0, 0, "expected (a, b) with 1 <= a <= b");
+    s.min_size = sizes->first, s.max_size = sizes->second;
+  }
+  if (seeds < 1) throw InputError("seeds", 0, 0, "expected seeds >= 1");
+  s.seeds = seeds;
+  s.quick = quick;
+  s.limits = make_limits(0, 0, max_seconds);
+  const nlohmann::json j = run_interruptible(
+      [&](const std::atomic<bool>&) {
+        const auto reports = checkers::check_bounds(s);
+        bool holds = true;
+        for (const auto& r : reports) holds = holds && r.holds;
+        nlohmann::json j;
+        j["holds"] = holds;
+        j["quick"] = quick;
+        j["seeds"] = seeds;
+        j["checkers"] = nlohmann::json::array();
+        for (const auto& r : reports) {
+          nlohmann::json c;
+          c["name"] = r.name;
+          c["theorem"] = r.theorem;
+          c["bound"] = r.bound;
+          c["holds"] = r.holds;
+          c["runs"] = r.runs.size();
+          c["max_ratio"] = r.max_ratio;
+          c.update(fit_json(r.fit));
+          c["bound_exponent"] = r.bound_exponent;
+          c["skipped"] = r.skipped;
+          c["families"] = nlohmann::json::array();
+          for (const auto& g : r.families) {
+            nlohmann::json fj{{"family", g.family},         {"runs", g.runs},   {"max_ratio", g.max_ratio},
+                              {"x_min", g.x_min},           {"x_max", g.x_max}, {"max_scaled", g.max_scaled},
+                              {"exceeds_bound_exponent", g.exceeds_bound_exponent}};
+            fj.update(fit_json(g.fit));
+            c["families"].push_back(fj);
+          }
+          c["violations"] = nlohmann::json::array();
+          for (const auto& run : r.runs)
+            if (!run.holds)
+              c["violations"].push_back({{"family", run.family}, {"size", run.size}, {"seed", run.seed},
+                                         {"strategy", run.strategy}, {"observed", run.observed}, {"bound", run.bound},
+                                         {"valid", run.valid}, {"note", run.note}, {"world", run.world_tilt}});
+          if (!r.note.empty()) c["note"] = r.note;
+          j["checkers"].push_back(c);
+        }
+        return j;
+      },
+      progress);
+  return to_python(j);
+}
+
+// `tiltlab check worst --json` (built in src/cli/cmd_check.cpp), with the worst worlds.
+py::tuple check_worst(const std::string& objective_name, const std::string& strategy_name, std::pair<int, int> sizes,
+                      int iterations, std::uint64_t seed, double exponent, std::uint64_t max_nodes, double max_seconds,
+                      const py::object& progress) {
+  const auto objective = checkers::parse_worst_objective(objective_name);
+  if (!objective) throw InputError("objective", 0, 0, "unknown objective '" + objective_name + "'");
+  const auto strategy = plan::parse_pair_strategy(strategy_name);
+  if (!strategy) throw InputError("strategy", 0, 0, "unknown pair strategy '" + strategy_name + "'");
+  const auto [lo, hi] = sizes;
+  if (lo < 1 || hi < lo) throw InputError("sizes", 0, 0, "expected (a, b) with 1 <= a <= b");
+  if (hi > 64) throw InputError("sizes", 0, 0, "the worst-case search takes boxes up to 64 x 64");
+  if (iterations < 0) throw InputError("iterations", 0, 0, "expected iterations >= 0");
+  const Limits limits = make_limits(max_nodes, 0, max_seconds);
+  const bool ab = objective_name.rfind("collect_ab", 0) == 0;
+  auto [j, worlds] = run_interruptible(
+      [&](const std::atomic<bool>&) {
+        std::vector<PyWorld> worlds;
+        std::vector<double> xs, ys;
+        nlohmann::json j;
+        j["objective"] = objective_name;
+        if (ab) j["strategy"] = strategy_name;
+        j["iterations"] = iterations;
+        j["seed"] = seed;
+        j["exponent"] = exponent;
+        j["worlds"] = nlohmann::json::array();
+        for (int side = lo; side <= hi; ++side) {
+          checkers::WorstOptions o;
+          o.width = o.height = side;
+          o.objective = *objective;
+          o.strategy = *strategy;
+          o.exponent = exponent;
+          o.iterations = iterations;
+          o.seed = seed;
+          o.limits = limits;
+          auto r = checkers::worst_search(o);
+          if (!r.valid) throw std::runtime_error("the worst world's plan fails validation; please report");
+          const auto n = static_cast<std::int64_t>(side) * side;
+          const double f = static_cast<double>(r.free_cells);
+          j["worlds"].push_back({{"side", side},        {"n", n},           {"free_cells", r.free_cells},
+                                 {"commands", r.commands}, {"score", r.score}, {"cerny", (f - 1) * (f - 1)},
+                                 {"cubic_bound", (f * f * f - f) / 6},       {"valid", r.valid}, {"optimal", r.optimal}});
+          if (r.commands > 0) xs.push_back(static_cast<double>(n)), ys.push_back(static_cast<double>(r.commands));
+          worlds.push_back({std::move(r.world), "worst " + objective_name + " " + std::to_string(side) + "x" + std::to_string(side), {}});
+        }
+        j.update(fit_json(checkers::fit_log_log(xs, ys)));
+        j["bound_exponent"] = 3;
+        return std::make_pair(std::move(j), std::move(worlds));
+      },
+      progress);
+  return py::make_tuple(to_python(j), py::cast(std::move(worlds)));
+}
+
+}  // namespace
+
+void bind_questions(py::module_& m) {
+  m.def("analyze", &analyze, py::arg("world"), py::arg("model"), py::arg("max_nodes"), py::arg("max_memory_mb"),
+        py::arg("max_seconds"), py::arg("progress"));
+  m.def("smt", &smt, py::arg("world"), py::arg("goal"), py::arg("model"), py::arg("particle"), py::arg("cell"),
+        py::arg("target"), py::arg("max_horizon"), py::arg("max_seconds"), py::arg("max_memory_mb"), py::arg("prune"),
+        py::arg("smt2"), py::arg("progress"));
+  m.def("reduce", &reduce, py::arg("formula"), py::arg("variables"), py::arg("assignment"));
+  m.def("verify", &verify, py::arg("formula"), py::arg("variables"), py::arg("max_nodes"), py::arg("max_memory_mb"),
+        py::arg("max_seconds"), py::arg("progress"));
+  m.def("generate", &generate_world, py::arg("family"), py::arg("size"), py::arg("seed"), py::arg("loops"),
+        py::arg("density"), py::arg("target"));
+  m.def("family_names", [] { return generate::family_names(); });
+  m.def("check_bounds", &check_bounds, py::arg("families"), py::arg("checkers"), py::arg("sizes"), py::arg("seeds"),
+        py::arg("quick"), py::arg("max_seconds"), py::arg("progress"));
+  m.def("checker_names", [] { return checkers::checker_names(); });
+  m.def("check_worst", &check_worst, py::arg("objective"), py::arg("strategy"), py::arg("sizes"), py::arg("iterations"),
+        py::arg("seed"), py::arg("exponent"), py::arg("max_nodes"), py::arg("max_seconds"), py::arg("progress"));
+}
+
+}  // namespace tilt::python

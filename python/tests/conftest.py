@@ -1,0 +1,30 @@
+"""Shared helpers of the pytest suites: where the program, the sources and the shared
+worlds are (CTest sets TILTLAB_EXE, TILT_SOURCE_DIR and TILT_SHARED_DIR), and running the
+program for the differential tests (the package must give the program's answers)."""
+import json
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+SOURCE = pathlib.Path(os.environ.get("TILT_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+SHARED = pathlib.Path(os.environ.get("TILT_SHARED_DIR", SOURCE.parent / "shared"))
+EXE = os.environ.get("TILTLAB_EXE", str(SOURCE / "build" / "tiltlab"))
+DEFAULT = SOURCE / "instances" / "default.tilt"
+BECKER = sorted((SHARED / "worlds" / "becker").glob("becker_map*.map"))
+
+
+def run_program(*args, expect_codes=(0, 10, 20, 30)):
+    """Runs `tiltlab ARGS --json` and returns the JSON object it prints."""
+    r = subprocess.run([EXE, *map(str, args), "--json"], capture_output=True, text=True, timeout=600)
+    assert r.returncode in expect_codes, r.stderr
+    return json.loads(r.stdout)
+
+
+def without(d, *keys):
+    """A copy of a JSON object without the (timing) fields that differ between runs."""
+    return {k: v for k, v in d.items() if k not in keys}
+
+
+needs_becker = pytest.mark.skipif(not BECKER, reason="the shared becker maps are not beside the checkout")

@@ -1,0 +1,109 @@
+"""The questions give the program's --json objects (timings aside), and every plan they
+return replays under the package's own simulate."""
+import pytest
+
+import tiltlab
+from conftest import DEFAULT, SOURCE, run_program, without
+
+HARD = SOURCE / "instances" / "hardness"
+IMPOSSIBLE = sorted((SOURCE / "instances" / "impossible").glob("*.tilt"))
+
+
+def facts_without_seconds(d):
+    d = dict(d)
+    d["facts"] = without(d["facts"], "seconds")
+    return d
+
+
+@pytest.mark.parametrize("path,args", [(DEFAULT, []), (DEFAULT, ["--model", "maximal"]),
+                                       *[(p, []) for p in IMPOSSIBLE[:4]]])
+def test_analyze_matches_the_program(path, args):
+    kw = dict(zip([a.lstrip("-") for a in args[::2]], args[1::2]))
+    r = tiltlab.analyze(tiltlab.load(path), **kw)
+    cli = run_program("analyze", path, *args)
+    assert facts_without_seconds(r.to_dict()) == facts_without_seconds(cli)
+    if r.plan is not None:
+        assert r.verified and tiltlab.simulate(tiltlab.load(path), r.plan, **kw).collected
+
+
+def test_analyze_limits_are_reported():
+    r = tiltlab.analyze(tiltlab.load(DEFAULT), max_nodes=5, max_memory_mb=64, max_seconds=9)
+    assert r.limits == {"max_nodes": 5, "max_memory_mb": 64, "max_seconds": 9}
+
+
+SMT_DROP = ("seconds", "horizons", "solver_stats", "peak_memory_mb")
+
+
+@pytest.mark.parametrize("kw,args", [
+    (dict(max_horizon=12), ["--max-horizon", "12"]),
+    (dict(goal="occupy", cell=(10, 7), max_horizon=10), ["--goal", "occupy", "--cell", "10,7", "--max-horizon", "10"]),
+    (dict(model="maximal", max_horizon=8), ["--model", "maximal", "--max-horizon", "8"]),
+])
+def test_smt_matches_the_program(kw, args):
+    r = tiltlab.smt(tiltlab.load(DEFAULT), **kw)
+    cli = run_program("smt", DEFAULT, *args)
+    assert without(r.to_dict(), *SMT_DROP) == without(cli, *SMT_DROP)
+    assert [h["answer"] for h in r.horizons] == [h["answer"] for h in cli["horizons"]]
+    if r.result == "found":
+        assert r.verified
+
+
+def test_smt_reach_and_smt2():
+    w = tiltlab.load(DEFAULT)
+    goal = tiltlab.simulate(w, "rrdd")
+    target = w.with_particles(goal.final_array)
+    r = tiltlab.smt(w, goal="reach", target=target, max_horizon=4, smt2=True)
+    assert r.result == "found" and r.length <= 4 and "(check-sat)" in r.smt2
+
+
+@pytest.mark.parametrize("name", ["chain4_sat", "php2_2_sat", "rand3_n4_s1"])
+def test_reduce_matches_the_program(tmp_path, name):
+    cnf = HARD / f"{name}.cnf"
+    r = tiltlab.reduce(str(cnf))
+    cli = run_program("reduce", cnf, "-o", tmp_path / "w.tilt")
+    assert r.to_dict() == without(cli, "world")
+    assert r.world == tiltlab.load(tmp_path / "w.tilt")
+    assert r.world.designated == tuple(r.designated)
+
+
+def test_reduce_with_an_assignment_gives_a_validated_delivering_plan(tmp_path):
+    cnf = HARD / "chain4_sat.cnf"
+    v = tiltlab.verify(str(cnf))
+    assert v.verdict == "satisfiable" and v.agree and v.verified
+    assignment = v.decoded_assignment
+    r = tiltlab.reduce(str(cnf), assignment=assignment)
+    cli = run_program("reduce", cnf, "-o", tmp_path / "w.tilt", "--assignment", assignment)
+    assert r.to_dict() == without(cli, "world")
+    assert r.satisfied and r.verified
+    # Clauses as lists give the same reduction as the file.
+    clauses = [[int(t) for t in line.split()[:-1]] for line in cnf.read_text().splitlines()
+               if line.strip() and line.split()[0] not in ("c", "p", "%", "0")]
+    same = tiltlab.reduce(clauses, variables=r.variables)
+    assert same.world == r.world
+
+
+@pytest.mark.parametrize("name", ["chain4_sat", "chain4_unsat", "php2_2_sat"])
+def test_verify_matches_the_program(name):
+    cnf = HARD / f"{name}.cnf"
+    r = tiltlab.verify(str(cnf))
+    cli = run_program("reduce", cnf, "--verify")
+    drop = ("seconds", "memory_mb")
+    assert without(r.to_dict(), *drop) == without(cli, *drop)
+
+
+def test_check_bounds_matches_the_program():
+    kw = dict(checkers=["theorem4_sticky", "theorem1_pair"], sizes=(5, 6), seeds=1)
+    r = tiltlab.check_bounds(**kw)
+    cli = run_program("check", "bounds", "--checker", "theorem4_sticky,theorem1_pair", "--sizes", "5..6", "--seeds", "1")
+    assert r.to_dict() == cli
+    assert r.holds
+    assert set(tiltlab.checker_names()) >= {"theorem1_pair", "theorem4_sticky"}
+
+
+def test_check_worst_matches_the_program():
+    r = tiltlab.check_worst(sizes=(3, 4), iterations=30, seed=2)
+    cli = run_program("check", "worst", "--sizes", "3..4", "--iterations", "30", "--seed", "2")
+    assert r.to_dict() == cli
+    assert [w.shape for w in r.worlds] == [(3, 3), (4, 4)]
+    for w, row in zip(r.worlds, r.worlds and r.to_dict()["worlds"]):
+        assert w.free_cells == row["free_cells"]
