@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -351,8 +352,12 @@ void bind_world(py::module_& m) {
       .def("with_particles",
            [](const PyWorld& pw, const py::object& cells) {
              PyWorld out{pw.world, pw.name, {}};
-             out.world.set_designated(std::nullopt);
-             out.world.set_particles(cells_from(pw.world, cells, "particles"));
+             const auto d = pw.world.designated();
+             auto particles = cells_from(pw.world, cells, "particles");
+             const bool keep = d && std::find(particles.begin(), particles.end(), *d) != particles.end();
+             out.world.set_designated(std::nullopt);  // it must stay a particle's cell
+             out.world.set_particles(std::move(particles));
+             if (keep) out.world.set_designated(d);
              return out;
            },
            py::arg("particles"))

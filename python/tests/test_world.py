@@ -144,3 +144,11 @@ def test_metadata_and_designated(tmp_path):
     assert w.designated == (1, 1)
     assert w.metadata == {"note": "hello"}
     assert "World" in repr(w)
+
+
+def test_with_particles_keeps_the_designated_particle_when_it_stays(tmp_path):
+    p = tmp_path / "d.tilt"
+    p.write_text("; deliver 1,1\n#####\n#oo.#\n#####\n")
+    w = tiltlab.load(p)
+    assert w.with_particles([(1, 1), (3, 1)]).designated == (1, 1)
+    assert w.with_particles([(2, 1)]).designated is None
