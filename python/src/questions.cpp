@@ -134,6 +134,7 @@ py::object smt(const PyWorld& pw, const std::string& goal_name, const Model& mod
   }
   if (*kind == GoalKind::Reach) {
     if (target.is_none()) throw InputError("target", 0, 0, "goal 'reach' needs target= (a World whose particles are the goal)");
+    if (!py::isinstance<PyWorld>(target)) throw InputError("target", 0, 0, "expected a World whose particles are the goal");
     const World& t = target.cast<const PyWorld&>().world;
     if (t.width() != w.width() || t.height() != w.height() || t.layers() != w.layers())
       throw InputError("target", 0, 0, "the goal world's size differs from the world's");

@@ -81,6 +81,7 @@ def test_bad_text_and_plan_locations():
     lambda w: tiltlab.smt(w, goal="escape"),
     lambda w: tiltlab.smt(w, goal="occupy"),
     lambda w: tiltlab.smt(w, goal="deliver"),
+    lambda w: tiltlab.smt(w, goal="reach", target="world.tilt"),
     lambda w: tiltlab.reduce([[1, 0]]),
     lambda w: tiltlab.reduce("/nonexistent.cnf"),
     lambda w: tiltlab.reduce([[1, -2]], assignment="1 x"),
