@@ -105,6 +105,19 @@ auto run_interruptible(Work work, const py::object& progress) {
   return std::move(*result);
 }
 
+/// Seconds the last library call (the search itself, without the binding's work around
+/// it) took; bench/python_overhead.py subtracts it from the whole Python call.
+inline std::atomic<double> last_search_seconds{0};
+
+/// Calls `f()` and records its duration in last_search_seconds.
+template <class F>
+auto timed(F f) {
+  const auto start = std::chrono::steady_clock::now();
+  auto r = f();
+  last_search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
 void bind_world(py::module_& m);
 void bind_questions(py::module_& m);
 

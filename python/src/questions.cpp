@@ -69,7 +69,7 @@ py::object analyze(const PyWorld& pw, const Model& model, std::uint64_t max_node
   const Limits limits = make_limits(max_nodes, max_memory_mb, max_seconds);
   const nlohmann::json j = run_interruptible(
       [&](const std::atomic<bool>&) {
-        const analysis::Analysis a = analysis::analyze(w, model, limits);
+        const analysis::Analysis a = timed([&] { return analysis::analyze(w, model, limits); });
         std::optional<bool> verified;
         if (a.plan) {
           const auto v = checkers::validate(w, model, *a.plan, Goal{});
@@ -528,6 +528,8 @@ void bind_questions(py::module_& m) {
   m.def("check_bounds", &check_bounds, py::arg("families"), py::arg("checkers"), py::arg("sizes"), py::arg("seeds"),
         py::arg("quick"), py::arg("max_seconds"), py::arg("progress"));
   m.def("checker_names", [] { return checkers::checker_names(); });
+  m.def("_last_search_seconds", [] { return last_search_seconds.load(); },
+        "Seconds the last analyze/collect library call took (for bench/python_overhead.py)");
   m.def("check_worst", &check_worst, py::arg("objective"), py::arg("strategy"), py::arg("sizes"), py::arg("iterations"),
         py::arg("seed"), py::arg("exponent"), py::arg("max_nodes"), py::arg("max_seconds"), py::arg("progress"));
 }
