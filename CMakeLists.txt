@@ -51,6 +51,7 @@ add_subdirectory(src/tilt/smt)
 add_subdirectory(src/tilt/generate)
 add_subdirectory(src/tilt/render)
 add_subdirectory(reductions)
+add_subdirectory(src/tilt/experiments)
 add_subdirectory(src/cli)
 
 if(TILT_BUILD_TESTS)

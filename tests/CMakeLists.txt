@@ -14,7 +14,7 @@ function(tilt_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(part core io checkers analysis geometry plan smt generate render reductions cli limits)
+foreach(part core io checkers analysis geometry plan smt generate render reductions cli limits bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -73,3 +73,34 @@ TEST(Progress, AlwaysModeDrawsAndErases) {
   EXPECT_EQ(draws, 1u);
   std::fclose(f);
 }
+
+TEST(Progress, SweepLineHasDoneTotalFailuresAndTimeLeft) {
+  ProgressState s;
+  s.nodes = 21;
+  s.total = 84;
+  s.failed = 2;
+  EXPECT_EQ(format_progress("bench", s, 30.0), "[bench] 21/84 done (25%), 2 failed, ETA 1m30s, 30.0s");
+  s.nodes = 84;
+  EXPECT_EQ(format_progress("bench", s, 30.0), "[bench] 84/84 done (100%), 2 failed, 30.0s");  // nothing left
+}
+
+TEST(Progress, LinesModeWritesPlainLinesOffATerminal) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  {
+    Progress p("bench", Progress::Mode::Lines, f, 0.0);
+    EXPECT_TRUE(p.enabled());
+    ProgressState s;
+    s.total = 4;
+    for (std::uint64_t i = 1; i <= 2; ++i) {
+      s.nodes = i;
+      p.update(s);
+      p.draw();
+    }
+  }
+  const std::string out = read_all(f);
+  EXPECT_EQ(out.find('\r'), std::string::npos) << out;  // no in-place redraws, no erasing
+  EXPECT_NE(out.find("[bench] 2/4 done (50%), 0 failed"), std::string::npos) << out;
+  EXPECT_EQ(out.back(), '\n');
+  std::fclose(f);
+}

@@ -27,6 +27,23 @@ std::string compact_count(double v) {
 std::string format_progress(const std::string& label, const ProgressState& s, double seconds) {
   std::string line = "[" + label + "]";
   if (!s.note.empty()) line += " " + s.note;
+  if (s.total) {
+    char buf[96];
+    const double total = static_cast<double>(*s.total), done = static_cast<double>(s.nodes);
+    std::snprintf(buf, sizeof buf, " %llu/%llu done (%.0f%%), %llu failed", static_cast<unsigned long long>(s.nodes),
+                  static_cast<unsigned long long>(*s.total), total > 0 ? 100 * done / total : 100.0,
+                  static_cast<unsigned long long>(s.failed));
+    line += buf;
+    if (done > 0 && done < total) {
+      const double left = seconds / done * (total - done);
+      if (left < 60) std::snprintf(buf, sizeof buf, ", ETA %.0fs", left);
+      else if (left < 7200) std::snprintf(buf, sizeof buf, ", ETA %.0fm%02.0fs", std::floor(left / 60), std::fmod(left, 60));
+      else std::snprintf(buf, sizeof buf, ", ETA %.0fh%02.0fm", std::floor(left / 3600), std::floor(std::fmod(left, 3600) / 60));
+      line += buf;
+    }
+    std::snprintf(buf, sizeof buf, ", %.1fs", seconds);
+    return line + buf;
+  }
   line += " nodes " + compact_count(static_cast<double>(s.nodes));
   line += " depth " + std::to_string(s.depth);
   if (s.lower || s.upper) {
@@ -43,8 +60,9 @@ std::string format_progress(const std::string& label, const ProgressState& s, do
 Progress::Progress(std::string label, Mode mode, std::FILE* out, double interval_seconds)
     : label_(std::move(label)),
       out_(out),
-      enabled_(mode == Mode::Always ||
+      enabled_(mode == Mode::Always || (mode == Mode::Lines && !progress_quiet() && out != nullptr) ||
                (mode == Mode::Auto && !progress_quiet() && out != nullptr && ::isatty(::fileno(out)))),
+      lines_(mode == Mode::Lines),
       start_(std::chrono::steady_clock::now()),
       last_(start_),
       interval_(interval_seconds) {}
@@ -75,13 +93,14 @@ void Progress::draw() {
   if (!enabled_) return;
   last_ = std::chrono::steady_clock::now();
   double secs = std::chrono::duration<double>(last_ - start_).count();
-  std::fprintf(out_, "\r%s\x1b[K", format_progress(label_, state_, secs).c_str());
+  if (lines_) std::fprintf(out_, "%s\n", format_progress(label_, state_, secs).c_str());
+  else std::fprintf(out_, "\r%s\x1b[K", format_progress(label_, state_, secs).c_str());
   std::fflush(out_);
   drawn_ = true;
 }
 
 void Progress::finish() {
-  if (enabled_ && drawn_) {
+  if (enabled_ && drawn_ && !lines_) {
     std::fprintf(out_, "\r\x1b[K");
     std::fflush(out_);
   }

@@ -24,6 +24,10 @@ struct ProgressState {
   std::optional<std::uint64_t> lower;    ///< proven lower bound
   std::optional<std::uint64_t> upper;    ///< best plan length so far
   std::string note;                      ///< short free text (e.g. "map 07", "strategy first")
+  /// A sweep of `total` runs (`nodes` of them done, `failed` of those failed): the line
+  /// shows done/total, failures and the time left instead of nodes, depth and rate.
+  std::optional<std::uint64_t> total;
+  std::uint64_t failed = 0;
 };
 
 /// "12.3k", "4.5M": compact counts for the line.
@@ -36,7 +40,8 @@ std::string format_progress(const std::string& label, const ProgressState& s, do
 class Progress {
  public:
   /// Auto: draw only when `out` is a terminal and not quiet. Always: draw regardless (tests).
-  enum class Mode { Auto, Always, Never };
+  /// Lines: unless quiet, one plain line per interval (logs of batch jobs, not a terminal).
+  enum class Mode { Auto, Always, Never, Lines };
   /// A reporter called `label` (e.g. "exact", "experiment").
   explicit Progress(std::string label, Mode mode = Mode::Auto, std::FILE* out = stderr,
                     double interval_seconds = 0.2);
@@ -63,6 +68,7 @@ class Progress {
   std::string label_;
   std::FILE* out_;
   bool enabled_;
+  bool lines_;
   bool drawn_ = false;
   std::uint32_t calls_ = 0;
   std::chrono::steady_clock::time_point start_, last_;
