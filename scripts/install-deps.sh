@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libcairo2-dev libpng-dev
+  libopenmpi-dev openmpi-bin
 )
 # Extras for the browser test of the replay page (scripts/test.sh passes --browser).
 if [[ "${1:-}" == "--browser" ]]; then
