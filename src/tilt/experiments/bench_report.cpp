@@ -139,7 +139,7 @@ void draw_report_plots(const std::vector<json>& rows, const std::string& prefix)
     }
     render::Plot plot(720, 460);
     plot.set_title("Performance profile (Dolan-More) over " + std::to_string(problems.size()) + " problems");
-    plot.set_x_label("tau: time within this factor of the fastest (log scale)");
+    plot.set_x_label("tau: time within this factor of the fastest algorithm's");
     plot.set_y_label("fraction of problems solved");
     plot.set_log_x(true);
     plot.set_legend(render::LegendPosition::BottomRight);
@@ -153,8 +153,8 @@ void draw_report_plots(const std::vector<json>& rows, const std::string& prefix)
       tau_max = std::max(tau_max, q * 1.5);
     }
     const double n = static_cast<double>(std::max<std::size_t>(1, problems.size()));
-    for (const auto& a : algorithms) {
-      auto& q = ratios[a];
+    for (std::size_t s = 0; s < algorithms.size(); ++s) {
+      auto& q = ratios[algorithms[s]];
       std::sort(q.begin(), q.end());
       std::vector<double> xs{1}, ys{0};
       for (std::size_t k = 0; k < q.size(); ++k) {  // a step up at each ratio
@@ -165,7 +165,9 @@ void draw_report_plots(const std::vector<json>& rows, const std::string& prefix)
       }
       xs.push_back(tau_max);
       ys.push_back(ys.back());
-      plot.add_series(a, xs, ys, render::SeriesStyle::Line);
+      // Earlier algorithms drawn wider, so that equal profiles stay visible under later ones.
+      plot.add_series(algorithms[s], xs, ys, render::SeriesStyle::Line).line_width =
+          1.6 + 1.1 * static_cast<double>(algorithms.size() - 1 - s);
     }
     plot.set_x_range(1, tau_max);
     plot.set_y_range(0, 1.05);
@@ -190,7 +192,8 @@ void draw_report_plots(const std::vector<json>& rows, const std::string& prefix)
     render::Plot plot(std::max(720.0, 26.0 * static_cast<double>(worlds.size()) + 160), 460);
     plot.set_title("Plan length / best known length, per world (by free cells)");
     plot.set_y_label("length ratio to the best (1 = best)");
-    plot.set_x_label(worlds.size() <= 60 ? "world" : "world (by free cells)");
+    plot.set_x_label(std::string(worlds.size() <= 60 ? "world" : "world number, by free cells") +
+                     " (no marker: the algorithm found no plan)");
     if (worlds.size() <= 60) plot.set_x_tick_labels(ticks);
     plot.set_legend(render::LegendPosition::TopLeft);
     double top = 1.1;
