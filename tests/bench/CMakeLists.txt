@@ -1,3 +1,9 @@
 # The sweep runner (src/tilt/experiments): rows, inputs, child processes.
 tilt_add_test(test_bench SOURCES bench_rows_test.cpp bench_inputs_test.cpp child_pool_test.cpp bench_runner_test.cpp
   LIBS tilt_experiments tilt_io tilt_generate nlohmann_json::nlohmann_json)
+# The fake sweep as a program, for the test that runs it under mpirun.
+add_executable(bench_fake_sweep fake_sweep.cpp)
+target_include_directories(bench_fake_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_fake_sweep PRIVATE tilt_experiments tilt_core)
+add_dependencies(test_bench bench_fake_sweep)
+target_compile_definitions(test_bench PRIVATE BENCH_FAKE_SWEEP="$<TARGET_FILE:bench_fake_sweep>" TILT_MPIEXEC="${TILT_MPIEXEC}")

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 
 #include "tilt/core/input_error.hpp"
 #include "tilt/experiments/bench.hpp"
 #include "tilt/experiments/bench_rows.hpp"
+#include "bench/fake_runs.hpp"
 
 using nlohmann::json;
 using namespace tilt;
@@ -18,36 +18,10 @@ using namespace tilt::experiments;
 
 namespace {
 
-// A stand-in for plan::collect: a deterministic answer from the world and settings;
-// algorithm "crash" dies in the run's process, "flaky" dies unless a marker file exists.
-RunKind fake_runs(const std::string& marker = "") {
-  RunKind k;
-  k.check = [](const std::string& a) {
-    if (a != "one" && a != "two" && a != "crash" && a != "flaky") throw InputError("--algorithms", 0, 0, "unknown '" + a + "'");
-  };
-  k.run = [marker](const World& w, const RunSpec& r, const BenchSettings&) {
-    if (r.algorithm == "crash" || (r.algorithm == "flaky" && !std::filesystem::exists(marker))) std::raise(SIGSEGV);
-    const std::size_t len = static_cast<std::size_t>(w.free_count()) % 5 + r.seed + (r.algorithm == "two" ? 1 : 0);
-    json j;
-    j["status"] = "found";
-    j["length"] = len;
-    j["plan"] = std::string(len, r.model == "maximal" ? 'r' : 'u');
-    j["verified"] = true;
-    j["seconds"] = 0.001 * static_cast<double>(len);
-    j["algorithm"] = "not-the-key";  // a run may not rename its row
-    return j;
-  };
-  return k;
-}
+using tilt::test::fake_runs;
+using tilt::test::fake_settings;
 
-BenchSettings settings(std::vector<std::string> algorithms) {
-  BenchSettings s;
-  s.inputs = {"maze:2..4", "comb:3"};
-  s.algorithms = std::move(algorithms);
-  s.models = {"discrete", "maximal"};
-  s.seeds = {1, 2};
-  return s;
-}
+BenchSettings settings(std::vector<std::string> algorithms) { return fake_settings(std::move(algorithms)); }
 
 class BenchRunner : public ::testing::Test {
  protected:
@@ -172,4 +146,31 @@ TEST_F(BenchRunner, BadOptionsFailBeforeAnyRun) {
   EXPECT_THROW(run(sweep, {path("r.csv")}, 1, 4, 3), InputError);
   EXPECT_FALSE(std::filesystem::exists(path("r.csv")));
   EXPECT_THROW(merge_rows({path("missing.csv")}, path("m.csv")), InputError);
+}
+
+#include "cli/run_program.hpp"
+
+TEST_F(BenchRunner, MpiRanksGiveTheSameFileAsOneProcess) {
+  if (std::string(TILT_MPIEXEC).empty()) GTEST_SKIP() << "built without MPI";
+  const auto serial = tilt::test::run_program({BENCH_FAKE_SWEEP, path("serial.csv")});
+  ASSERT_EQ(serial.exit_code, 0) << serial.err;
+  const auto mpi = tilt::test::run_program({TILT_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
+                                            BENCH_FAKE_SWEEP, path("mpi.csv")}, 120);
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
+  const auto rows = read_rows(path("serial.csv"));
+  ASSERT_EQ(rows.size(), 48u);
+  EXPECT_EQ(rows[8]["status"], "crashed");  // a crash in a rank's run is its row, not the rank's end
+  const auto mpi_rows = read_rows(path("mpi.csv"));
+  ASSERT_EQ(mpi_rows.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {  // a crashed run's seconds are measured: the rest is equal
+    json a = rows[k], b = mpi_rows[k];
+    a.erase("seconds");
+    b.erase("seconds");
+    EXPECT_EQ(a, b) << "row " << k;
+  }
+  // Rank 0 resumes as a single process does: nothing is left to run.
+  const auto again = tilt::test::run_program({TILT_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
+                                              BENCH_FAKE_SWEEP, path("serial.csv")}, 120);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(read_rows(path("serial.csv")), rows);
 }
