@@ -1,6 +1,8 @@
 // Bench rows: CSV and JSON Lines round trips (nulls, empty texts, quoting), resume keys,
 // cut-off last lines and files of another schema.
 #include <gtest/gtest.h>
+
+#include "cli/run_program.hpp"
 #include <unistd.h>
 
 #include <filesystem>
@@ -43,16 +45,10 @@ json sample_row(int k) {
   return r;
 }
 
-class BenchRows : public ::testing::Test {
+class BenchRows : public tilt::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("bench_rows_" + std::to_string(getpid()) + "_" +
-                                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
+  BenchRows() : ScratchDirTest("bench_rows_") {}
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::filesystem::path dir_;
 };
 
 }  // namespace

@@ -2,6 +2,8 @@
 // rows serially, with --jobs 3 and as three shards merged; resuming after a cut-off file;
 // crashed runs as rows and --retry-failed; two outputs at once.
 #include <gtest/gtest.h>
+
+#include "cli/run_program.hpp"
 #include <unistd.h>
 
 #include <filesystem>
@@ -23,14 +25,9 @@ using tilt::test::fake_settings;
 
 BenchSettings settings(std::vector<std::string> algorithms) { return fake_settings(std::move(algorithms)); }
 
-class BenchRunner : public ::testing::Test {
+class BenchRunner : public tilt::test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("bench_runner_" + std::to_string(getpid()) + "_" +
-                                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
+  BenchRunner() : ScratchDirTest("bench_runner_") {}
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   BenchSummary run(const Sweep& sweep, std::vector<std::string> outputs, unsigned jobs = 1, unsigned shard = 1,
                    unsigned shards = 1, bool retry = false) {
@@ -43,7 +40,6 @@ class BenchRunner : public ::testing::Test {
     o.retry_failed = retry;
     return run_bench(sweep, o);
   }
-  std::filesystem::path dir_;
 };
 
 }  // namespace
@@ -147,8 +143,6 @@ TEST_F(BenchRunner, BadOptionsFailBeforeAnyRun) {
   EXPECT_FALSE(std::filesystem::exists(path("r.csv")));
   EXPECT_THROW(merge_rows({path("missing.csv")}, path("m.csv")), InputError);
 }
-
-#include "cli/run_program.hpp"
 
 TEST_F(BenchRunner, MpiRanksGiveTheSameFileAsOneProcess) {
   if (std::string(TILT_MPIEXEC).empty()) GTEST_SKIP() << "built without MPI";
