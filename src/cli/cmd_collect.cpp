@@ -100,8 +100,7 @@ void add_collect(CLI::App& app, Runner& run) {
   cmd->add_option("WORLD", o->path, "World file (.tilt, .map, .pbm, .pgm, .png)")->required();
   cmd->add_option("--algorithm", o->algorithm,
                   "auto (exact seeded with greedy on worlds of at most " + std::to_string(plan::auto_exact_cells) +
-                      " free cells, the scale planner above " + std::to_string(plan::auto_scale_cells) +
-                      " (small particles, discrete moves), else greedy), bfs (paper Alg. 1), exact, collect_ab (paper Alg. 2), "
+                      " free cells, else greedy), bfs (paper Alg. 1), exact, collect_ab (paper Alg. 2), "
                       "greedy (fast), beam (thorough), sticky (Theorem 4, large particles), scale (no quadratic tables: "
                       "worlds of 10^5-10^6 cells, small particles, discrete moves)")
       ->check(CLI::IsMember({"auto", "bfs", "exact", "collect_ab", "greedy", "beam", "sticky", "scale"}))

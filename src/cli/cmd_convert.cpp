@@ -29,13 +29,15 @@ int convert(const ConvertOptions& o) {
   if (o.cell_size > 0) wo.cell_size = o.cell_size;
   if (wkt && !(wo.cell_size > 0)) throw InputError("--cell-size", 0, 0, "WKT input needs --cell-size S (S > 0)");
   const World w = load_world(o.in, wo);
+  // The writer's own refusals (e.g. a 3D world as .map) come first, then what it would drop.
+  const MoveKind move = o.move == "maximal" ? MoveKind::Maximal : MoveKind::Discrete;
+  if (*f != io::Format::Synchro) (void)io::format_world(w, *f, move, o.out);
   const auto lost = io::format_losses(w, *f);
   if (!lost.empty() && !o.lossy) {
     std::string what;
     for (const auto& l : lost) what += (what.empty() ? "" : "; ") + l;
     throw InputError(o.out, 0, 0, std::string(io::to_string(*f)) + " cannot hold " + what + " (--lossy writes it anyway)");
   }
-  const MoveKind move = o.move == "maximal" ? MoveKind::Maximal : MoveKind::Discrete;
   io::write_world(w, o.out, f, move);
   if (o.json) {
     nlohmann::json j;

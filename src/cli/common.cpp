@@ -11,6 +11,7 @@
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/outcome_json.hpp"
 #include "tilt/geometry/wkt.hpp"
+#include "tilt/io/file_io.hpp"
 #include "tilt/io/world_io.hpp"
 
 namespace tilt::cli {
@@ -196,8 +197,7 @@ std::size_t parse_frames_every(const std::string& s, std::size_t plan_length) {
 
 void print_json(const nlohmann::json& j) {
   std::cout << j.dump() << "\n";
-  std::cout.flush();
-  if (!std::cout) throw InputError("<stdout>", 0, 0, "cannot write the output (device full or closed?)");
+  io::finish_stdout();
 }
 
 void print_text(const nlohmann::json& j, std::initializer_list<const char*> keys) {
@@ -220,8 +220,7 @@ void print_text(const nlohmann::json& j, std::initializer_list<const char*> keys
     }
     std::cout << "\n";
   }
-  std::cout.flush();
-  if (!std::cout) throw InputError("<stdout>", 0, 0, "cannot write the output (device full or closed?)");
+  io::finish_stdout();
 }
 
 namespace {
@@ -240,15 +239,11 @@ Budget command_budget(const Limits& limits) { return Budget(limits, &interrupted
 void write_text_file(const std::string& path, const std::string& option, const std::string& text) {
   if (path == "-") {
     std::cout << text;
-    std::cout.flush();
-    if (!std::cout) throw InputError(option, 0, 0, "cannot write to stdout");
+    io::finish_stdout();
     return;
   }
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(option, 0, 0, "cannot write '" + path + "'");
-  out << text;
-  out.flush();
-  if (!out) throw InputError(option, 0, 0, "cannot write '" + path + "' (device full?)");
+  (void)option;
+  io::write_output(path, text);
 }
 
 }  // namespace tilt::cli

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/io/file_io.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"tiltlab: steer swarms of particles that share one global command through grid worlds", "tiltlab"};
@@ -52,7 +53,9 @@ int main(int argc, char** argv) {
   }
   tilt::cli::install_interrupt_handler();  // Ctrl-C stops the search; the best answer is printed
   try {
-    return run ? run() : tilt::cli::exit_bad_input;
+    const int rc = run ? run() : tilt::cli::exit_bad_input;
+    tilt::io::finish_stdout();  // output lost to a full or closed stdout is an error, not exit 0
+    return rc;
   } catch (const tilt::InputError& e) {
     std::cerr << e.located() << "\n";
     return tilt::cli::exit_bad_input;

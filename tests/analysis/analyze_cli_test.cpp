@@ -99,13 +99,14 @@ TEST(AnalyzeCli, LimitsGiveUnknownAndExit30) {
   EXPECT_EQ(j["reason"], "limit_reached");
   const auto leaf = shared_path("worlds/leaf/leafBW_8493.map");
   if (leaf) {
-    const auto l = analyze_json({leaf->string(), "--max-memory-mb", "16"}, 30);
+    // Maximal moves: no theorem decides the leaf, so the pair graph is needed.
+    const auto l = analyze_json({leaf->string(), "--model", "maximal", "--max-memory-mb", "16"}, 30);
     EXPECT_EQ(l["facts"]["pair_graph_built"], false);
     EXPECT_EQ(l["limits"]["max_memory_mb"], 16);
   }
   const auto maze = shared_path("worlds/movingai/maze512-1-0.map");
   if (maze) {  // stops by itself within the default memory limit
-    const auto r = run_tiltlab({"analyze", maze->string(), "--json"}, 300);
+    const auto r = run_tiltlab({"analyze", maze->string(), "--model", "maximal", "--json"}, 300);
     EXPECT_FALSE(r.timed_out);
     EXPECT_EQ(r.exit_code, 30) << r.err;
     const auto m = nlohmann::json::parse(r.out);

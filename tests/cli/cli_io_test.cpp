@@ -109,7 +109,7 @@ TEST_F(CliIo, ConvertRoundTripsAndWritesTheDfa) {
   // .map holds neither targets nor particle marks: refused unless --lossy (issue 17).
   const auto refused = run_tiltlab({"convert", in, map});
   EXPECT_EQ(refused.exit_code, 1);
-  EXPECT_NE(refused.err.find("map cannot hold the 1 target cell; 2 particles on 6 free cells"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("map cannot hold the 2 target cells; 2 particles on 6 free cells"), std::string::npos) << refused.err;
   const auto lossy = parse_json(run_tiltlab({"convert", in, map, "--lossy", "--json"}));
   EXPECT_EQ(lossy["dropped"].size(), 2u);
   const auto j = parse_json(run_tiltlab({"info", map, "--json"}));

@@ -47,7 +47,7 @@ TEST_F(CliFrontDoor, HeuristicsCarryAProvenLowerBound) {
   const auto w = write("room.tilt", room);
   for (const char* a : {"greedy", "beam", "collect_ab"}) {
     const auto j = json_of(run_tiltlab({"collect", w, "--algorithm", a, "--json"}), 0);
-    EXPECT_GE(j["lower_bound"].get<int>(), 3) << a;  // the pair merge distance of the corners
+    EXPECT_GE(j["lower_bound"].get<int>(), 3) << a;  // the corners' axis spread and merge distance
     EXPECT_FALSE(j["lower_bound_method"].is_null()) << a;
     EXPECT_EQ(j["optimal"], j["length"] == j["lower_bound"]) << a;
   }
@@ -112,7 +112,6 @@ TEST_F(CliFrontDoor, AnalyzeHelpStatesItsMemoryDefault) {
   const auto j = json_of(run_tiltlab({"analyze", write("room.tilt", room), "--json"}), 10);
   EXPECT_EQ(j["limits"]["max_memory_mb"], 2048);
   EXPECT_EQ(j["answer"], "yes");
-  EXPECT_EQ(j["lower_bound"], 3);
 }
 
 // Text output: seconds with six decimals, booleans spelled true/false.

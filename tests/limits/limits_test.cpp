@@ -85,7 +85,8 @@ TEST(Limits, PairAnalysisMemoryLimit) {
     args.push_back(p);
     mb = "1";
   }
-  args.insert(args.end(), {"--max-memory-mb", mb, "--json"});
+  // Maximal moves: Theorem 1 (discrete moves) does not decide, so the pair graph is needed.
+  args.insert(args.end(), {"--model", "maximal", "--max-memory-mb", mb, "--json"});
   const auto r = tiltlab(args);
   expect_stopped_by_itself(r);
   ASSERT_EQ(r.exit_code, 30) << r.out << r.err;

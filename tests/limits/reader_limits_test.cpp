@@ -96,9 +96,8 @@ TEST(ReaderLimits, FormulasTooLargeForAWorldAreBadInput) {
   EXPECT_NE(r.err.find("widest clause 1000000 literals"), std::string::npos) << r.err;
 }
 
-// Enable when main.cpp calls tilt::io::finish_stdout() after the command (see the issue 24
-// report): today the lost output still exits 0.
-TEST(ReaderLimits, DISABLED_OutputLostOnAFullDeviceIsExit1) {
+// main.cpp calls tilt::io::finish_stdout() after the command: a lost result is exit 1.
+TEST(ReaderLimits, OutputLostOnAFullDeviceIsExit1) {
   const auto world = write_file("w.tilt", "#####\n#.o.#\n#####\n");
   const auto r = tilt::test::run_program({"/bin/sh", "-c", "exec '" + std::string(TILTLAB_EXE) + "' info '" + world + "' > /dev/full"});
   EXPECT_EQ(r.exit_code, 1) << r.err;

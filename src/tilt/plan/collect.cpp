@@ -41,6 +41,13 @@ constexpr std::array<std::pair<Algorithm, std::string_view>, 8> algorithm_table{
 // planner builds no pair graph itself (the table is n² bytes: 16 MB here).
 constexpr std::int32_t pair_bound_cells = 4000;
 
+// Heuristics run without the horizon: the front door drops a plan longer than it afterwards
+// (apply_horizon), so "no plan within the horizon" is said the same way for every planner.
+Limits without_horizon(Limits l) {
+  l.max_horizon = 0;
+  return l;
+}
+
 // Everything one request needs while it runs.
 struct Run {
   const World& world;
@@ -74,7 +81,7 @@ struct Run {
     bo.cell = request.cell;
     Progress progress("greedy", request.progress ? Progress::Mode::Auto : Progress::Mode::Never);
     bo.progress = &progress;
-    auto r = beam_collect_shortened(engine, start, limits, bo);
+    auto r = beam_collect_shortened(engine, start, without_horizon(limits), bo);
     r.algorithm = "greedy";
     r.strategy = "backward";
     return r;
@@ -89,7 +96,7 @@ struct Run {
     to.stop = budget.stop_flag();
     Progress progress("beam", request.progress ? Progress::Mode::Auto : Progress::Mode::Never);
     to.progress = &progress;
-    auto r = thorough_collect(engine, start, limits, to);
+    auto r = thorough_collect(engine, start, without_horizon(limits), to);
     r.algorithm = "beam";
     return r;
   }
@@ -112,7 +119,7 @@ struct Run {
     if (limits.max_seconds > 0) rest.max_seconds = std::max(0.01, limits.max_seconds - graph_seconds);
     GreedyOptions go;
     go.rule = rule;
-    auto r = greedy_collect(engine, start, *pg, rest, go);
+    auto r = greedy_collect(engine, start, *pg, without_horizon(rest), go);
     r.remark("pair graph built in " + format_seconds(graph_seconds) + " s");
     r.seconds = clock.elapsed();
     raise_pair_bound(r, *pg);
@@ -259,7 +266,7 @@ PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
     case Algorithm::CollectAb: {
       const auto s = q.strategy.empty() ? PairStrategy::ConnectToFirst : *parse_pair_strategy(q.strategy);
       const Limits l = budget.stage();
-      auto ab = collect_ab(run.engine, run.start, s, q.seed, l);
+      auto ab = collect_ab(run.engine, run.start, s, q.seed, without_horizon(l));
       out.pairs = ab.pairs.size();
       out.max_pair_commands = ab.max_pair_commands;
       out.seed = q.seed;
@@ -294,7 +301,7 @@ PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
     }
     case Algorithm::Scale: {
       const Limits l = budget.stage();
-      return staged(scale_collect(run.engine, run.start, l), budget, l);
+      return staged(scale_collect(run.engine, run.start, without_horizon(l)), budget, l);
     }
     case Algorithm::Auto: break;
   }
@@ -323,12 +330,6 @@ PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
     PlanResult r = staged(run.exact(el, g.has_plan ? std::optional<Plan>(g.plan) : std::nullopt), whole, el);
     carry_bounds(r, g);  // the exact search's nodes are the ones reported
     return r;
-  }
-  if (run.world.free_count() > auto_scale_cells && !run.model.maximal() && !q.cell) {
-    note = "auto: " + std::to_string(run.world.free_count()) + " free cells > " + std::to_string(auto_scale_cells) +
-           " -> the scale planner";
-    const Limits l = budget.stage();
-    return staged(scale_collect(run.engine, run.start, l), budget, l);
   }
   note = "auto: " + std::to_string(run.world.free_count()) + " free cells > " + std::to_string(auto_exact_cells) + " -> greedy";
   std::string fallback;

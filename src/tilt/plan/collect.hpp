@@ -64,9 +64,6 @@ struct CollectResult : PlanResult {
 inline constexpr double auto_exact_seconds = 60;
 /// Worlds up to this many free cells go to the exact solver under `auto`.
 inline constexpr std::int32_t auto_exact_cells = 120;
-/// Worlds of more free cells (small particles, discrete moves) go to the scale planner
-/// under `auto` (no quadratic tables; docs/algorithms.md "The scale planner").
-inline constexpr std::int32_t auto_scale_cells = 20000;
 
 /// Answers the collection question. Throws InputError for a request that does not fit the
 /// world or model (one line, naming the option), std::runtime_error if a plan fails the
