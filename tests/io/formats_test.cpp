@@ -97,6 +97,11 @@ TEST(MapFormat, ReadsHeaderCrlfAndSwampWater) {
   EXPECT_EQ(b.free_count(), 3);  // S and W blocked
   // width before height is accepted too
   EXPECT_EQ(io::parse_map("type octile\nwidth 3\nheight 1\nmap\n.@.\n", "m.map").free_count(), 2);
+  // Leading zeros are not digits of size (issue 24: "height 0000000002" was called absurd).
+  const World z = io::parse_map("type octile\nheight 0000000002\nwidth 02\nmap\n..\n..\n", "z.map");
+  EXPECT_EQ(z.height(), 2);
+  EXPECT_EQ(z.width(), 2);
+  EXPECT_EQ(io::parse_pnm("P1\n0002 01\n0 1\n", "z.pbm").width(), 2);
 }
 
 TEST(MapFormat, RoundTrips2DFreeSpace) {
