@@ -16,6 +16,8 @@ namespace {
 
 // Share of the budget the pair graph may take (it is skipped when it does not fit).
 constexpr double pair_graph_share = 0.15;
+// The pair graph's memory when the caller sets no limit.
+constexpr std::uint64_t pair_graph_memory_mb = 1024;
 // Share of the budget the exact solver gets on the whole start (small worlds).
 constexpr double exact_share = 0.5;
 // The exact solver's quadruple table on the whole start only up to this many free cells
@@ -119,8 +121,9 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   std::optional<analysis::PairGraph> pairs;
   if (!halted() && (world.free_count() <= thorough_pair_cells || (!result.has_plan && !options.cell))) {
     show("pair graph");
-    pairs = analysis::build_pair_graph(world, engine.model().move,
-                                       within(result.has_plan ? pair_graph_share * budget : left()));
+    Limits pl = within(result.has_plan ? pair_graph_share * budget : left());
+    if (!pl.max_memory_mb) pl.max_memory_mb = pair_graph_memory_mb;  // 100,000-cell maps would need 10 GiB
+    pairs = analysis::build_pair_graph(world, engine.model().move, pl);
     if (pairs) {
       const auto lb = max_merge_distance(*pairs, dense_cells(world, start));
       if (lb < 0) {
