@@ -30,5 +30,7 @@ void add_check(CLI::App& app, Runner& run);
 void add_collect(CLI::App& app, Runner& run);
 /// `tiltlab reduce`: 3SAT -> full-tilt gadget worlds and their verification (cmd_reduce.cpp).
 void add_reduce(CLI::App& app, Runner& run);
+/// `tiltlab bench`, `bench merge|sbatch|report`: sweeps over many worlds (cmd_bench.cpp).
+void add_bench(CLI::App& app, Runner& run);
 
 }  // namespace tilt::cli

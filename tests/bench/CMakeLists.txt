@@ -7,3 +7,8 @@ target_include_directories(bench_fake_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_fake_sweep PRIVATE tilt_experiments tilt_core)
 add_dependencies(test_bench bench_fake_sweep)
 target_compile_definitions(test_bench PRIVATE BENCH_FAKE_SWEEP="$<TARGET_FILE:bench_fake_sweep>" TILT_MPIEXEC="${TILT_MPIEXEC}")
+# The program as a process (serial, --jobs, shards, MPI, resuming, report).
+if(TARGET tiltlab)
+  tilt_add_cli_test(test_bench_cli SOURCES bench_cli_test.cpp LIBS tilt_experiments)
+  target_compile_definitions(test_bench_cli PRIVATE TILT_MPIEXEC="${TILT_MPIEXEC}")
+endif()

@@ -7,6 +7,7 @@ add_library(tilt_experiments
   child_pool.cpp
   bench.cpp
   bench_report.cpp
+  bench_collect.cpp
 )
 target_include_directories(tilt_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_experiments PUBLIC tilt_core nlohmann_json::nlohmann_json
