@@ -13,3 +13,4 @@ tilt_add_bench(analysis_bench SOURCES analysis_bench.cpp LIBS tilt_analysis tilt
 tilt_add_bench(smt_bench SOURCES smt_bench.cpp LIBS tilt_smt tilt_plan tilt_io)
 tilt_add_bench(heuristic_bench SOURCES heuristic_bench.cpp LIBS tilt_plan tilt_io tilt_checkers tilt_analysis tilt_generate)
 tilt_add_bench(reductions_bench SOURCES reductions_bench.cpp LIBS tilt_reductions)
+tilt_add_bench(scale_bench SOURCES scale_bench.cpp LIBS tilt_plan tilt_analysis tilt_io tilt_checkers tilt_generate tilt_render)
