@@ -97,18 +97,23 @@ TEST(AnalyzeCli, LimitsGiveUnknownAndExit30) {
   const auto j = analyze_json({instance("fig3b_bottles.tilt"), "--particles", "large", "--max-nodes", "5"}, 30);
   EXPECT_EQ(j["verdict"], "unknown");
   EXPECT_EQ(j["reason"], "limit_reached");
+  // Theorem 1 decides small particles under discrete moves without any table, so a memory
+  // limit far below the pair table does not make the answer unknown (the memory-limit path
+  // itself: verdict_test.cpp, LimitsGiveUnknown).
   const auto leaf = shared_path("worlds/leaf/leafBW_8493.map");
   if (leaf) {
-    const auto l = analyze_json({leaf->string(), "--max-memory-mb", "16"}, 30);
+    const auto l = analyze_json({leaf->string(), "--max-memory-mb", "16"}, 10);
+    EXPECT_EQ(l["reason"], "discrete_connected");
     EXPECT_EQ(l["facts"]["pair_graph_built"], false);
     EXPECT_EQ(l["limits"]["max_memory_mb"], 16);
   }
   const auto maze = shared_path("worlds/movingai/maze512-1-0.map");
-  if (maze) {  // stops by itself within the default memory limit
+  if (maze) {  // 131,071 cells: decided at once, within the default memory limit
     const auto r = run_tiltlab({"analyze", maze->string(), "--json"}, 300);
     EXPECT_FALSE(r.timed_out);
-    EXPECT_EQ(r.exit_code, 30) << r.err;
+    EXPECT_EQ(r.exit_code, 10) << r.err;
     const auto m = nlohmann::json::parse(r.out);
+    EXPECT_EQ(m["reason"], "discrete_connected");
     EXPECT_EQ(m["limits"]["max_memory_mb"], 2048);
     EXPECT_EQ(m["facts"]["pair_graph_built"], false);
   }
