@@ -102,21 +102,17 @@ World read_world(const std::string& path, const ReadOptions& o) {
   return parse_world(bytes, path, o);
 }
 
-std::string format_world(const World& world, Format format, MoveKind move, const std::string& name) {
-  switch (format) {
-    case Format::Tilt: return format_tilt(world);
-    case Format::Map: return format_map(world);
-    case Format::Pbm: return format_pbm(world);
-    case Format::Pgm: return format_pgm(world);
-    case Format::Synchro: return format_synchro(world, move);
-    case Format::Png: break;
-  }
-  throw InputError(name, 0, 0, "writing PNG is not supported (use .pbm or .pgm)");
-}
-
 void write_world(const World& world, const std::string& path, std::optional<Format> format, MoveKind move) {
   const Format f = format ? *format : format_from_extension(path).value_or(Format::Tilt);
-  const std::string text = format_world(world, f, move, path);
+  std::string text;
+  switch (f) {
+    case Format::Tilt: text = format_tilt(world); break;
+    case Format::Map: text = format_map(world); break;
+    case Format::Pbm: text = format_pbm(world); break;
+    case Format::Pgm: text = format_pgm(world); break;
+    case Format::Synchro: text = format_synchro(world, move); break;
+    case Format::Png: throw InputError(path, 0, 0, "writing PNG is not supported (use .pbm or .pgm)");
+  }
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError(path, 0, 0, "cannot open for writing");
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
