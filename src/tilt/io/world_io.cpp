@@ -79,6 +79,18 @@ World parse_world(std::string_view bytes, const std::string& name, const ReadOpt
 
 World read_world(const std::string& path, const ReadOptions& o) { return parse_world(read_input(path), path, o); }
 
+std::string format_world(const World& world, Format format, MoveKind move, const std::string& name) {
+  switch (format) {
+    case Format::Tilt: return format_tilt(world);
+    case Format::Map: return format_map(world);
+    case Format::Pbm: return format_pbm(world);
+    case Format::Pgm: return format_pgm(world);
+    case Format::Synchro: return format_synchro(world, move);
+    case Format::Png: break;
+  }
+  throw InputError(name, 0, 0, "writing PNG is not supported (use .pbm or .pgm)");
+}
+
 void write_world(const World& world, const std::string& path, std::optional<Format> format, MoveKind move) {
   const Format f = format ? *format : format_from_extension(path).value_or(Format::Tilt);
   write_output(path, format_world(world, f, move, path));

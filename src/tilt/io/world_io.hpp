@@ -77,6 +77,11 @@ std::string format_pgm(const World& world);
 /// each letter u d l r (f b in 3D). States are 0-based.
 std::string format_synchro(const World& world, MoveKind move);
 
+/// The bytes write_world would write for `format` (PNG output is not supported: throws
+/// InputError naming `name`, as for a 3D world as .map).
+std::string format_world(const World& world, Format format, MoveKind move = MoveKind::Discrete,
+                         const std::string& name = "<output>");
+
 /// Writes `world` to `path` in `format` (default: by extension; .tilt when unknown).
 /// `move` is used only by the synchro format. Throws InputError when the file cannot be
 /// written or the format cannot hold the world (e.g. a 3D world as .map).
