@@ -4,7 +4,7 @@
 # works without installing; `cmake --install build --component python` (scripts/build.sh)
 # copies the package into the interpreter's site-packages (docs/python.md).
 set(TILT_PYTHON_LIBS tilt_core tilt_io tilt_checkers tilt_analysis tilt_geometry tilt_plan tilt_smt tilt_generate
-  tilt_render tilt_reductions tilt_bound_checkers)
+  tilt_render tilt_reductions tilt_bound_checkers tilt_reduction_checkers)
 # The static libraries go into a shared object: position-independent code. Without
 # semantic interposition GCC keeps inlining global functions as it does for the program.
 set_target_properties(${TILT_PYTHON_LIBS} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -43,7 +43,7 @@ install(DIRECTORY ${TILT_PY_OUT} DESTINATION ${TILT_PYTHON_INSTALL_DIR} COMPONEN
 # pytest suites (Debian's python3-pytest), one CTest test per file, run with the same
 # interpreter on the build tree's package.
 if(TILT_BUILD_TESTS)
-  set(TILT_PY_TESTS world simulate questions errors render)
+  set(TILT_PY_TESTS world simulate questions paper_maps errors render interrupt examples)
   foreach(t ${TILT_PY_TESTS})
     add_test(NAME python_${t}
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${t}.py)

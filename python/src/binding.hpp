@@ -17,7 +17,9 @@
 #include <thread>
 #include <utility>
 
+#include "tilt/core/limits.hpp"
 #include "tilt/core/model.hpp"
+#include "tilt/core/outcome_json.hpp"
 #include "tilt/core/world.hpp"
 #include "tilt/io/world_summary.hpp"
 
@@ -36,9 +38,6 @@ struct PyWorld {
 
 /// The JSON value as plain Python objects (dict, list, str, int, float, bool, None).
 py::object to_python(const nlohmann::json& j);
-
-/// [x, y] or [x, y, z] of a grid index, as the program prints cells.
-nlohmann::json cell_json(const World& w, std::int32_t i);
 
 /// Grid index of a free cell given as (x, y) or (x, y, z); throws InputError naming `what`.
 std::int32_t cell_index(const World& w, const py::object& cell, const std::string& what);
@@ -61,8 +60,9 @@ class Poller {
 
 /// Runs `work(stop)` on a worker thread while the calling thread, with the GIL released,
 /// wakes every 50 ms to check for Ctrl-C and call `progress(seconds)`. On KeyboardInterrupt
-/// (or an exception from the callback, or a False return) it raises `stop` — the searches
-/// poll it through their budget — waits for the worker and re-raises the Python error.
+/// (or an exception from the callback, or a False return) it raises `stop` — the worker
+/// runs under a Budget::Scope holding it, so every search's Deadline sees it, and the front
+/// doors get it in their own Budget — waits for the worker and re-raises the Python error.
 /// `work` must not touch Python objects.
 template <class Work>
 auto run_interruptible(Work work, const py::object& progress) {
@@ -79,6 +79,8 @@ auto run_interruptible(Work work, const py::object& progress) {
     py::gil_scoped_release release;
     std::thread worker([&] {
       try {
+        const Budget flag(Limits{}, &stop);
+        const Budget::Scope scope(flag);
         result.emplace(work(stop));
       } catch (...) {
         failure = std::current_exception();

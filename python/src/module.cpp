@@ -37,12 +37,6 @@ py::object to_python(const nlohmann::json& j) {
   }
 }
 
-nlohmann::json cell_json(const World& w, std::int32_t i) {
-  const Cell c = w.cell(i);
-  if (w.dimensions() == 3) return nlohmann::json::array({c.x, c.y, c.z});
-  return nlohmann::json::array({c.x, c.y});
-}
-
 std::int32_t cell_index(const World& w, const py::object& cell, const std::string& what) {
   std::vector<long> v;
   try {

@@ -8,17 +8,20 @@
 #include "binding.hpp"
 #include "checkers/bound_checkers.hpp"
 #include "checkers/plan_validator.hpp"
+#include "checkers/reduction_verifier.hpp"
 #include "checkers/worst_search.hpp"
 #include "reductions/certificates.hpp"
 #include "reductions/dimacs.hpp"
 #include "reductions/sat_to_tilt.hpp"
 #include "reductions/world_search.hpp"
-#include "tilt/analysis/verdict.hpp"
+#include "tilt/analysis/decide.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/limits.hpp"
 #include "tilt/generate/families.hpp"
+#include "tilt/core/outcome_json.hpp"
 #include "tilt/io/world_io.hpp"
+#include "tilt/plan/collect.hpp"
 #include "tilt/smt/bounded_planner.hpp"
 #include "tilt/smt/cnf_solver.hpp"
 
@@ -30,73 +33,50 @@ Limits make_limits(std::uint64_t max_nodes, std::uint64_t max_memory_mb, double 
   return Limits{max_nodes, max_memory_mb, max_seconds, max_horizon};
 }
 
-nlohmann::json limits_json(const Limits& l) {
-  return {{"max_nodes", l.max_nodes}, {"max_memory_mb", l.max_memory_mb}, {"max_seconds", l.max_seconds}};
-}
 
-// ------------------------------------------------------------------ analyze
+// ------------------------------------------------------------------ analyze, collect
 
-nlohmann::json facts_json(const analysis::Facts& f) {
-  nlohmann::json j;
-  j["free_cells"] = f.free_cells;
-  j["particles"] = f.particles;
-  j["components"] = f.components;
-  j["particle_components"] = f.particle_components;
-  auto opt = [&](const char* k, const auto& v) { j[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-  opt("sccs", f.sccs);
-  opt("closed_classes", f.closed_classes);
-  opt("occupied_closed_classes", f.occupied_closed_classes);
-  j["pair_graph_built"] = f.pair_graph_built;
-  opt("pair_graph_bytes_needed", f.pair_graph_bytes_needed);
-  opt("pairs", f.pairs);
-  opt("mergeable_pairs", f.mergeable_pairs);
-  opt("unmergeable_pairs", f.unmergeable_pairs);
-  opt("max_merge_distance", f.max_merge_distance);
-  opt("initial_pairs_mergeable", f.initial_pairs_mergeable);
-  opt("reachable_pairs", f.reachable_pairs);
-  opt("reachable_pairs_mergeable", f.reachable_pairs_mergeable);
-  opt("every_configuration_collectable", f.every_configuration_collectable);
-  opt("merge_lower_bound", f.merge_lower_bound);
-  opt("configurations", f.configurations);
-  j["seconds"] = f.seconds;
-  return j;
-}
-
-// `tiltlab analyze --json` (built in src/cli/cmd_analyze.cpp).
+// `tiltlab analyze --json`: analysis::decide, the program's own call.
 py::object analyze(const PyWorld& pw, const Model& model, std::uint64_t max_nodes, std::uint64_t max_memory_mb,
                    double max_seconds, const py::object& progress) {
-  const World& w = pw.world;
   const Limits limits = make_limits(max_nodes, max_memory_mb, max_seconds);
   const nlohmann::json j = run_interruptible(
-      [&](const std::atomic<bool>&) {
-        const analysis::Analysis a = timed([&] { return analysis::analyze(w, model, limits); });
-        std::optional<bool> verified;
-        if (a.plan) {
-          const auto v = checkers::validate(w, model, *a.plan, Goal{});
-          verified = v.ok;
-          if (!v.ok) throw std::runtime_error("the analysis found a plan that the validator rejects: " + v.reason);
-        }
+      [&](const std::atomic<bool>& stop) {
+        const auto d = timed([&] { return analysis::decide(pw.world, model, Budget(limits, &stop)); });
         nlohmann::json j;
         j["world"] = pw.name;
-        j["model"] = std::string(to_string(model.move));
-        j["particles"] = std::string(to_string(model.size));
-        j["sticky"] = model.sticky && !w.targets().empty();
-        j["verdict"] = std::string(to_string(a.verdict));
-        j["reason"] = std::string(to_string(a.reason));
-        j["explanation"] = a.explanation;
-        nlohmann::json cells = nlohmann::json::array(), regions = nlohmann::json::array();
-        for (auto c : a.witness_cells) cells.push_back(cell_json(w, c));
-        for (const auto& r : a.witness_regions) {
-          nlohmann::json region = nlohmann::json::array();
-          for (auto c : r) region.push_back(cell_json(w, c));
-          regions.push_back(std::move(region));
-        }
-        j["witness"] = {{"cells", cells}, {"regions", regions}};
-        j["plan"] = a.plan ? nlohmann::json(to_string(*a.plan)) : nlohmann::json(nullptr);
-        j["plan_length"] = a.plan ? nlohmann::json(a.plan->size()) : nlohmann::json(nullptr);
-        j["verified"] = verified ? nlohmann::json(*verified) : nlohmann::json(nullptr);
-        j["limits"] = limits_json(limits);
-        j["facts"] = facts_json(a.facts);
+        j.update(analysis::to_json(d, pw.world));
+        return j;
+      },
+      progress);
+  return to_python(j);
+}
+
+// `tiltlab collect --json`: plan::collect, the program's own call.
+py::object collect(const PyWorld& pw, const std::string& algorithm, const std::optional<std::string>& strategy,
+                   std::uint64_t seed, std::size_t width, const py::object& cell, std::uint32_t max_horizon,
+                   unsigned threads, const Model& model, std::uint64_t max_nodes, std::uint64_t max_memory_mb,
+                   double max_seconds, const py::object& progress) {
+  plan::CollectRequest q;
+  const auto a = plan::parse_algorithm(algorithm);
+  if (!a) throw InputError("algorithm", 0, 0, "unknown algorithm '" + algorithm + "' (expected " + plan::algorithm_names() + ")");
+  q.algorithm = *a;
+  q.strategy = strategy.value_or("");
+  q.seed = seed;
+  q.width = width;
+  q.threads = threads;
+  q.progress = false;  // no terminal line from inside Python; progress= is the callback
+  if (!cell.is_none()) {
+    if (model.large()) throw InputError("cell", 0, 0, "cell applies to small particles");
+    q.cell = cell_index(pw.world, cell, "cell");
+  }
+  const Limits limits = make_limits(max_nodes, max_memory_mb, max_seconds, max_horizon);
+  const nlohmann::json j = run_interruptible(
+      [&](const std::atomic<bool>& stop) {
+        const auto r = timed([&] { return plan::collect(pw.world, model, q, Budget(limits, &stop)); });
+        nlohmann::json j;
+        j["world"] = pw.name;
+        j.update(plan::to_json(r, pw.world));
         return j;
       },
       progress);
@@ -157,7 +137,7 @@ py::object smt(const PyWorld& pw, const std::string& goal_name, const Model& mod
   so.prune_repeats = prune;
   so.want_smt2 = want_smt2;
   const nlohmann::json j = run_interruptible(
-      [&](const std::atomic<bool>&) {
+      [&](const std::atomic<bool>& stop) {
         const smt::SmtAnswer a = smt::solve_bounded(w, so);
         bool verified = false;
         if (a.status == smt::SmtStatus::Found) {
@@ -170,22 +150,32 @@ py::object smt(const PyWorld& pw, const std::string& goal_name, const Model& mod
         nlohmann::json j;
         j["world"] = pw.name;
         j["goal"] = goal_name;
-        j["model"] = std::string(to_string(model.move));
-        j["particles"] = std::string(to_string(model.size));
-        j["sticky"] = engine.sticky();
+        model_json(j, model, engine.sticky());
+        j["particle_count"] = w.particles().size();
         j["result"] = std::string(smt::to_string(a.status));
+        j["answer"] = a.status == smt::SmtStatus::Found ? "yes" : a.status == smt::SmtStatus::NoneWithinHorizon ? "no" : "unknown";
         j["horizon"] = a.horizon;
         j["max_horizon"] = max_horizon;
         j["proven_none_up_to"] = a.proven_none_up_to;
+        plan_json(j, a.status == smt::SmtStatus::Found ? std::optional<Plan>(a.plan) : std::nullopt,
+                  a.status == smt::SmtStatus::Found ? std::optional<bool>(verified) : std::nullopt);
+        Outcome out;
         if (a.status == smt::SmtStatus::Found) {
-          j["plan"] = to_string(a.plan);
-          j["length"] = a.plan.size();
-        } else {
-          j["plan"] = nullptr;
+          out.lower_bound = a.plan.size();  // Z3 proved no shorter plan
+          out.lower_bound_method = "smt";
+          out.add_upper_bound(a.plan.size(), "smt");
+        } else if (a.proven_none_up_to >= 0) {
+          out.lower_bound = static_cast<std::uint64_t>(a.proven_none_up_to) + 1;
+          out.lower_bound_method = "smt";
         }
-        j["verified"] = verified;
-        j["seconds"] = a.seconds;
-        j["peak_memory_mb"] = a.peak_memory_mb;
+        if (a.status == smt::SmtStatus::Unknown)
+          out.stop_reason = a.reason_unknown == "time limit"     ? StopReason::Time
+                            : a.reason_unknown == "memory limit" ? StopReason::Memory
+                            : stop.load()                        ? StopReason::Stopped
+                                                                 : StopReason::DiedOut;
+        out.peak_memory_mb = static_cast<std::uint64_t>(a.peak_memory_mb + 0.999);
+        out.seconds = a.seconds;
+        outcome_json(j, out);
         if (!a.reason_unknown.empty()) j["reason"] = a.reason_unknown;
         j["variables"] = a.variables;
         j["clauses"] = a.clauses;
@@ -301,58 +291,21 @@ py::tuple reduce(const py::object& formula, std::optional<int> variables, const 
   return py::make_tuple(to_python(j), PyWorld{r.world, "<reduction of " + name + ">", {}});
 }
 
-// `tiltlab reduce FORMULA --verify --json`: Z3 on the formula, exhaustive search on the world.
+// `tiltlab reduce FORMULA --verify --json`: checkers::verify_reduction, the program's own call.
 py::object verify(const py::object& formula, std::optional<int> variables, std::uint64_t max_nodes,
                   std::uint64_t max_memory_mb, double max_seconds, const py::object& progress) {
-  using namespace reductions;
-  const Cnf f = formula_of(formula, variables);
+  const reductions::Cnf f = formula_of(formula, variables);
   const std::string name = formula_name(formula);
   const Limits limits = make_limits(max_nodes, max_memory_mb, max_seconds);
   const nlohmann::json j = run_interruptible(
-      [&](const std::atomic<bool>&) {
-        const Reduction r = reductions::reduce(f);
+      [&](const std::atomic<bool>& stop) {
+        const reductions::Reduction r = reductions::reduce(f);
         nlohmann::json j = size_json(r, name);
-        const auto z3 = smt::solve_cnf(f.variables, f.clauses, limits.max_seconds);
-        const auto search = search_delivery(r.world, limits);
-        const std::string formula_result = z3.result == smt::CnfAnswer::Result::Sat     ? "sat"
-                                           : z3.result == smt::CnfAnswer::Result::Unsat ? "unsat"
-                                                                                        : "unknown";
-        const bool delivered = search.status == DeliverySearch::Status::Delivered;
-        const bool decided = search.status != DeliverySearch::Status::LimitReached && z3.result != smt::CnfAnswer::Result::Unknown;
-        const bool agree = decided && (delivered == (z3.result == smt::CnfAnswer::Result::Sat));
-        j["formula_result"] = formula_result;
-        j["world_result"] = to_string(search.status);
-        j["configurations"] = search.configurations;
-        j["expanded"] = search.expanded;
-        j["seconds"] = search.seconds;
-        j["memory_mb"] = search.memory_mb;
-        if (!search.limit.empty()) j["limit"] = search.limit;
-        j["agree"] = decided ? nlohmann::json(agree) : nlohmann::json(nullptr);
-        bool verified = false;
-        if (delivered) {
-          const auto v = checkers::validate(r.world, kGadgetModel, search.plan, kDeliver);
-          verified = v.ok;
-          if (!v.ok) throw std::runtime_error("the search's plan fails validation (" + v.reason + "); please report");
-          const auto decoded = decode_plan(r, search.plan);
-          j["plan"] = to_string(search.plan);
-          j["plan_length"] = search.plan.size();
-          j["decoded_assignment"] = to_string(decoded);
-          j["decoded_satisfies"] = satisfies(f, decoded);
-          if (!satisfies(f, decoded)) throw std::runtime_error("a delivering plan decodes to a non-model; please report");
-        }
-        j["verified"] = verified;
-        if (z3.result == smt::CnfAnswer::Result::Sat) {
-          Assignment model(static_cast<std::size_t>(f.variables) + 1, false);
-          for (std::size_t v = 1; v < model.size() && v < z3.model.size(); ++v) model[v] = z3.model[v];
-          const auto fp = forward_plan(r, model);
-          const bool fwd = fp.ok && checkers::validate(r.world, kGadgetModel, fp.plan, kDeliver).ok;
-          j["forward_plan_length"] = fp.ok ? nlohmann::json(fp.plan.size()) : nlohmann::json(nullptr);
-          j["forward_verified"] = fwd;
-          if (!fwd) throw std::runtime_error("Z3's model gives no validated forward plan; please report");
-        }
-        j["verdict"] = !decided ? "unknown" : !agree ? "disagree" : delivered ? "satisfiable" : "unsatisfiable";
-        if (decided && !agree)
-          throw std::runtime_error("Z3 says " + formula_result + " but the world is " + to_string(search.status) + "; please report");
+        const auto v = checkers::verify_reduction(f, r, Budget(limits, &stop));
+        j.update(checkers::to_json(v));
+        if (v.answer == checkers::ReductionVerdict::Answer::Disagree)
+          throw std::runtime_error("Z3 says " + v.formula_result + " but the world is " + j["world_result"].get<std::string>() +
+                                   "; please report");
         return j;
       },
       progress);
@@ -514,6 +467,9 @@ py::tuple check_worst(const std::string& objective_name, const std::string& stra
 }  // namespace
 
 void bind_questions(py::module_& m) {
+  m.def("collect", &collect, py::arg("world"), py::arg("algorithm"), py::arg("strategy"), py::arg("seed"), py::arg("width"),
+        py::arg("cell"), py::arg("max_horizon"), py::arg("threads"), py::arg("model"), py::arg("max_nodes"),
+        py::arg("max_memory_mb"), py::arg("max_seconds"), py::arg("progress"));
   m.def("analyze", &analyze, py::arg("world"), py::arg("model"), py::arg("max_nodes"), py::arg("max_memory_mb"),
         py::arg("max_seconds"), py::arg("progress"));
   m.def("smt", &smt, py::arg("world"), py::arg("goal"), py::arg("model"), py::arg("particle"), py::arg("cell"),

@@ -166,6 +166,19 @@ World from_array(const BoolArray& free, const std::optional<BoolArray>& particle
   return w;
 }
 
+// The bytes io::write_world writes (the library has no in-memory writer yet).
+std::string format_world(const World& w, io::Format f, MoveKind move) {
+  switch (f) {
+    case io::Format::Tilt: return io::format_tilt(w);
+    case io::Format::Map: return io::format_map(w);
+    case io::Format::Pbm: return io::format_pbm(w);
+    case io::Format::Pgm: return io::format_pgm(w);
+    case io::Format::Synchro: return io::format_synchro(w, move);
+    case io::Format::Png: break;
+  }
+  throw InputError("format", 0, 0, "writing PNG is not supported (use .pbm or .pgm)");
+}
+
 io::Format output_format(const std::string& name) {
   const auto f = io::parse_format(name);
   if (!f) throw InputError("format", 0, 0, "unknown format '" + name + "' (expected tilt, map, pbm, pgm or synchro)");
@@ -195,6 +208,7 @@ nlohmann::json info_json(const PyWorld& pw) {
   const auto geo = geometry::free_space_geometry(w);
   j["holes"] = geo ? nlohmann::json(geo->holes) : nlohmann::json(nullptr);
   j["particles"] = w.particles().size();
+  j["particle_count"] = w.particles().size();
   j["targets"] = w.targets().size();
   j["diameter"] = s.diameter;
   j["diameter_exact"] = s.diameter_exact;
@@ -236,6 +250,13 @@ py::tuple simulate(const PyWorld& pw, const std::string& moves, const Model& mod
     for (std::size_t k = 0; same && k < cells.size(); ++k) same = v.final[k] == w.cell(cells[k]);
     if (!same) throw std::runtime_error("the fast engine and the reference simulator disagree on this plan (please report)");
   }
+  // The delivery question of a `; deliver` line: is the designated particle on a target?
+  std::optional<bool> designated_delivered;
+  if (w.designated() && !w.targets().empty()) {
+    Goal deliver;
+    deliver.kind = GoalKind::Deliver;
+    designated_delivered = checkers::validate(w, model, plan, deliver).ok;
+  }
   nlohmann::json j;
   j["world"] = pw.name;
   j["moves"] = to_string(plan);
@@ -243,6 +264,8 @@ py::tuple simulate(const PyWorld& pw, const std::string& moves, const Model& mod
   j["model"] = std::string(to_string(model.move));
   j["particles"] = std::string(to_string(model.size));
   j["sticky"] = engine.sticky();
+  j["particle_count"] = w.particles().size();
+  j["designated_delivered"] = designated_delivered ? nlohmann::json(*designated_delivered) : nlohmann::json(nullptr);
   nlohmann::json fin = nlohmann::json::array();
   for (auto i : cells) fin.push_back(cell_json(w, i));
   j["final"] = std::move(fin);
@@ -390,7 +413,7 @@ void bind_world(py::module_& m) {
       .def("info", [](const PyWorld& pw) { return to_python(info_json(pw)); })
       .def("to_bytes",
            [](const PyWorld& pw, const std::string& format, const std::string& move) {
-             return py::bytes(io::format_world(pw.world, output_format(format), move_kind(move), "format"));
+             return py::bytes(format_world(pw.world, output_format(format), move_kind(move)));
            },
            py::arg("format") = "tilt", py::arg("move") = "discrete")
       .def("save",

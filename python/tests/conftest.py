@@ -3,6 +3,7 @@ worlds are (CTest sets TILTLAB_EXE, TILT_SOURCE_DIR and TILT_SHARED_DIR), and ru
 program for the differential tests (the package must give the program's answers)."""
 import json
 import os
+import re
 import pathlib
 import subprocess
 
@@ -22,9 +23,19 @@ def run_program(*args, expect_codes=(0, 10, 20, 30)):
     return json.loads(r.stdout)
 
 
+TIMINGS = ("seconds", "peak_memory_mb", "memory_mb")
+
+
 def without(d, *keys):
-    """A copy of a JSON object without the (timing) fields that differ between runs."""
-    return {k: v for k, v in d.items() if k not in keys}
+    """A copy of a JSON object without `keys` and, at every depth, the timing fields that
+    differ between runs (seconds, peak_memory_mb, memory_mb)."""
+    if isinstance(d, dict):
+        return {k: without(v, *keys) for k, v in d.items() if k not in keys and k not in TIMINGS}
+    if isinstance(d, list):
+        return [without(v, *keys) for v in d]
+    if isinstance(d, str):  # notes quote times: "built in 0.000161 s"
+        return re.sub(r"\b[0-9]+\.[0-9]+ s\b", "# s", d)
+    return d
 
 
 needs_becker = pytest.mark.skipif(not BECKER, reason="the shared becker maps are not beside the checkout")

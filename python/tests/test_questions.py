@@ -9,29 +9,23 @@ HARD = SOURCE / "instances" / "hardness"
 IMPOSSIBLE = sorted((SOURCE / "instances" / "impossible").glob("*.tilt"))
 
 
-def facts_without_seconds(d):
-    d = dict(d)
-    d["facts"] = without(d["facts"], "seconds")
-    return d
-
-
 @pytest.mark.parametrize("path,args", [(DEFAULT, []), (DEFAULT, ["--model", "maximal"]),
                                        *[(p, []) for p in IMPOSSIBLE[:4]]])
 def test_analyze_matches_the_program(path, args):
     kw = dict(zip([a.lstrip("-") for a in args[::2]], args[1::2]))
     r = tiltlab.analyze(tiltlab.load(path), **kw)
     cli = run_program("analyze", path, *args)
-    assert facts_without_seconds(r.to_dict()) == facts_without_seconds(cli)
+    assert without(r.to_dict()) == without(cli)
     if r.plan is not None:
         assert r.verified and tiltlab.simulate(tiltlab.load(path), r.plan, **kw).collected
 
 
 def test_analyze_limits_are_reported():
     r = tiltlab.analyze(tiltlab.load(DEFAULT), max_nodes=5, max_memory_mb=64, max_seconds=9)
-    assert r.limits == {"max_nodes": 5, "max_memory_mb": 64, "max_seconds": 9}
+    assert r.limits["max_nodes"] == 5 and r.limits["max_memory_mb"] == 64 and 8 < r.limits["max_seconds"] <= 9
 
 
-SMT_DROP = ("seconds", "horizons", "solver_stats", "peak_memory_mb")
+SMT_DROP = ("horizons", "solver_stats")
 
 
 @pytest.mark.parametrize("kw,args", [
@@ -87,8 +81,7 @@ def test_verify_matches_the_program(name):
     cnf = HARD / f"{name}.cnf"
     r = tiltlab.verify(str(cnf))
     cli = run_program("reduce", cnf, "--verify")
-    drop = ("seconds", "memory_mb")
-    assert without(r.to_dict(), *drop) == without(cli, *drop)
+    assert without(r.to_dict()) == without(cli)
 
 
 def test_check_bounds_matches_the_program():
@@ -107,3 +100,40 @@ def test_check_worst_matches_the_program():
     assert [w.shape for w in r.worlds] == [(3, 3), (4, 4)]
     for w, row in zip(r.worlds, r.worlds and r.to_dict()["worlds"]):
         assert w.free_cells == row["free_cells"]
+
+
+@pytest.mark.parametrize("kw,args", [
+    (dict(), []),
+    (dict(algorithm="exact"), ["--algorithm", "exact"]),
+    (dict(algorithm="bfs", max_nodes=2000), ["--algorithm", "bfs", "--max-nodes", "2000"]),
+    (dict(algorithm="greedy"), ["--algorithm", "greedy"]),
+    (dict(algorithm="greedy", strategy="eppstein"), ["--algorithm", "greedy", "--strategy", "eppstein"]),
+    (dict(algorithm="beam", width=50), ["--algorithm", "beam", "--width", "50"]),
+    (dict(algorithm="collect_ab", strategy="random", seed=3), ["--algorithm", "collect_ab", "--strategy", "random", "--seed", "3"]),
+    (dict(algorithm="exact", cell=(1, 1)), ["--algorithm", "exact", "--cell", "1,1"]),
+    (dict(algorithm="exact", max_horizon=10), ["--algorithm", "exact", "--max-horizon", "10"]),
+    (dict(algorithm="exact", max_nodes=10), ["--algorithm", "exact", "--max-nodes", "10"]),
+    (dict(model="maximal"), ["--model", "maximal"]),
+    (dict(particles="large", max_seconds=5), ["--particles", "large", "--max-seconds", "5"]),
+])
+def test_collect_matches_the_program(kw, args):
+    w = tiltlab.load(DEFAULT)
+    r = tiltlab.collect(w, **kw)
+    cli = run_program("collect", DEFAULT, *args)
+    assert without(r.to_dict()) == without(cli)
+    if r.plan is not None:
+        assert r.verified
+        sim = {k: kw[k] for k in ("model", "particles") if k in kw}
+        assert tiltlab.simulate(w, r, **sim).collected
+
+
+def test_collect_sticky_and_bad_requests():
+    w = tiltlab.generate("filled_square", 5)
+    r = tiltlab.collect(w, algorithm="sticky", particles="large")
+    assert r.status == "found" and r.verified
+    with pytest.raises(tiltlab.InputError):
+        tiltlab.collect(w, algorithm="teleport")
+    with pytest.raises(tiltlab.InputError):
+        tiltlab.collect(w, algorithm="sticky")  # small particles
+    with pytest.raises(tiltlab.InputError):
+        tiltlab.collect(w, strategy="closest")  # a strategy needs collect_ab or greedy

@@ -19,7 +19,7 @@ from ._tiltlab import InputError, Model, World
 __all__ = [
     "World", "Model", "InputError", "Result", "SimulationResult",
     "load", "from_text", "simulate", "render",
-    "analyze", "smt", "reduce", "verify", "generate", "check_bounds", "check_worst",
+    "analyze", "collect", "smt", "reduce", "verify", "generate", "check_bounds", "check_worst",
     "family_names", "checker_names",
 ]
 __version__ = "0.1.0"
@@ -176,6 +176,25 @@ def render(world, plan=None, *, frames="auto", format="png", model="discrete", p
     marks = list((highlights or {}).items())
     return _tiltlab.render(world, None if plan is None else _plan_text(plan), frames, format, m, cell_size,
                            columns, title, counts, grid, marks)
+
+
+def collect(world, algorithm="auto", *, strategy=None, seed=1, width=0, cell=None, max_horizon=0, threads=0,
+            model="discrete", particles=None, sticky=None, max_nodes=0, max_memory_mb=0, max_seconds=0, progress=None):
+    """A plan that collects the swarm: the fields of ``tiltlab collect --json`` (``status``,
+    ``plan``, ``length``, ``optimal``, ``lower_bound``, ``nodes_expanded``, ``verified``,
+    ``note``, ...), computed by the library's one collect call (the program's own).
+
+    ``algorithm``: "auto" (exact when the world is small enough, greedy otherwise),
+    "bfs" (the paper's Alg. 1), "exact", "collect_ab" (Alg. 2; ``strategy`` one of
+    "closest", "furthest", "connect_to_first", "random", "first_to_last", with ``seed``),
+    "greedy" (``strategy`` "backward", "eppstein" or "rate"), "beam" (``width``) or
+    "sticky" (Theorem 4, large particles). ``cell=(x, y)``: collect on that cell.
+    ``progress(seconds)`` is called about every 50 ms; return False to stop the search.
+    """
+    m = _model(model, particles, sticky)
+    fields = _tiltlab.collect(world, algorithm, strategy, seed, width, cell, max_horizon, threads, m, max_nodes,
+                              max_memory_mb, max_seconds, progress)
+    return Result("collect", fields, world, m)
 
 
 def analyze(world, *, model="discrete", particles=None, sticky=None, max_nodes=0, max_memory_mb=None, max_seconds=0,
