@@ -166,19 +166,6 @@ World from_array(const BoolArray& free, const std::optional<BoolArray>& particle
   return w;
 }
 
-// The bytes io::write_world writes (the library has no in-memory writer yet).
-std::string format_world(const World& w, io::Format f, MoveKind move) {
-  switch (f) {
-    case io::Format::Tilt: return io::format_tilt(w);
-    case io::Format::Map: return io::format_map(w);
-    case io::Format::Pbm: return io::format_pbm(w);
-    case io::Format::Pgm: return io::format_pgm(w);
-    case io::Format::Synchro: return io::format_synchro(w, move);
-    case io::Format::Png: break;
-  }
-  throw InputError("format", 0, 0, "writing PNG is not supported (use .pbm or .pgm)");
-}
-
 io::Format output_format(const std::string& name) {
   const auto f = io::parse_format(name);
   if (!f) throw InputError("format", 0, 0, "unknown format '" + name + "' (expected tilt, map, pbm, pgm or synchro)");
@@ -413,7 +400,7 @@ void bind_world(py::module_& m) {
       .def("info", [](const PyWorld& pw) { return to_python(info_json(pw)); })
       .def("to_bytes",
            [](const PyWorld& pw, const std::string& format, const std::string& move) {
-             return py::bytes(format_world(pw.world, output_format(format), move_kind(move)));
+             return py::bytes(io::format_world(pw.world, output_format(format), move_kind(move), "format"));
            },
            py::arg("format") = "tilt", py::arg("move") = "discrete")
       .def("save",

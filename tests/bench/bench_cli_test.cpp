@@ -56,8 +56,17 @@ TEST_F(CliBench, SerialJobsMpiAndShardsAgreeRowForRow) {
 
   // The oracle: every row found a verified plan of its length, the exact one is the shortest
   // of its problem and proven optimal, and no plan is shorter than a proven lower bound.
+  // CollectAB under maximal moves may fail to move a onto b (a limit_reached row, died_out).
+  const auto gave_up = [](const json& r) {
+    return r["status"] == "limit_reached" && r["model"] == "maximal" &&
+           r["algorithm"].get<std::string>().rfind("collect_ab", 0) == 0;
+  };
   std::map<std::string, std::uint64_t> exact;
   for (const auto& r : rows) {
+    if (gave_up(r)) {
+      EXPECT_TRUE(r["length"].is_null()) << r.dump();
+      continue;
+    }
     ASSERT_EQ(r["status"], "found") << r.dump();
     EXPECT_EQ(r["verified"], true) << r.dump();
     EXPECT_EQ(r["length"].get<std::size_t>(), r["plan"].get<std::string>().size()) << r.dump();
@@ -69,9 +78,10 @@ TEST_F(CliBench, SerialJobsMpiAndShardsAgreeRowForRow) {
   }
   for (const auto& r : rows) {
     const std::string problem = r["world"].get<std::string>() + r["model"].get<std::string>() + r["seed"].dump();
+    EXPECT_EQ(r["run"].get<std::size_t>(), static_cast<std::size_t>(&r - &rows[0]));
+    if (gave_up(r)) continue;
     EXPECT_LE(exact.at(problem), r["length"].get<std::uint64_t>()) << r.dump();
     EXPECT_LE(r["lower_bound"].get<std::uint64_t>(), exact.at(problem)) << r.dump();
-    EXPECT_EQ(r["run"].get<std::size_t>(), static_cast<std::size_t>(&r - &rows[0]));
   }
 
   const auto jobs = run_tiltlab(plus(sweep(), {"--jobs", "2", "--out", path("jobs.jsonl")}), 300);

@@ -72,19 +72,15 @@ TEST(Limits, AnalyzeLargeConfigurationSearchStops) {
   }
 }
 
-// Pair analysis on maze512-1-0 (131,071 free cells: the pair graph needs 16 GiB) with 256 MiB.
-// Without the shared data: a generated 4,000-cell maze and a 1 MiB limit.
+// Pair analysis on an open 200 x 200 square under maximal moves (no theorem or cheap
+// criterion decides it: one closed class, one component; the pair graph needs 1.6 GB) with
+// 16 MiB. (maze512-1-0 and the leaf are now decided before any table: Theorem 1 under
+// discrete moves, trapped classes under maximal moves.)
 TEST(Limits, PairAnalysisMemoryLimit) {
-  std::vector<std::string> args{"analyze"};
-  std::string mb = "256";
-  if (const auto maze = shared_path("worlds/movingai/maze512-1-0.map")) {
-    args.push_back(maze->string());
-  } else {
-    const auto p = (scratch() / "maze.tilt").string();
-    ASSERT_EQ(tiltlab({"generate", "maze", "--size", "45", "--seed", "1", "-o", p}).exit_code, 0);
-    args.push_back(p);
-    mb = "1";
-  }
+  const auto p = (scratch() / "square.tilt").string();
+  ASSERT_EQ(tiltlab({"generate", "square", "--size", "200", "--seed", "1", "--density", "0", "-o", p}).exit_code, 0);
+  std::vector<std::string> args{"analyze", p};
+  const std::string mb = "16";
   // Maximal moves: Theorem 1 (discrete moves) does not decide, so the pair graph is needed.
   args.insert(args.end(), {"--model", "maximal", "--max-memory-mb", mb, "--json"});
   const auto r = tiltlab(args);
