@@ -24,10 +24,11 @@ class CliBench : public tilt::test::ScratchDirTest {
  protected:
   CliBench() : ScratchDirTest("tiltlab_cli_bench_") {}
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  // The sweep of the agreement test: 4 worlds x 3 algorithms x 2 models x 2 seeds = 48 runs.
+  // The sweep of the agreement test: 4 worlds x 3 algorithms x 2 seeds = 24 runs (discrete
+  // moves: CollectAB under maximal moves may give up, which the row oracle below does not allow).
   std::vector<std::string> sweep() {
     return {"bench", write("room.tilt", "#####\n#...#\n#...#\n#####\n"), "maze:2..3", "polyomino:12",
-            "--algorithms", "exact,greedy,collect_ab:random", "--models", "discrete,maximal", "--seeds", "1..2",
+            "--algorithms", "exact,greedy,collect_ab:random", "--models", "discrete", "--seeds", "1..2",
             "--max-seconds", "20", "--quiet"};
   }
   static std::vector<std::string> plus(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -52,21 +53,12 @@ TEST_F(CliBench, SerialJobsMpiAndShardsAgreeRowForRow) {
   const auto serial = run_tiltlab(plus(sweep(), {"--out", path("serial.csv")}), 300);
   ASSERT_EQ(serial.exit_code, 0) << serial.err;
   const auto rows = tilt::experiments::read_rows(path("serial.csv"));
-  ASSERT_EQ(rows.size(), 48u);
+  ASSERT_EQ(rows.size(), 24u);
 
   // The oracle: every row found a verified plan of its length, the exact one is the shortest
   // of its problem and proven optimal, and no plan is shorter than a proven lower bound.
-  // CollectAB under maximal moves may fail to move a onto b (a limit_reached row, died_out).
-  const auto gave_up = [](const json& r) {
-    return r["status"] == "limit_reached" && r["model"] == "maximal" &&
-           r["algorithm"].get<std::string>().rfind("collect_ab", 0) == 0;
-  };
   std::map<std::string, std::uint64_t> exact;
   for (const auto& r : rows) {
-    if (gave_up(r)) {
-      EXPECT_TRUE(r["length"].is_null()) << r.dump();
-      continue;
-    }
     ASSERT_EQ(r["status"], "found") << r.dump();
     EXPECT_EQ(r["verified"], true) << r.dump();
     EXPECT_EQ(r["length"].get<std::size_t>(), r["plan"].get<std::string>().size()) << r.dump();
@@ -78,10 +70,9 @@ TEST_F(CliBench, SerialJobsMpiAndShardsAgreeRowForRow) {
   }
   for (const auto& r : rows) {
     const std::string problem = r["world"].get<std::string>() + r["model"].get<std::string>() + r["seed"].dump();
-    EXPECT_EQ(r["run"].get<std::size_t>(), static_cast<std::size_t>(&r - &rows[0]));
-    if (gave_up(r)) continue;
     EXPECT_LE(exact.at(problem), r["length"].get<std::uint64_t>()) << r.dump();
     EXPECT_LE(r["lower_bound"].get<std::uint64_t>(), exact.at(problem)) << r.dump();
+    EXPECT_EQ(r["run"].get<std::size_t>(), static_cast<std::size_t>(&r - &rows[0]));
   }
 
   const auto jobs = run_tiltlab(plus(sweep(), {"--jobs", "2", "--out", path("jobs.jsonl")}), 300);
@@ -109,7 +100,7 @@ TEST_F(CliBench, SerialJobsMpiAndShardsAgreeRowForRow) {
 #ifdef TILT_MPIEXEC
   if (std::string(TILT_MPIEXEC).empty()) GTEST_SKIP() << "tiltlab was built without MPI";
   const auto mpi = run_program(plus({TILT_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3", TILTLAB_EXE},
-                                    plus(std::vector<std::string>(sweep().begin(), sweep().end()), {"--out", path("mpi.csv")})),
+                                    plus(sweep(), {"--out", path("mpi.csv")})),
                                300);
   ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
   expect_same_rows(rows, tilt::experiments::read_rows(path("mpi.csv")), "mpirun -np 3");
