@@ -229,6 +229,14 @@ TEST(Wkt, BadInputThrowsInputError) {
             "p.wkt:1:1: invalid polygon: a hole crosses or touches the outer ring or another hole along an edge");
   EXPECT_EQ(message("MULTIPOLYGON(((0 0,1 0,1 1,0 0)),((0 0,10 0,10 10,0 10,0 0),(20 20,21 20,21 21,20 21,20 20)))", 1.0),
             "p.wkt:1:1: invalid polygon 2: hole 1 lies outside the outer ring");
+  const std::string nested = "p.wkt:1:1: invalid polygon: hole 2 lies inside hole 1 (holes may not nest; an island in a hole is a polygon of its own in a MULTIPOLYGON)";
+  EXPECT_EQ(message("POLYGON((0 0,10 0,10 10,0 10,0 0),(1 1,9 1,9 9,1 9,1 1),(3 3,6 3,6 6,3 6,3 3))", 1.0), nested);
+  EXPECT_EQ(message("POLYGON((0 0,10 0,10 10,0 10,0 0),(1 1,5 1,9 1,9 5,9 9,5 9,1 9,1 5,1 1),(5 1,9 5,5 9,1 5,5 1))", 1.0), nested)
+      << "a hole touching the other only at its corners";
+  EXPECT_EQ(message("POLYGON((0 0,10 0,10 10,0 10,0 0),(3 3,6 3,6 6,3 6,3 3),(1 1,9 1,9 9,1 9,1 1))", 1.0),
+            "p.wkt:1:1: invalid polygon: hole 1 lies inside hole 2 (holes may not nest; an island in a hole is a polygon of its own in a MULTIPOLYGON)");
+  // An island in a hole, written as OGC asks: a second polygon.
+  EXPECT_EQ(rasterize_wkt("MULTIPOLYGON(((0 0,10 0,10 10,0 10,0 0),(1 1,9 1,9 9,1 9,1 1)),((3 3,6 3,6 6,3 6,3 3)))", "p.wkt", 1.0).free_count(), 36 + 9);
   EXPECT_EQ(message("POLYGON((0 0,1 0,1 1,0 1,0 0))", 5.0).rfind("p.wkt:1:1: cell size 5 gives a 1 x 1 grid with no free cell", 0), 0u);
   // Still valid: repeated points, a hole sharing a vertex with the outer ring, either orientation.
   EXPECT_EQ(rasterize_wkt("POLYGON((0 0,0 0,4 0,4 4,0 4,0 0))", "p.wkt", 1.0).free_count(), 16);

@@ -11,6 +11,7 @@
 #include <CGAL/IO/WKT.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/Surface_sweep_2_algorithms.h>
 #include <CGAL/intersections.h>
 
@@ -47,8 +48,42 @@ RingE to_exact(const CGAL::Polygon_2<Ki>& r) {
   return out;
 }
 
+// Holes may not nest (OGC): the cells of a hole inside a hole would be neither the
+// polygon's nor the inner hole's. With no two rings crossing (checked first), hole j lies
+// inside hole k when one of its vertices off k's boundary does; only pairs whose bounding
+// boxes meet are tested (CGAL's box intersection), so many disjoint holes cost n log n.
+std::string nested_holes(const std::vector<RingE>& holes) {
+  using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 2, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
+  std::vector<Box> boxes;
+  for (std::size_t k = 0; k < holes.size(); ++k) boxes.emplace_back(holes[k].bbox(), k);
+  std::string why;
+  const auto inside = [&](std::size_t j, std::size_t k) {  // hole j inside hole k?
+    const auto side = [&](const Ke::Point_2& q) {
+      return CGAL::bounded_side_2(holes[k].vertices_begin(), holes[k].vertices_end(), q);
+    };
+    for (auto v = holes[j].vertices_begin(); v != holes[j].vertices_end(); ++v)
+      if (const auto s = side(*v); s != CGAL::ON_BOUNDARY) return s == CGAL::ON_BOUNDED_SIDE;
+    // Every vertex on k's boundary (a ring touching k only at its corners): an edge decides.
+    for (auto e = holes[j].edges_begin(); e != holes[j].edges_end(); ++e)
+      if (const auto s = side(CGAL::midpoint(e->source(), e->target())); s != CGAL::ON_BOUNDARY)
+        return s == CGAL::ON_BOUNDED_SIDE;
+    return false;  // the same ring as k: the edge check has refused it already
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
+    if (!why.empty()) return;
+    for (const auto& [j, k] : {std::pair{a.handle(), b.handle()}, std::pair{b.handle(), a.handle()}})
+      if (inside(j, k)) {
+        why = "hole " + std::to_string(j + 1) + " lies inside hole " + std::to_string(k + 1) +
+              " (holes may not nest; an island in a hole is a polygon of its own in a MULTIPOLYGON)";
+        return;
+      }
+  });
+  return why;
+}
+
 // OGC validity as far as rasterising needs it (see wkt.hpp): every ring simple, no two
-// rings crossing, overlapping or touching inside an edge, every hole inside its outer ring.
+// rings crossing, overlapping or touching inside an edge, every hole inside its outer ring,
+// no hole inside another.
 // The sweep (CGAL::do_curves_intersect) reports intersections in the edges' interiors only,
 // so rings may still share a vertex.
 std::string invalidity(const PolyE& p) {
@@ -67,7 +102,7 @@ std::string invalidity(const PolyE& p) {
       if (side == CGAL::ON_UNBOUNDED_SIDE) return "hole " + std::to_string(k + 1) + " lies outside the outer ring";
       break;
     }
-  return {};
+  return nested_holes(p.holes);
 }
 
 // A number for an error line: integers without decimals, others with up to 6 significant digits.
