@@ -21,7 +21,7 @@ target_link_libraries(tiltlab PRIVATE tilt_plan tilt_generate tilt_io)  # experi
 set_source_files_properties(cmd_experiment.cpp PROPERTIES COMPILE_DEFINITIONS "TILT_SHARED_DIR=\"${TILT_SHARED_DIR}\"")  # experiment
 target_sources(tiltlab PRIVATE cmd_generate.cpp cmd_check.cpp)  # generate, check
 target_link_libraries(tiltlab PRIVATE tilt_generate tilt_bound_checkers)  # generate, check
-target_sources(tiltlab PRIVATE cmd_collect.cpp)  # collect
+target_sources(tiltlab PRIVATE cmd_collect.cpp cmd_repair.cpp)  # collect, repair
 target_link_libraries(tiltlab PRIVATE tilt_plan)  # collect
 target_sources(tiltlab PRIVATE cmd_reduce.cpp)  # reduce
 target_link_libraries(tiltlab PRIVATE tilt_reductions tilt_reduction_checkers tilt_smt tilt_render)  # reduce

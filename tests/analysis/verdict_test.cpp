@@ -17,6 +17,7 @@
 
 #include "checkers/plan_validator.hpp"
 #include "checkers/reference_simulator.hpp"
+#include "support/brute_force.hpp"
 #include "support/test_support.hpp"
 #include "tilt/analysis/components.hpp"
 #include "tilt/analysis/transition_graph.hpp"
@@ -25,34 +26,7 @@
 namespace tilt::analysis {
 namespace {
 
-using State = std::vector<std::int32_t>;  // sorted occupied grid cells
-
-State occupied(const World& w, const checkers::ReferenceSimulator& sim) {
-  State s;
-  for (const Cell& c : sim.occupied_cells()) s.push_back(w.index(c));
-  std::sort(s.begin(), s.end());
-  return s;
-}
-
-// Whether some plan collects the world's particles (reference simulator only).
-bool brute_collectable(const World& world, const Model& model) {
-  World probe = world;
-  const checkers::ReferenceSimulator first(world, model);
-  if (first.collected()) return true;
-  std::set<State> seen{occupied(world, first)};
-  std::vector<State> queue{*seen.begin()};
-  for (std::size_t h = 0; h < queue.size(); ++h) {
-    for (auto d : world.directions()) {
-      probe.set_particles(queue[h]);
-      checkers::ReferenceSimulator sim(probe, model);
-      sim.apply(d);
-      if (sim.collected()) return true;
-      const State next = occupied(world, sim);
-      if (seen.insert(next).second) queue.push_back(next);
-    }
-  }
-  return false;
-}
+using test::brute_collectable;
 
 World small_random_world(std::mt19937_64& rng, int k) {
   test::RandomWorldOptions opt;

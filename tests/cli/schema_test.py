@@ -30,6 +30,7 @@ room = world("room.tilt", "#####\n#...#\n#...#\n#####\n")
 split = world("split.tilt", "#####\n#.#.#\n#####\n")
 corridor = world("corridor.tilt", "######\n#oo.T#\n######\n")
 default = os.path.join(source, "instances", "default.tilt")
+bottles = os.path.join(source, "instances", "impossible", "fig3b_bottles.tilt")
 cnf = world("s.cnf", "p cnf 3 3\n1 2 3 0\n-1 -2 0\n-3 0\n")
 unsat = world("u.cnf", "p cnf 2 4\n1 2 0\n-1 2 0\n1 -2 0\n-1 -2 0\n")
 
@@ -56,7 +57,7 @@ for extra in sorted(f for f in os.listdir(schemas_dir) if f.endswith(".runs.json
         for r in json.load(f):
             args = [a.replace("{room}", room).replace("{split}", split).replace("{corridor}", corridor)
                      .replace("{default}", default).replace("{cnf}", cnf).replace("{unsat}", unsat)
-                     .replace("{scratch}", scratch).replace("{shared}", shared) for a in r["args"]]
+                     .replace("{scratch}", scratch).replace("{bottles}", bottles).replace("{shared}", shared) for a in r["args"]]
             runs.append((r["schema"], args, set(r["exit"])))
 
 failed = 0
