@@ -11,8 +11,8 @@
 
 #include "checkers/plan_validator.hpp"
 #include "support/test_support.hpp"
-#include "tilt/analysis/components.hpp"
 #include "tilt/analysis/pair_graph.hpp"
+#include "tilt/core/components.hpp"
 #include "tilt/core/engine.hpp"
 
 namespace tilt::analysis {

@@ -18,9 +18,9 @@
 #include "checkers/plan_validator.hpp"
 #include "checkers/reference_simulator.hpp"
 #include "support/test_support.hpp"
-#include "tilt/analysis/components.hpp"
 #include "tilt/analysis/transition_graph.hpp"
 #include "tilt/analysis/verdict.hpp"
+#include "tilt/core/components.hpp"
 
 namespace tilt::analysis {
 namespace {

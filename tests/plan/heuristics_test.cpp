@@ -12,6 +12,7 @@
 #include "checkers/plan_validator.hpp"
 #include "support/test_support.hpp"
 #include "tilt/analysis/pair_graph.hpp"
+#include "tilt/core/components.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/progress.hpp"
 #include "tilt/generate/families.hpp"
@@ -53,7 +54,7 @@ TEST(CollectAb, AllStrategiesCollectAndKeepTheoremBounds) {
     const World w = test::random_world(rng, o);
     const Engine e(w, small_discrete);
     const auto n = static_cast<std::uint64_t>(w.width()) * static_cast<std::uint64_t>(w.height());
-    const bool one = plan::in_one_component(plan::free_components(w), e.start());
+    const bool one = in_one_component(w, free_components(w), e.start());
     for (auto s : plan::all_pair_strategies) {
       SCOPED_TRACE("seed " + std::to_string(seed) + " strategy " + std::string(plan::to_string(s)));
       const auto r = plan::collect_ab(e, e.start(), s, seed, Limits{});

@@ -11,10 +11,10 @@
 #include "checkers/plan_validator.hpp"
 #include "support/test_support.hpp"
 #include "tilt/analysis/pair_graph.hpp"
+#include "tilt/core/components.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/generate/families.hpp"
 #include "tilt/plan/bfs.hpp"
-#include "tilt/plan/free_space.hpp"
 #include "tilt/plan/scale_bounds.hpp"
 #include "tilt/plan/scale_planner.hpp"
 
@@ -53,7 +53,7 @@ TEST(ScalePlanner, RandomSmallWorldsAgainstBfsAndValidator) {
       const std::string where = what + " endgame " + std::to_string(endgame);
       if (bfs.status == plan::Status::Infeasible) {
         EXPECT_EQ(r.status, plan::Status::Infeasible) << where;
-        EXPECT_FALSE(plan::in_one_component(plan::free_components(w), e.start())) << where;
+        EXPECT_FALSE(in_one_component(w, free_components(w), e.start())) << where;
         ++infeasible;
         continue;
       }

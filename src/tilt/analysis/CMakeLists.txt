@@ -1,6 +1,5 @@
 # tilt_analysis: feasibility and impossibility analysis (Boost.Graph kept out of headers).
 add_library(tilt_analysis
-  components.cpp
   transition_graph.cpp
   verdict.cpp
   pair_graph.cpp

@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "tilt/analysis/components.hpp"
+#include "tilt/core/components.hpp"
 
 namespace tilt::analysis {
 namespace {

@@ -27,15 +27,6 @@ Digraph build_digraph(const World& world, MoveKind move) {
 
 }  // namespace
 
-std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direction d) {
-  if (move == MoveKind::Discrete) {
-    const auto nb = world.neighbour(c, d);
-    return nb == no_cell ? c : nb;
-  }
-  for (auto nb = world.neighbour(c, d); nb != no_cell; nb = world.neighbour(c, d)) c = nb;
-  return c;
-}
-
 TransitionClasses transition_classes(const World& world, MoveKind move) {
   const Digraph g = build_digraph(world, move);
   const auto n = boost::num_vertices(g);

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tilt/core/engine.hpp"
 #include "tilt/core/model.hpp"
 #include "tilt/core/world.hpp"
 
@@ -38,8 +39,8 @@ struct TransitionClasses {
   }
 };
 
-/// Where a lone particle at free grid cell `c` ends after command d under `move`.
-std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direction d);
+/// tilt::lone_move (core), also reachable as analysis::lone_move.
+using tilt::lone_move;
 
 /// SCCs and closed classes of the single-particle transition graph under `move`.
 TransitionClasses transition_classes(const World& world, MoveKind move);

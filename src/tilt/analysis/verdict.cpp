@@ -10,12 +10,11 @@
 #include "tilt/analysis/verdict.hpp"
 
 #include <algorithm>
-#include <deque>
-#include <unordered_map>
 
-#include "tilt/analysis/components.hpp"
 #include "tilt/analysis/pair_graph.hpp"
 #include "tilt/analysis/transition_graph.hpp"
+#include "tilt/core/components.hpp"
+#include "tilt/core/config_bfs.hpp"
 #include "tilt/core/engine.hpp"
 
 namespace tilt::analysis {
@@ -91,63 +90,39 @@ struct SearchResult {
   std::uint64_t stored = 0;
 };
 
-// Bytes one stored configuration costs (two Bitset copies, hash node, parent record).
-std::uint64_t node_bytes(const World& w) {
-  const std::uint64_t words = (static_cast<std::uint64_t>(w.grid_size()) + 63) / 64;
-  return 2 * (sizeof(Bitset) + 8 * words + 16) + 48;
-}
-
 // Breadth-first search over configurations reachable from `start` (shortest plan when
-// found). `dead(config)` prunes configurations that can never be collected.
+// found); a configuration counts as the goal when it is reached, before it is stored.
+// `dead(config)` prunes configurations that can never be collected.
 template <class Dead>
 SearchResult search(const Engine& engine, const Bitset& start, const Limits& limits, const Deadline& deadline,
                     Dead&& dead) {
   SearchResult r;
-  const World& w = engine.world();
-  const std::uint64_t per_node = node_bytes(w);
-  std::uint64_t max_nodes = limits.max_nodes;
-  if (limits.max_memory_mb) {
-    const std::uint64_t by_memory = (limits.max_memory_mb << 20) / per_node;
-    max_nodes = max_nodes ? std::min(max_nodes, by_memory) : by_memory;
-  }
-  std::unordered_map<Bitset, std::uint32_t> index;
-  std::vector<Bitset> nodes;
-  std::vector<std::pair<std::uint32_t, Direction>> parent;
-  auto plan_to = [&](std::uint32_t k, Direction last) {
-    Plan p{last};
-    while (k != 0) {
-      p.push_back(parent[k].second);
-      k = parent[k].first;
-    }
-    std::reverse(p.begin(), p.end());
-    return p;
-  };
-  index.emplace(start, 0);
-  nodes.push_back(start);
-  parent.emplace_back(0, Direction::Up);
   r.stored = 1;
   if (engine.collected(start)) {
     r.outcome = SearchOutcome::Found;
     return r;
   }
+  const std::uint64_t memory_limit = limits.max_memory_mb << 20;
   try {
-    for (std::uint32_t head = 0; head < nodes.size(); ++head) {
-      if ((head & 255) == 0 && deadline.expired()) return r;
-      for (auto d : w.directions()) {
-        Bitset next = nodes[head];
-        engine.apply(next, d);
-        if (index.count(next)) continue;
+    ConfigBfs bfs(engine, start);
+    while (!bfs.exhausted()) {
+      bfs.take();
+      if ((bfs.current_id() & 255) == 0 && deadline.expired()) return r;
+      for (auto d : engine.world().directions()) {
+        const Bitset& next = bfs.move(d);
+        if (bfs.known()) continue;
         if (engine.collected(next)) {
           r.outcome = SearchOutcome::Found;
-          r.plan = plan_to(head, d);
+          r.plan = bfs.path(bfs.current_id());
+          r.plan.push_back(d);
           return r;
         }
         if (dead(next)) continue;
-        if (max_nodes && nodes.size() >= max_nodes) return r;
-        index.emplace(next, static_cast<std::uint32_t>(nodes.size()));
-        nodes.push_back(std::move(next));
-        parent.emplace_back(head, d);
-        r.stored = nodes.size();
+        if (limits.max_nodes && bfs.size() >= limits.max_nodes) return r;
+        if (memory_limit && bfs.store().memory_bytes() + bfs.store().next_growth_bytes() > memory_limit) return r;
+        if (bfs.size() >= ConfigStore::max_nodes()) return r;
+        bfs.keep();
+        r.stored = bfs.size();
       }
     }
   } catch (const std::bad_alloc&) {

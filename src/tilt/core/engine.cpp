@@ -97,6 +97,15 @@ std::size_t large_discrete_sparse(const World& world, Bitset& config, Direction 
 
 }  // namespace
 
+std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direction d) {
+  if (move == MoveKind::Discrete) {
+    const auto nb = world.neighbour(c, d);
+    return nb == no_cell ? c : nb;
+  }
+  for (auto nb = world.neighbour(c, d); nb != no_cell; nb = world.neighbour(c, d)) c = nb;
+  return c;
+}
+
 Engine::Engine(const World& world, Model model) : world_(&world), model_(model) {
   if (!model_.large() || world.targets().empty()) model_.sticky = false;
   const auto n = static_cast<std::size_t>(world.grid_size());

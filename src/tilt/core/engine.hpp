@@ -17,6 +17,11 @@
 
 namespace tilt {
 
+/// Where a lone particle at free grid cell `c` ends after command d under `move` (one
+/// step, or a slide to the last free cell, staying put when blocked): the one definition
+/// of a lone particle's move.
+std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direction d);
+
 /// Applies commands under one motion model in one world. Cheap to copy-free share; immutable.
 class Engine {
  public:
@@ -46,6 +51,11 @@ class Engine {
 
   /// Cell where a lone particle at i stops when sliding in direction d (itself if blocked).
   std::int32_t slide(std::int32_t i, Direction d) const { return stop_[static_cast<int>(d)][static_cast<std::size_t>(i)]; }
+  /// tilt::lone_move under the engine's move kind (maximal moves read the slide table,
+  /// which holds the same cells).
+  std::int32_t lone_move(std::int32_t i, Direction d) const {
+    return model_.maximal() ? slide(i, d) : tilt::lone_move(*world_, MoveKind::Discrete, i, d);
+  }
 
  private:
   void apply_small_discrete(Bitset& config, Direction d) const;

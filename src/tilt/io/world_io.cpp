@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "tilt/core/components.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/file_io.hpp"
 
@@ -97,41 +98,22 @@ void write_world(const World& world, const std::string& path, std::optional<Form
 }
 
 World keep_largest_component(const World& world) {
+  const Components comp = free_components(world);
+  if (comp.count() <= 1) return world;
+  // The first largest (components are numbered in order of their smallest cell).
+  const auto best = static_cast<std::int32_t>(std::max_element(comp.sizes.begin(), comp.sizes.end()) - comp.sizes.begin());
+  const auto in_best = [&](std::int32_t cell) { return comp.of(world, cell) == best; };
   const auto n = static_cast<std::size_t>(world.grid_size());
-  std::vector<std::int32_t> comp(n, -1), stack;
-  std::vector<std::int64_t> sizes;
-  for (const auto s : world.free_cells()) {
-    if (comp[static_cast<std::size_t>(s)] >= 0) continue;
-    const auto id = static_cast<std::int32_t>(sizes.size());
-    std::int64_t size = 0;
-    comp[static_cast<std::size_t>(s)] = id;
-    stack.push_back(s);
-    while (!stack.empty()) {
-      const auto c = stack.back();
-      stack.pop_back();
-      ++size;
-      for (const auto d : all_directions) {
-        const auto nb = world.neighbour(c, d);
-        if (nb != no_cell && comp[static_cast<std::size_t>(nb)] < 0) {
-          comp[static_cast<std::size_t>(nb)] = id;
-          stack.push_back(nb);
-        }
-      }
-    }
-    sizes.push_back(size);
-  }
-  if (sizes.size() <= 1) return world;
-  const auto best = static_cast<std::int32_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
   std::vector<CellKind> kinds(n, CellKind::Obstacle);
   for (const auto i : world.free_cells())
-    if (comp[static_cast<std::size_t>(i)] == best) kinds[static_cast<std::size_t>(i)] = world.kind(i);
+    if (in_best(i)) kinds[static_cast<std::size_t>(i)] = world.kind(i);
   std::vector<std::int32_t> particles;
   for (const auto p : world.particles())
-    if (comp[static_cast<std::size_t>(p)] == best) particles.push_back(p);
+    if (in_best(p)) particles.push_back(p);
   World out(world.width(), world.height(), world.layers(), std::move(kinds), std::move(particles));
   if (world.dimensions() == 3) out.set_dimensions(3);
   for (const auto& [k, v] : world.metadata()) out.add_metadata(k, v);
-  if (auto d = world.designated(); d && comp[static_cast<std::size_t>(*d)] == best) out.set_designated(d);
+  if (auto d = world.designated(); d && world.is_free(*d) && in_best(*d)) out.set_designated(d);
   return out;
 }
 

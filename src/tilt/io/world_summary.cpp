@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <span>
 
+#include "tilt/core/components.hpp"
+
 namespace tilt::io {
 namespace {
 
@@ -198,15 +200,13 @@ WorldSummary summarize(const World& world, std::int64_t max_bfs_visits) {
   std::vector<std::int32_t> comp_start;
   std::vector<std::int64_t> comp_size;
   {
-    // Components first (one BFS per component; cheap), largest first for pruning.
-    std::vector<char> seen(n, 0);
+    // Components first, largest first for pruning; each one's iFUB starts from its
+    // smallest cell.
+    const Components comp = free_components(world);
     std::vector<std::pair<std::int64_t, std::int32_t>> comps;
-    for (std::size_t v = 0; v < n; ++v) {
-      if (seen[v]) continue;
-      g.bfs(static_cast<std::int32_t>(v));
-      for (std::size_t k = 0; k < g.reached(); ++k) seen[static_cast<std::size_t>(g.order(k))] = 1;
-      comps.emplace_back(static_cast<std::int64_t>(g.reached()), static_cast<std::int32_t>(v));
-    }
+    for (std::size_t v = 0; v < n; ++v)
+      if (comps.size() == static_cast<std::size_t>(comp.dense_component[v]))
+        comps.emplace_back(comp.sizes[comps.size()], static_cast<std::int32_t>(v));
     std::stable_sort(comps.begin(), comps.end(), [](auto& a, auto& b) { return a.first > b.first; });
     s.components = static_cast<std::int64_t>(comps.size());
     s.largest_component = comps.empty() ? 0 : comps.front().first;
@@ -215,8 +215,7 @@ WorldSummary summarize(const World& world, std::int64_t max_bfs_visits) {
       comp_size.push_back(c.first);
     }
   }
-  const std::int64_t base = g.visits();
-  const std::int64_t budget = max_bfs_visits > 0 ? base + max_bfs_visits : 0;
+  const std::int64_t budget = max_bfs_visits > 0 ? max_bfs_visits : 0;
   std::int64_t upper = 0;  // proven bound for components whose diameter stayed open
   for (std::size_t c = 0; c < comp_start.size(); ++c) {
     if (comp_size[c] - 1 <= s.diameter) break;  // sorted by size: no later component can beat it

@@ -6,8 +6,9 @@
 // a 4-sweep picks a central start u; eccentricities of cells far from u, level by level,
 // raise the lower bound until it exceeds twice the next level — a proof of exactness that
 // usually needs a handful of BFS runs instead of one per cell. With a work limit the
-// answer may stay a proven interval [lower, upper]. Memory: 12 bytes per free cell plus a
-// bit per grid cell for the holes, beyond the World itself.
+// answer may stay a proven interval [lower, upper]. Memory: 12 bytes per free cell (16
+// while the components are counted) plus a bit per grid cell for the holes, beyond the
+// World itself.
 #include <cstdint>
 
 #include "tilt/core/world.hpp"

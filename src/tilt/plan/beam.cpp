@@ -256,7 +256,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     std::vector<std::size_t> best(static_cast<std::size_t>(world.grid_size()), 0), count(best.size());
     for (auto d : world.directions()) {
       std::fill(count.begin(), count.end(), 0);
-      for (auto q : world.free_cells()) ++count[static_cast<std::size_t>(small_step(engine, q, d))];
+      for (auto q : world.free_cells()) ++count[static_cast<std::size_t>(engine.lone_move(q, d))];
       for (auto c : world.free_cells())
         best[static_cast<std::size_t>(c)] = std::max(best[static_cast<std::size_t>(c)], count[static_cast<std::size_t>(c)]);
     }

@@ -5,6 +5,7 @@
 #include <random>
 #include <unordered_set>
 
+#include "tilt/core/components.hpp"
 #include "tilt/plan/free_space.hpp"
 
 namespace tilt::plan {
@@ -148,7 +149,7 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
   Bitset config = start;
   result.lower_bound = config.count() > 1 ? 1 : 0;
   const auto components = free_components(world);
-  if (!in_one_component(components, config))
+  if (!in_one_component(world, components, config))
     return finish(Status::Infeasible, StopReason::None, "the particles lie in different components of the free space");
 
   const auto n = static_cast<std::size_t>(world.grid_size());

@@ -25,39 +25,4 @@ std::vector<std::int32_t> free_space_distances(const World& world, const std::ve
   return dist;
 }
 
-FreeComponents free_components(const World& world) {
-  FreeComponents out;
-  out.id.assign(static_cast<std::size_t>(world.grid_size()), -1);
-  std::vector<std::int32_t> stack;
-  const auto dirs = world.directions();
-  for (auto s : world.free_cells()) {
-    if (out.id[static_cast<std::size_t>(s)] >= 0) continue;
-    const auto id = out.count++;
-    out.id[static_cast<std::size_t>(s)] = id;
-    stack.push_back(s);
-    while (!stack.empty()) {
-      const auto c = stack.back();
-      stack.pop_back();
-      for (auto d : dirs) {
-        const auto j = world.neighbour(c, d);
-        if (j == no_cell || out.id[static_cast<std::size_t>(j)] >= 0) continue;
-        out.id[static_cast<std::size_t>(j)] = id;
-        stack.push_back(j);
-      }
-    }
-  }
-  return out;
-}
-
-bool in_one_component(const FreeComponents& components, const Bitset& config) {
-  std::int32_t seen = -1;
-  bool one = true;
-  config.for_each([&](std::size_t i) {
-    const auto id = components.id[i];
-    if (seen < 0) seen = id;
-    else if (id != seen) one = false;
-  });
-  return one;
-}
-
 }  // namespace tilt::plan

@@ -12,7 +12,7 @@ Plan merge_word(const Engine& engine, const analysis::PairGraph& pg, std::int32_
   while (a != b) {
     bool stepped = false;
     for (auto d : dirs) {
-      const auto na = small_step(engine, a, d), nb = small_step(engine, b, d);
+      const auto na = engine.lone_move(a, d), nb = engine.lone_move(b, d);
       if (pg.distance(na, nb) == dist - 1) {
         word.push_back(d);
         a = na;

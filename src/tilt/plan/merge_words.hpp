@@ -12,13 +12,6 @@
 
 namespace tilt::plan {
 
-/// Where a lone small particle at grid cell i goes under command d.
-inline std::int32_t small_step(const Engine& engine, std::int32_t i, Direction d) {
-  if (engine.model().maximal()) return engine.slide(i, d);
-  const auto j = engine.world().neighbour(i, d);
-  return j == no_cell ? i : j;
-}
-
 /// A shortest merge word of the particles at grid cells a and b (empty when a == b or
 /// when they cannot be merged — check pg.distance first): each command lowers the pair
 /// distance by one; among several, the first in the world's letter order.

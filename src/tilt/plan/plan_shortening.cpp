@@ -331,7 +331,7 @@ Plan splice_plans(const Engine& engine, const Bitset& start, const Plan& a, cons
     if ((j & 63) == 0 && halted()) return a;
     p[j] = Bitset(start.size());
     for (auto q : world.free_cells())
-      if (p[j + 1].test(static_cast<std::size_t>(small_step(engine, q, b[j])))) p[j].set(static_cast<std::size_t>(q));
+      if (p[j + 1].test(static_cast<std::size_t>(engine.lone_move(q, b[j])))) p[j].set(static_cast<std::size_t>(q));
   }
   // The best single jump from a into b: shortest i + (|b| - j) with c[i] inside p[j];
   // (|a|, |b|) and (0, 0) always qualify. A plan spliced with itself starts at (0, 0).

@@ -21,7 +21,7 @@ void lone_distances(const Engine& engine, std::int32_t s, std::vector<std::int32
     const auto c = queue[head];
     const auto next = dist[static_cast<std::size_t>(c)] + 1;
     for (auto d : dirs) {
-      const auto j = small_step(engine, c, d);
+      const auto j = engine.lone_move(c, d);
       if (dist[static_cast<std::size_t>(j)] >= 0) continue;
       dist[static_cast<std::size_t>(j)] = next;
       queue.push_back(j);
@@ -120,7 +120,7 @@ ScaleBound scale_lower_bound(const Engine& engine, const Bitset& start, const Li
       }
       const auto x = static_cast<std::int32_t>(level[i] / n), y = static_cast<std::int32_t>(level[i] % n);
       for (auto d : dirs) {
-        const auto nx = small_step(engine, x, d), ny = small_step(engine, y, d);
+        const auto nx = engine.lone_move(x, d), ny = engine.lone_move(y, d);
         if (nx == ny) {
           out.pair_depth = done + 1;
           out.pair_exact = true;

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tilt/core/components.hpp"
 #include "tilt/plan/beam.hpp"
-#include "tilt/plan/free_space.hpp"
 #include "tilt/plan/merge_words.hpp"
 #include "tilt/plan/plan_shortening.hpp"
 #include "tilt/plan/scale_bounds.hpp"
@@ -44,7 +44,7 @@ class Swarm {
     ++epoch_;
     next_.clear();
     for (auto c : cells_) {
-      const auto t = small_step(engine_, c, d);
+      const auto t = engine_.lone_move(c, d);
       if (mark_[static_cast<std::size_t>(t)] == epoch_) continue;
       mark_[static_cast<std::size_t>(t)] = epoch_;
       next_.push_back(t);
@@ -95,7 +95,7 @@ class Swarm {
         auto& out = stack[l + 1];
         out.clear();
         for (auto c : stack[l]) {
-          const auto t = small_step(engine_, c, d);
+          const auto t = engine_.lone_move(c, d);
           if (probe_mark_[static_cast<std::size_t>(t)] == probe_epoch_) continue;
           probe_mark_[static_cast<std::size_t>(t)] = probe_epoch_;
           out.push_back(t);
@@ -240,7 +240,7 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
   if (limits.max_memory_mb && bytes > (limits.max_memory_mb << 20))
     return finish(Status::LimitReached, "memory limit below the planner's linear tables (" +
                                             std::to_string(bytes >> 20) + " MiB)");
-  if (!in_one_component(free_components(world), start))
+  if (!in_one_component(world, free_components(world), start))
     return finish(Status::Infeasible, "the particles lie in different components of the free space");
 
   // The bound first, so that every result carries it (a tenth of the time when limited).
@@ -336,8 +336,8 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
       for (auto d : p) {
         swarm.apply(d);
         result.plan.push_back(d);
-        a = small_step(engine, a, d);
-        b = small_step(engine, b, d);
+        a = engine.lone_move(a, d);
+        b = engine.lone_move(b, d);
         last = d;
         if (swarm.count() < before) break;
         if (deadline.expired()) return finish(Status::LimitReached, "time limit reached");

@@ -16,14 +16,7 @@ Automaton build_automaton(const Engine& engine) {
   for (int a = 0; a < A.letters; ++a)
     for (std::size_t c = 0; c < n; ++c) {
       const std::int32_t g = w.free_cells()[c];
-      std::int32_t to;
-      if (engine.model().maximal()) {
-        to = engine.slide(g, A.dirs[a]);
-      } else {
-        to = w.neighbour(g, A.dirs[a]);
-        if (to == no_cell) to = g;
-      }
-      A.next[a * n + c] = w.dense(to);
+      A.next[a * n + c] = w.dense(engine.lone_move(g, A.dirs[a]));
     }
   // Preimages in CSR form, indexed by a * n + t.
   A.pre_begin.assign(n * A.letters + 1, 0);

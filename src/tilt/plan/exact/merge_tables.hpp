@@ -12,11 +12,9 @@
 
 #include "tilt/core/limits.hpp"
 #include "tilt/plan/exact/automaton.hpp"
-#include "tilt/plan/huge_pages.hpp"
+#include "tilt/core/huge_pages.hpp"
 
 namespace tilt::plan::exact {
-
-using detail::HugeVector;
 
 // Triangular indices of sorted tuples: i < j < k (< l).
 constexpr std::uint64_t tri2(std::uint64_t j) { return j * (j - (j > 0)) / 2; }

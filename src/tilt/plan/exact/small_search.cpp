@@ -237,7 +237,7 @@ void SmallSearch::forward_beams() {
     found += std::string(found.empty() ? "" : "/") + (f ? std::to_string(f->size()) : std::string("none"));
     if (f && f->size() < inc_.length) {
       inc_.offer(to_plan(A_, *f));
-      goal_parent_ = detail::ConfigStore::no_node;
+      goal_parent_ = ConfigStore::no_node;
       if (inc_.length < ub_) ub_ = inc_.length;
     }
   }
@@ -260,12 +260,12 @@ bool SmallSearch::meets_root() {
 }
 
 void SmallSearch::init_search(std::uint32_t h_root, const std::int32_t* w_root) {
-  store_ = detail::ConfigStore(words_);
+  store_ = ConfigStore(words_);
   nodes_.clear();
   nodes_.axes = nb_;
   nodes_.witnesses = T_.quad.built;
   open_.clear();
-  store_.insert(s_.data(), detail::ConfigStore::no_node, Direction::Up);
+  store_.insert(s_.data(), ConfigStore::no_node, Direction::Up);
   nodes_.add(0, h_root, h_root, t0_, false, b0_.data(), pack_witness(w_root), no_witness);
   open_.push(0, h_root);
 }
@@ -461,7 +461,7 @@ void SmallSearch::make_child(std::size_t k, std::vector<std::int32_t>& cs, std::
   kids_.hl[k] = h;
   if (gc + h >= ub_now) return;
   kids_.hash[k] = store_.hash(child);
-  kids_.kind[k] = store_.find(child, kids_.hash[k]) != detail::ConfigStore::no_node ? ChildBatch::stored : ChildBatch::fresh;
+  kids_.kind[k] = store_.find(child, kids_.hash[k]) != ConfigStore::no_node ? ChildBatch::stored : ChildBatch::fresh;
   // A new child that enters the current bucket would be popped next: its full scan now
   // (one it cuts is never stored). Children of higher buckets keep the lazy scan: many of
   // them are never popped.
@@ -504,7 +504,7 @@ bool SmallSearch::store_batch() {
     for (std::size_t a = 0; a < letters_; ++a)
       if (!store_child(x, a)) return false;
     peak_ = std::max(peak_, memory_now());
-    if (store_.size() >= detail::ConfigStore::max_nodes() - 8) {
+    if (store_.size() >= ConfigStore::max_nodes() - 8) {
       materialize_goal();
       return stop(Status::LimitReached, inc_.note + "node store full");
     }
@@ -574,11 +574,11 @@ std::uint64_t SmallSearch::memory_now() const {
 
 // The plan the search found (kept as its last node and letter) becomes the incumbent's.
 void SmallSearch::materialize_goal() {
-  if (goal_parent_ == detail::ConfigStore::no_node) return;
+  if (goal_parent_ == ConfigStore::no_node) return;
   inc_.plan = store_.path(goal_parent_);
   inc_.plan.push_back(A_.dirs[static_cast<std::size_t>(goal_letter_)]);
   inc_.has_plan = true;
-  goal_parent_ = detail::ConfigStore::no_node;
+  goal_parent_ = ConfigStore::no_node;
 }
 
 // Ends the run with status `st` (into done_); returns false, for `return stop(...)`.

@@ -12,7 +12,7 @@
 #include "tilt/plan/exact/lanes.hpp"
 #include "tilt/plan/exact/upper_bounds.hpp"
 #include "tilt/plan/exact_search.hpp"
-#include "tilt/plan/exact_store.hpp"
+#include "tilt/core/config_store.hpp"
 
 namespace tilt::plan::exact {
 
@@ -148,11 +148,11 @@ class SmallSearch {
   bool cut_by_cap_ = false;
   std::uint64_t peak_ = 0;  // the most bytes held at once (a dropped quadruple build included)
   std::uint64_t phase_budget_ = 0, phase_nodes_ = 0;
-  detail::ConfigStore store_{1};
+  ConfigStore store_{1};
   NodeTable nodes_;
   OpenList open_;
   std::uint64_t fmin_ = 0;
-  std::uint32_t goal_parent_ = detail::ConfigStore::no_node;  // a plan found by the search, kept as its last node
+  std::uint32_t goal_parent_ = ConfigStore::no_node;  // a plan found by the search, kept as its last node
   int goal_letter_ = -1;
   unsigned lanes_wanted_ = 1;
   std::unique_ptr<Lanes> lanes_;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "tilt/plan/exact/bounds.hpp"
-#include "tilt/plan/exact_store.hpp"
+#include "tilt/core/config_store.hpp"
 
 namespace tilt::plan::exact {
 
@@ -150,7 +150,7 @@ class ForwardBeam {
   // (duplicates within the level dropped); the plan when one is collected.
   std::optional<std::vector<int>> children(std::uint64_t depth, std::uint64_t below, BeamLevel& next) {
     const BeamLevel& cur = levels_[depth];
-    detail::ConfigStore seen(W_);
+    ConfigStore seen(W_);
     for (std::uint32_t b = 0; b < cur.nodes.size(); ++b) {
       const std::uint64_t* pc = cur.configs.data() + std::size_t{b} * W_;
       for (int a = 0; a < A_.letters; ++a) {

@@ -1,6 +1,6 @@
 #pragma once
-// Internal to the exact planners (bfs.cpp, exact_search.cpp): a compact store of
-// configurations. Every configuration is a fixed number of 64-bit words kept in one flat
+// A compact store of configurations (the breadth-first searches of config_bfs.hpp, the
+// exact solver's A*). Every configuration is a fixed number of 64-bit words kept in one flat
 // arena (no per-node allocation); a hash table of 32-bit node ids in cache-line buckets
 // gives duplicate detection. Parent id and move are kept beside it so that plans can be
 // reconstructed. memory_bytes() accounts everything the store owns, so callers can stop
@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "tilt/core/direction.hpp"
-#include "tilt/plan/huge_pages.hpp"
+#include "tilt/core/huge_pages.hpp"
 
-namespace tilt::plan::detail {
+namespace tilt {
 
 /// Flat arena of fixed-width configurations with hashing, parents and moves.
 class ConfigStore {
@@ -148,4 +148,4 @@ class ConfigStore {
   HugeVector<Line> lines_;
 };
 
-}  // namespace tilt::plan::detail
+}  // namespace tilt

@@ -2,9 +2,9 @@
 // stack, dense free-cell indices). It replaced boost::connected_components over an
 // adjacency_list: building that graph cost 0.6 s on the 203,603-cell leaf, the fill costs
 // one pass over the cells (the analysis decides such worlds by theory in milliseconds).
-#include "tilt/analysis/components.hpp"
+#include "tilt/core/components.hpp"
 
-namespace tilt::analysis {
+namespace tilt {
 
 Components free_components(const World& world) {
   const auto n = static_cast<std::size_t>(world.free_count());
@@ -36,4 +36,15 @@ Components free_components(const World& world) {
   return c;
 }
 
-}  // namespace tilt::analysis
+bool in_one_component(const World& world, const Components& components, const Bitset& config) {
+  std::int32_t seen = -1;
+  bool one = true;
+  config.for_each([&](std::size_t i) {
+    const auto id = components.of(world, static_cast<std::int32_t>(i));
+    if (seen < 0) seen = id;
+    else if (id != seen) one = false;
+  });
+  return one;
+}
+
+}  // namespace tilt

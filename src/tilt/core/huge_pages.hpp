@@ -1,14 +1,12 @@
 #pragma once
-// Internal to the exact planners: an allocator for the large tables that the searches read
-// at random (the merge-distance tables, the fourth-cell lists, the store's hash table). With
-// 4 KiB pages nearly every such access also misses the TLB (a 150-cell quadruple table is
-// 20 MB, 5,000 pages); blocks of 2 MiB or more are aligned to 2 MiB and marked with
-// madvise(MADV_HUGEPAGE), which Linux honours when transparent huge pages are set to
-// "madvise" or "always" (Debian's default is "madvise"). Elsewhere the hint is a no-op and
-// the memory behaves as any other. Not for arrays that grow by appending (the store's
+// An allocator for the large tables that searches read at random (the exact solver's
+// merge-distance tables and fourth-cell lists, the configuration store's hash table). With
+// 4 KiB pages nearly every such access also misses the TLB; blocks of 2 MiB or more are
+// aligned to 2 MiB and marked with madvise(MADV_HUGEPAGE), which Linux honours when
+// transparent huge pages are set to "madvise" or "always" (Debian's default is
+// "madvise"). Elsewhere the hint is a no-op and the memory behaves as any other. Not for arrays that grow by appending (the store's
 // arena, the per-node vectors): their nodes are read mostly while recent, and a fresh
-// huge page is zeroed by the kernel at a cost that the fewer TLB misses did not repay
-// (150/3: 0.5 s of page clearing per run).
+// huge page is zeroed by the kernel at a cost that the fewer TLB misses did not repay.
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -18,7 +16,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace tilt::plan::detail {
+namespace tilt {
 
 template <class T>
 struct HugePageAllocator {
@@ -51,4 +49,4 @@ struct HugePageAllocator {
 template <class T>
 using HugeVector = std::vector<T, HugePageAllocator<T>>;
 
-}  // namespace tilt::plan::detail
+}  // namespace tilt

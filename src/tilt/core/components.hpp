@@ -1,13 +1,15 @@
 #pragma once
 // Connected components of the free space (cells adjacent by an edge in 2D, a face in 3D),
-// computed by one flood fill. Particles in different components can never
-// meet, whatever the model: the first impossibility criterion (paper Fig. 3a).
+// computed by one flood fill: the one definition for analysis (paper Fig. 3a: particles in
+// different components never meet, whatever the model), the planners, the readers'
+// largest-component filter and `info`.
 #include <cstdint>
 #include <vector>
 
+#include "tilt/core/bitset.hpp"
 #include "tilt/core/world.hpp"
 
-namespace tilt::analysis {
+namespace tilt {
 
 /// Components of the free space.
 struct Components {
@@ -26,4 +28,8 @@ struct Components {
 /// Components of the world's free space; ids are numbered in order of their smallest cell.
 Components free_components(const World& world);
 
-}  // namespace tilt::analysis
+/// Whether all set cells of `config` (a configuration over grid cells) lie in one
+/// component (true for an empty config).
+bool in_one_component(const World& world, const Components& components, const Bitset& config);
+
+}  // namespace tilt
