@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <random>
 #include <thread>
 
@@ -92,6 +93,34 @@ TEST(CollectFrontDoor, TheStopFlagStopsALongSearch) {
   EXPECT_EQ(r.stop_reason, StopReason::Stopped);
   EXPECT_TRUE(r.has_plan);  // the greedy incumbent
   EXPECT_EQ(r.verified, std::optional<bool>(true));
+  EXPECT_GT(r.lower_bound, 0u);
+}
+
+// The exact solver's table builds poll the stop flag. On a 400-cell polyomino the triple
+// table alone takes many seconds (before they polled it, Ctrl-C took 12-23 s there), so a
+// flag raised 1.5 s in lands in that build: the table is dropped unfinished (the strategy
+// names no triples), and the call returns with the greedy plan, which is built before the
+// long tables. The wall bound tests a limit, not speed: generous for a loaded machine.
+TEST(CollectFrontDoor, TheStopFlagEndsATableBuild) {
+  const World w = generate::generate("polyomino", 400, 1);
+  std::atomic<bool> stop{false};
+  std::chrono::steady_clock::time_point raised;
+  std::thread raiser([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    raised = std::chrono::steady_clock::now();
+    stop = true;
+  });
+  const Budget budget(Limits{}, &stop);
+  const auto r = plan::collect(w, Model{}, quiet(plan::Algorithm::Exact), budget);
+  const auto returned = std::chrono::steady_clock::now();
+  raiser.join();
+  EXPECT_LT(std::chrono::duration<double>(returned - raised).count(), 2.0);
+  EXPECT_EQ(r.status, plan::Status::LimitReached);
+  EXPECT_EQ(r.stop_reason, StopReason::Stopped);
+  EXPECT_EQ(r.strategy.find("triples"), std::string::npos) << r.strategy;
+  ASSERT_TRUE(r.has_plan);  // the greedy incumbent
+  EXPECT_EQ(r.verified, std::optional<bool>(true));
+  EXPECT_TRUE(checkers::validate(w, Model{}, r.plan, Goal{}).ok);
   EXPECT_GT(r.lower_bound, 0u);
 }
 

@@ -9,7 +9,7 @@ namespace tilt::plan::exact {
 // merged pairs (a plain BFS when every letter costs one). Only when the table and the
 // search's lists fit `budget` bytes (0 = no limit: then n <= 9000, the 8,493-cell leaf's
 // table and lists take ~0.4 GiB).
-void build_pairs(const Automaton& A, MergeTables& T, std::uint64_t budget) {
+void build_pairs(const Automaton& A, MergeTables& T, std::uint64_t budget, const Deadline& clock) {
   const auto n = static_cast<std::size_t>(A.n);
   T.n = n;
   T.words = A.words;
@@ -23,7 +23,11 @@ void build_pairs(const Automaton& A, MergeTables& T, std::uint64_t budget) {
     level_now.push_back(static_cast<std::uint32_t>(c * n + c));
   }
   std::uint32_t level = 0;
-  while (!level_now.empty() || !level_next.empty()) {
+  for (std::uint32_t polled = 0; !level_now.empty() || !level_next.empty();) {
+    if ((++polled & 4095) == 0 && clock.expired()) {
+      decltype(T.pair)().swap(T.pair);  // unfinished: not a bound
+      return;
+    }
     if (level_now.empty()) {
       level_now.swap(level_next);
       ++level;
@@ -60,9 +64,11 @@ namespace {
 using Buckets = std::vector<std::vector<std::uint64_t>>;
 std::uint64_t pack3(std::uint64_t i, std::uint64_t j, std::uint64_t k) { return i | (j << 21) | (k << 42); }
 
-// The seeds: every triple one command maps onto a pair or a cell, by its distance.
-void seed_triples(const Automaton& A, MergeTables& T, Buckets& bucket) {
-  for (std::int32_t k = 2; k < A.n; ++k)
+// The seeds: every triple one command maps onto a pair or a cell, by its distance; false
+// when build_over first.
+bool seed_triples(const Automaton& A, MergeTables& T, Buckets& bucket, const Deadline& clock, double seconds) {
+  for (std::int32_t k = 2; k < A.n; ++k) {
+    if (build_over(clock, seconds)) return false;
     for (std::int32_t j = 1; j < k; ++j)
       for (std::int32_t i = 0; i < j; ++i) {
         std::uint32_t best = inf16;
@@ -83,14 +89,16 @@ void seed_triples(const Automaton& A, MergeTables& T, Buckets& bucket) {
             static_cast<std::uint8_t>(best);
         bucket[best].push_back(pack3(i, j, k));
       }
+  }
+  return true;
 }
 
-// The bucketed backward search from the seeds; false when the deadline passed first.
+// The bucketed backward search from the seeds; false when build_over first.
 bool spread_triples(const Automaton& A, MergeTables& T, Buckets& bucket, const Deadline& clock, double seconds) {
   const auto n = static_cast<std::uint64_t>(A.n);
   for (std::uint32_t d = 0; d < 254; ++d) {
-    if (seconds > 0 && clock.elapsed() > seconds) return false;
     for (std::size_t e = 0; e < bucket[d].size(); ++e) {  // zero-cost steps append to bucket[d]
+      if ((e & 1023) == 0 && build_over(clock, seconds)) return false;
       const std::uint64_t pk = bucket[d][e];
       const auto i = static_cast<std::int32_t>(pk & 0x1FFFFF), j = static_cast<std::int32_t>((pk >> 21) & 0x1FFFFF),
                  k = static_cast<std::int32_t>(pk >> 42);
@@ -129,8 +137,14 @@ void build_triple_index(const Automaton& A, MergeTables& T, std::uint64_t budget
                         double seconds) {
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::size_t W = T.words;
+  const auto drop = [&] {  // unfinished: the search falls back to the scans
+    decltype(T.third)().swap(T.third);
+    std::vector<std::uint8_t>().swap(T.pmax);
+    T.levels = 0;
+  };
   T.pmax.assign(n * n, 0);
-  for (std::int32_t j = 1; j < A.n; ++j)
+  for (std::int32_t j = 1; j < A.n; ++j) {
+    if (build_over(clock, seconds)) return drop();
     for (std::int32_t i = 0; i < j; ++i) {
       std::uint32_t head = 0;
       for (std::int32_t c = 0; c < A.n; ++c)
@@ -139,23 +153,16 @@ void build_triple_index(const Automaton& A, MergeTables& T, std::uint64_t budget
       T.pmax[static_cast<std::size_t>(j) * n + i] = static_cast<std::uint8_t>(head);
       T.levels = std::max(T.levels, static_cast<int>(head) + 1);
     }
+  }
   const auto L = static_cast<std::size_t>(T.levels);
   const std::uint64_t third_bytes = n * (n - 1) / 2 * L * W * 8;
   // Without a memory limit the bitsets are capped at 1 GiB (n ~ 350).
   if ((budget && third_bytes + n * L * W * 8 > budget) ||
-      third_bytes > (budget ? std::uint64_t{3} << 30 : std::uint64_t{1} << 30)) {
-    std::vector<std::uint8_t>().swap(T.pmax);
-    T.levels = 0;
-    return;
-  }
+      third_bytes > (budget ? std::uint64_t{3} << 30 : std::uint64_t{1} << 30))
+    return drop();
   T.third.assign(n * (n - 1) / 2 * L * W, 0);
   for (std::int32_t j = 1; j < A.n; ++j) {
-    if (seconds > 0 && clock.elapsed() > seconds) {  // unfinished: fall back to the scans
-      decltype(T.third)().swap(T.third);
-      std::vector<std::uint8_t>().swap(T.pmax);
-      T.levels = 0;
-      return;
-    }
+    if (build_over(clock, seconds)) return drop();
     for (std::int32_t i = 0; i < j; ++i) {
       // Row t = cells c with D3(i, j, c) > t: mark c in row D3 - 1, then suffix unions.
       const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
@@ -196,8 +203,7 @@ void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, con
   if (count > 20'000'000 || (budget && bytes > budget)) return;
   T.triple.assign(count, 255);
   Buckets bucket(256);
-  seed_triples(A, T, bucket);
-  if (!spread_triples(A, T, bucket, clock, seconds)) {
+  if (!seed_triples(A, T, bucket, clock, seconds) || !spread_triples(A, T, bucket, clock, seconds)) {
     decltype(T.triple)().swap(T.triple);  // an unfinished table is not a lower bound
     return;
   }
@@ -209,7 +215,7 @@ void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, con
 // index, when they fit a quarter of the memory budget left. (Triples were tried too: on
 // random polyominoes their axis maxima equalled the pairs' at the root and cut the nodes
 // by under 0.1 %, for twice the time per node.)
-void build_axes(const Automaton& A, Tables& Tb, std::uint64_t memory_limit) {
+void build_axes(const Automaton& A, Tables& Tb, std::uint64_t memory_limit, const Deadline& clock) {
   if (!Tb.all.has_pairs || A.n < 3 || A.n > 4000) return;
   std::uint32_t axis_mask[3] = {0, 0, 0};
   for (int a = 0; a < A.letters; ++a)
@@ -225,7 +231,7 @@ void build_axes(const Automaton& A, Tables& Tb, std::uint64_t memory_limit) {
     const std::uint64_t budget = memory_limit ? std::max<std::uint64_t>(1, left / 4) : std::uint64_t{1} << 30;
     MergeTables T;
     T.cost_mask = m;
-    build_pairs(A, T, budget);
+    build_pairs(A, T, budget, clock);
     std::uint32_t top = 0;
     if (T.has_pairs)
       for (std::size_t k = 0; k < n * n; ++k)

@@ -131,13 +131,23 @@ struct Tables {
 /// What the automaton and its tables hold.
 inline std::uint64_t held_bytes(const Automaton& A, const Tables& T) { return A.memory_bytes() + T.memory_bytes(); }
 
-/// Pair distances under T.cost_mask, when the table fits `budget` bytes (0 = no limit).
-void build_pairs(const Automaton& A, MergeTables& T, std::uint64_t budget);
-/// Triple distances and their index, when they fit `budget`; dropped when `seconds`
-/// (absolute on `clock`, 0 = none) pass first.
+/// Whether a table build must stop: `clock` expired (the search's time limit, the
+/// question's deadline or a raised stop flag) or the build's own share, `seconds`
+/// absolute on `clock` (0 = none), passed. Builds poll it every few milliseconds, so that
+/// a stop flag ends them at once; an unfinished table is dropped (it is not a bound).
+inline bool build_over(const Deadline& clock, double seconds) {
+  return clock.expired() || (seconds > 0 && clock.elapsed() > seconds);
+}
+
+/// Pair distances under T.cost_mask, when the table fits `budget` bytes (0 = no limit);
+/// dropped when `clock` expires first.
+void build_pairs(const Automaton& A, MergeTables& T, std::uint64_t budget, const Deadline& clock);
+/// Triple distances and their index, when they fit `budget`; dropped when build_over
+/// first.
 void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, const Deadline& clock, double seconds);
-/// The axis tables, each when it fits a quarter of the memory left (0 = no limit).
-void build_axes(const Automaton& A, Tables& T, std::uint64_t memory_limit);
+/// The axis tables, each when it fits a quarter of the memory left (0 = no limit); none
+/// when `clock` expires first.
+void build_axes(const Automaton& A, Tables& T, std::uint64_t memory_limit, const Deadline& clock);
 /// The quadruple table, then the fourth-cell lists (`fourth_cells` per triple), each
 /// within the budget that `budget()` gives when it starts; `held` is raised to the most
 /// bytes the automaton and tables held at once (a table that was dropped included).

@@ -37,14 +37,15 @@ void run_build_threads(unsigned threads, F&& work) {
   for (auto& th : pool) th.join();
 }
 
-// A build's deadline (`seconds` absolute on `clock`, 0 = none), checked by every thread;
-// once passed it stays passed, so that all threads stop and the build is dropped.
+// A build's deadline (build_over: `clock` expired, or `seconds` absolute on it passed),
+// checked by every thread; once passed it stays passed, so that all threads stop and the
+// build is dropped.
 class BuildDeadline {
  public:
   BuildDeadline(const Deadline& clock, double seconds) : clock_(clock), seconds_(seconds) {}
   bool past() {
     if (late_.load(std::memory_order_relaxed)) return true;
-    if (seconds_ > 0 && clock_.elapsed() > seconds_) late_.store(true, std::memory_order_relaxed);
+    if (build_over(clock_, seconds_)) late_.store(true, std::memory_order_relaxed);
     return late_.load(std::memory_order_relaxed);
   }
   /// Whether some thread found the deadline passed (without looking at the clock again).
@@ -138,9 +139,9 @@ class QuadBuild {
     std::vector<Buckets> local(threads_, Buckets(256));
     run_build_threads(threads_, [&](unsigned t) {
       for (std::int32_t l = 3 + static_cast<std::int32_t>(t); l < A_.n; l += static_cast<std::int32_t>(threads_)) {
-        if (deadline_.past()) return;
         std::size_t idx = Q_.b4[static_cast<std::size_t>(l)];
-        for (std::int32_t k = 2; k < l; ++k)
+        for (std::int32_t k = 2; k < l; ++k) {
+          if (deadline_.past()) return;  // a cell l takes up to l^3 / 6 entries: poll per k
           for (std::int32_t j = 1; j < k; ++j)
             for (std::int32_t i = 0; i < j; ++i, ++idx) {
               std::uint32_t best = seed_value(i, j, k, l);
@@ -149,6 +150,7 @@ class QuadBuild {
               Q_.table[idx] = static_cast<std::uint8_t>(best);
               local[t][best].push_back(pack4(i, j, k, l));
             }
+        }
       }
     });
     std::uint64_t b = 0;
@@ -242,8 +244,9 @@ class QuadBuild {
 // each BFS level are split over the machine's cores (up to four threads): each thread
 // seeds its own slice of the table, and the BFS updates are relaxed atomic byte stores
 // (two threads lowering the same entry both write d + 1, at worst queueing it twice).
-// `seconds`: absolute deadline on `clock` (0 = none), checked by every thread every 64
-// entries (a level of a 300-cell table takes seconds); an unfinished table is dropped.
+// `seconds`: absolute deadline on `clock` (0 = none), checked with `clock` itself
+// (build_over) by every thread every 64 entries (a level of a 300-cell table takes
+// seconds); an unfinished table is dropped.
 // `held`: raised to the most bytes the build held at once (the table and its buckets),
 // so that the caller's peak includes a table that was dropped.
 void build_quads(const Automaton& A, Tables& T, std::uint64_t memory_limit, const Deadline& clock, double seconds,
@@ -344,9 +347,9 @@ void build_fourths(const Automaton& A, Tables& T, std::uint64_t memory_limit, co
   run_build_threads(threads, [&](unsigned t) {
     std::vector<std::uint8_t> val;
     for (std::int32_t c = 2 + static_cast<std::int32_t>(t); c < A.n; c += static_cast<std::int32_t>(threads)) {
-      if (deadline.past()) return;
       const auto uc = static_cast<std::uint64_t>(c);
       for (std::uint64_t ub = 1; ub < uc; ++ub) {
+        if (deadline.past()) return;  // a pair b < c takes n * b steps: poll per pair
         fourth_values(A, T.quad, ub, uc, val);
         for (std::uint64_t a = 0; a < ub; ++a)
           select_fourths(val.data() + a * n, n, list_size, T.quad.fourths[tri3(uc) + tri2(ub) + a]);
@@ -403,8 +406,8 @@ long fourth_list_errors(const Engine& engine, int fourth_cells) {
   const Automaton A = build_automaton(engine);
   Tables T;
   T.all.cost_mask = (1u << A.letters) - 1;
-  build_pairs(A, T.all, 0);
   const Deadline clock(0);
+  build_pairs(A, T.all, 0, clock);
   build_triples(A, T.all, 0, clock, 0);
   std::uint64_t held = 0;
   build_quadruple_bounds(A, T, [] { return std::uint64_t{0}; }, clock, 0, held, fourth_cells);

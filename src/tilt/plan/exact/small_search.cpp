@@ -110,13 +110,6 @@ PlanResult SmallSearch::run() {
 bool SmallSearch::prepare() {
   build_tables();
   if (done_) return false;
-  const World& world = engine_.world();
-  s_.assign(words_, 0);
-  start_.for_each([&](std::size_t g) {
-    const std::int32_t c = world.dense(static_cast<std::int32_t>(g));
-    if (c != no_cell) s_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
-  });
-  cells_of(s_.data(), words_, cells0_);
   if (is_goal(A_, s_.data(), words_)) {
     r_.has_plan = true;
     r_.optimal = true;
@@ -151,7 +144,7 @@ void SmallSearch::build_tables() {
     return memory_limit_ ? std::max<std::uint64_t>(1, memory_limit_ - std::min(memory_limit_, held_bytes(A_, T_))) : 0;
   };
   T_.all.cost_mask = (1u << A_.letters) - 1;
-  build_pairs(A_, T_.all, budget_left());
+  build_pairs(A_, T_.all, budget_left(), clock_);
   if (options_.cell) {
     const std::int32_t dc = engine_.world().dense(*options_.cell);
     if (dc == no_cell) {
@@ -162,8 +155,13 @@ void SmallSearch::build_tables() {
     }
     set_target(A_, dc);
   }
+  start_bits();
+  // Greedy pair merging needs only the pairs; it runs before the longer builds, so that a
+  // stop flag raised during them still leaves its plan.
+  if (options_.greedy_incumbent && T_.all.has_pairs)
+    greedy_ = greedy_letters(A_, T_, s_.data(), clock_, limits_.max_seconds);  // until the overall deadline
   build_triples(A_, T_.all, budget_left(), clock_, limits_.max_seconds > 0 ? limits_.max_seconds / 4 : 0);
-  if (options_.axis_bounds) build_axes(A_, T_, memory_limit_);
+  if (options_.axis_bounds) build_axes(A_, T_, memory_limit_, clock_);
   nb_ = T_.axes.size();
   if (options_.quadruples && options_.quadruples_after && *options_.quadruples_after == 0) {
     build_quadruple_bounds(
@@ -172,6 +170,17 @@ void SmallSearch::build_tables() {
   }
   name_strategy();
   peak_ = std::max(peak_, held_bytes(A_, T_));
+}
+
+// The start over dense indices (s_) and its cells.
+void SmallSearch::start_bits() {
+  const World& world = engine_.world();
+  s_.assign(words_, 0);
+  start_.for_each([&](std::size_t g) {
+    const std::int32_t c = world.dense(static_cast<std::int32_t>(g));
+    if (c != no_cell) s_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
+  });
+  cells_of(s_.data(), words_, cells0_);
 }
 
 void SmallSearch::name_strategy() {
@@ -197,13 +206,9 @@ bool SmallSearch::root_bound() {
 // The caller's incumbent (checked), greedy pair merging and the backward beam.
 void SmallSearch::upper_bounds() {
   inc_ = caller_incumbent(engine_, start_, options_, options_.cell);
-  if (options_.greedy_incumbent && T_.all.has_pairs) {
-    // Until the overall deadline (absolute on `clock`): the tables may have used time.
-    auto g = greedy_letters(A_, T_, s_.data(), clock_, limits_.max_seconds);
-    if (g) {
-      inc_.record("greedy " + std::to_string(g->size()));
-      if (g->size() < inc_.length) inc_.offer(to_plan(A_, *g));
-    }
+  if (greedy_) {
+    inc_.record("greedy " + std::to_string(greedy_->size()));
+    if (greedy_->size() < inc_.length) inc_.offer(to_plan(A_, *greedy_));
   }
   if (options_.greedy_incumbent && options_.beam_width > 0) backward_beam();
 }

@@ -100,6 +100,7 @@ class SmallSearch {
   // Before the search: tables, start, root bound, upper bounds (false: answered).
   bool prepare();
   void build_tables();
+  void start_bits();
   void name_strategy();
   bool root_bound();
   void upper_bounds();
@@ -141,6 +142,7 @@ class SmallSearch {
   std::vector<std::uint8_t> b0_;        // its axis maxima
   std::uint32_t hl0_ = 0, t0_ = 0, h0_ = 0;
   std::int32_t w0_[4] = {-1, -1, -1, -1};
+  std::optional<std::vector<int>> greedy_;  // greedy pair merging's letters (see build_tables)
   Incumbent inc_;
   std::uint64_t ub_ = no_bound;  // the search looks for plans shorter than ub_
   // Whether a node was cut only because of the horizon / 16-bit cap (then an exhausted

@@ -93,7 +93,7 @@ std::optional<std::vector<int>> greedy_letters(const Automaton& A, const Tables&
         }
       }
     if (best == inf16 || !merge_pair(A, all, bx, by, out, cur, tmp)) return std::nullopt;
-    if (out.size() > cap || (seconds > 0 && clock.elapsed() > seconds)) return std::nullopt;
+    if (out.size() > cap || build_over(clock, seconds)) return std::nullopt;
   }
   if (A.cell >= 0 && !cells.empty() && !walk_to_cell(A, cells[0], out)) return std::nullopt;
   return out;
@@ -125,7 +125,7 @@ class ForwardBeam {
                                       double seconds) {
     levels_.assign(1, root(start));
     for (std::uint64_t depth = 0; depth + 1 < below; ++depth) {
-      if (seconds > 0 && clock.elapsed() > seconds) return std::nullopt;
+      if (build_over(clock, seconds)) return std::nullopt;
       BeamLevel next;
       if (auto plan = children(depth, below, next)) return plan;
       if (next.nodes.empty()) return std::nullopt;
