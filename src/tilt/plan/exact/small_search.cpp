@@ -110,13 +110,6 @@ PlanResult SmallSearch::run() {
 bool SmallSearch::prepare() {
   build_tables();
   if (done_) return false;
-  const World& world = engine_.world();
-  s_.assign(words_, 0);
-  start_.for_each([&](std::size_t g) {
-    const std::int32_t c = world.dense(static_cast<std::int32_t>(g));
-    if (c != no_cell) s_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
-  });
-  cells_of(s_.data(), words_, cells0_);
   if (is_goal(A_, s_.data(), words_)) {
     r_.has_plan = true;
     r_.optimal = true;
@@ -151,7 +144,7 @@ void SmallSearch::build_tables() {
     return memory_limit_ ? std::max<std::uint64_t>(1, memory_limit_ - std::min(memory_limit_, held_bytes(A_, T_))) : 0;
   };
   T_.all.cost_mask = (1u << A_.letters) - 1;
-  build_pairs(A_, T_.all, budget_left());
+  build_pairs(A_, T_.all, budget_left(), clock_);
   if (options_.cell) {
     const std::int32_t dc = engine_.world().dense(*options_.cell);
     if (dc == no_cell) {
@@ -162,8 +155,13 @@ void SmallSearch::build_tables() {
     }
     set_target(A_, dc);
   }
+  start_bits();
+  // Greedy pair merging needs only the pairs; it runs before the longer builds, so that a
+  // stop flag raised during them still leaves its plan.
+  if (options_.greedy_incumbent && T_.all.has_pairs)
+    greedy_ = greedy_letters(A_, T_, s_.data(), clock_, limits_.max_seconds);  // until the overall deadline
   build_triples(A_, T_.all, budget_left(), clock_, limits_.max_seconds > 0 ? limits_.max_seconds / 4 : 0);
-  if (options_.axis_bounds) build_axes(A_, T_, memory_limit_);
+  if (options_.axis_bounds) build_axes(A_, T_, memory_limit_, clock_);
   nb_ = T_.axes.size();
   if (options_.quadruples && options_.quadruples_after && *options_.quadruples_after == 0) {
     build_quadruple_bounds(
@@ -172,6 +170,17 @@ void SmallSearch::build_tables() {
   }
   name_strategy();
   peak_ = std::max(peak_, held_bytes(A_, T_));
+}
+
+// The start over dense indices (s_) and its cells.
+void SmallSearch::start_bits() {
+  const World& world = engine_.world();
+  s_.assign(words_, 0);
+  start_.for_each([&](std::size_t g) {
+    const std::int32_t c = world.dense(static_cast<std::int32_t>(g));
+    if (c != no_cell) s_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
+  });
+  cells_of(s_.data(), words_, cells0_);
 }
 
 void SmallSearch::name_strategy() {
@@ -197,13 +206,9 @@ bool SmallSearch::root_bound() {
 // The caller's incumbent (checked), greedy pair merging and the backward beam.
 void SmallSearch::upper_bounds() {
   inc_ = caller_incumbent(engine_, start_, options_, options_.cell);
-  if (options_.greedy_incumbent && T_.all.has_pairs) {
-    // Until the overall deadline (absolute on `clock`): the tables may have used time.
-    auto g = greedy_letters(A_, T_, s_.data(), clock_, limits_.max_seconds);
-    if (g) {
-      inc_.record("greedy " + std::to_string(g->size()));
-      if (g->size() < inc_.length) inc_.offer(to_plan(A_, *g));
-    }
+  if (greedy_) {
+    inc_.record("greedy " + std::to_string(greedy_->size()));
+    if (greedy_->size() < inc_.length) inc_.offer(to_plan(A_, *greedy_));
   }
   if (options_.greedy_incumbent && options_.beam_width > 0) backward_beam();
 }
@@ -237,7 +242,7 @@ void SmallSearch::forward_beams() {
     found += std::string(found.empty() ? "" : "/") + (f ? std::to_string(f->size()) : std::string("none"));
     if (f && f->size() < inc_.length) {
       inc_.offer(to_plan(A_, *f));
-      goal_parent_ = detail::ConfigStore::no_node;
+      goal_parent_ = ConfigStore::no_node;
       if (inc_.length < ub_) ub_ = inc_.length;
     }
   }
@@ -260,12 +265,12 @@ bool SmallSearch::meets_root() {
 }
 
 void SmallSearch::init_search(std::uint32_t h_root, const std::int32_t* w_root) {
-  store_ = detail::ConfigStore(words_);
+  store_ = ConfigStore(words_);
   nodes_.clear();
   nodes_.axes = nb_;
   nodes_.witnesses = T_.quad.built;
   open_.clear();
-  store_.insert(s_.data(), detail::ConfigStore::no_node, Direction::Up);
+  store_.insert(s_.data(), ConfigStore::no_node, Direction::Up);
   nodes_.add(0, h_root, h_root, t0_, false, b0_.data(), pack_witness(w_root), no_witness);
   open_.push(0, h_root);
 }
@@ -461,7 +466,7 @@ void SmallSearch::make_child(std::size_t k, std::vector<std::int32_t>& cs, std::
   kids_.hl[k] = h;
   if (gc + h >= ub_now) return;
   kids_.hash[k] = store_.hash(child);
-  kids_.kind[k] = store_.find(child, kids_.hash[k]) != detail::ConfigStore::no_node ? ChildBatch::stored : ChildBatch::fresh;
+  kids_.kind[k] = store_.find(child, kids_.hash[k]) != ConfigStore::no_node ? ChildBatch::stored : ChildBatch::fresh;
   // A new child that enters the current bucket would be popped next: its full scan now
   // (one it cuts is never stored). Children of higher buckets keep the lazy scan: many of
   // them are never popped.
@@ -504,7 +509,7 @@ bool SmallSearch::store_batch() {
     for (std::size_t a = 0; a < letters_; ++a)
       if (!store_child(x, a)) return false;
     peak_ = std::max(peak_, memory_now());
-    if (store_.size() >= detail::ConfigStore::max_nodes() - 8) {
+    if (store_.size() >= ConfigStore::max_nodes() - 8) {
       materialize_goal();
       return stop(Status::LimitReached, inc_.note + "node store full");
     }
@@ -574,11 +579,11 @@ std::uint64_t SmallSearch::memory_now() const {
 
 // The plan the search found (kept as its last node and letter) becomes the incumbent's.
 void SmallSearch::materialize_goal() {
-  if (goal_parent_ == detail::ConfigStore::no_node) return;
+  if (goal_parent_ == ConfigStore::no_node) return;
   inc_.plan = store_.path(goal_parent_);
   inc_.plan.push_back(A_.dirs[static_cast<std::size_t>(goal_letter_)]);
   inc_.has_plan = true;
-  goal_parent_ = detail::ConfigStore::no_node;
+  goal_parent_ = ConfigStore::no_node;
 }
 
 // Ends the run with status `st` (into done_); returns false, for `return stop(...)`.
