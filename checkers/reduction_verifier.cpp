@@ -122,3 +122,64 @@ nlohmann::json to_json(const ReductionVerdict& v) {
 }
 
 }  // namespace tilt::checkers
+
+namespace tilt::checkers {
+
+nlohmann::json reduction_json(const reductions::Reduction& r, const std::string& formula) {
+  const auto s = reductions::size_of(r);
+  nlohmann::json j;
+  j["formula"] = formula;
+  j["variables"] = r.formula.variables;
+  j["clauses"] = r.formula.clauses.size();
+  j["occurrences"] = s.occurrences;
+  j["occurring_variables"] = s.occurring_variables;
+  j["max_clause_width"] = reductions::max_width(r.formula);
+  j["width"] = s.width;
+  j["height"] = s.height;
+  j["cells"] = s.cells;
+  j["particles"] = s.particles;
+  j["designated"] = cell_json(r.world, r.designated);
+  j["target"] = cell_json(r.world, r.target);
+  j["gates"] = r.ranks;
+  return j;
+}
+
+AssignmentCertificate certify_assignment(const reductions::Cnf& f, const reductions::Reduction& r,
+                                         const reductions::Assignment& a) {
+  AssignmentCertificate c;
+  c.assignment = a;
+  c.satisfied = reductions::satisfies(f, a);
+  if (c.satisfied) {
+    const auto fp = reductions::forward_plan(r, a);
+    if (!fp.ok) throw std::runtime_error("no forward plan for a satisfying assignment: " + fp.reason);
+    const auto v = validate(r.world, kModel, fp.plan, kDeliver);
+    if (!v.ok) throw std::runtime_error("the forward plan fails validation (" + v.reason + "); please report");
+    c.plan = fp.plan;
+    return c;
+  }
+  for (std::size_t k = 0; k < f.clauses.size(); ++k) {
+    const reductions::Cnf one{f.variables, {f.clauses[k]}};
+    if (!reductions::satisfies(one, a)) {
+      c.unsatisfied_clause = k + 1;
+      break;
+    }
+  }
+  return c;
+}
+
+nlohmann::json to_json(const AssignmentCertificate& c) {
+  nlohmann::json j;
+  j["assignment"] = reductions::to_string(c.assignment);
+  j["satisfied"] = c.satisfied;
+  if (c.plan) {
+    j["plan_length"] = c.plan->size();
+    j["verified"] = true;
+    j["plan"] = to_string(*c.plan);
+  } else {
+    if (c.unsatisfied_clause) j["unsatisfied_clause"] = *c.unsatisfied_clause;
+    j["plan"] = nullptr;
+  }
+  return j;
+}
+
+}  // namespace tilt::checkers

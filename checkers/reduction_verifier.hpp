@@ -44,4 +44,23 @@ ReductionVerdict verify_reduction(const reductions::Cnf& f, const reductions::Re
 /// The verdict in the JSON vocabulary (fields added to those `reduce` prints).
 nlohmann::json to_json(const ReductionVerdict& v);
 
+/// The sizes `reduce` prints for every formula (`formula` is its name): formula,
+/// variables, clauses, occurrences, occurring_variables, max_clause_width, width, height,
+/// cells, particles (the count), designated, target, gates.
+nlohmann::json reduction_json(const reductions::Reduction& r, const std::string& formula);
+
+/// `reduce --assignment`: whether the assignment satisfies the formula and, when it does,
+/// its forward certificate replayed by the independent validator.
+struct AssignmentCertificate {
+  reductions::Assignment assignment;
+  bool satisfied = false;
+  std::optional<Plan> plan;                          ///< satisfied: the validated delivering plan
+  std::optional<std::size_t> unsatisfied_clause;     ///< not satisfied: the first clause it fails (1-based)
+};
+/// Builds and validates the certificate (std::runtime_error when it fails: a bug).
+AssignmentCertificate certify_assignment(const reductions::Cnf& f, const reductions::Reduction& r,
+                                         const reductions::Assignment& a);
+/// assignment, satisfied, and plan, plan_length, verified (true) or unsatisfied_clause with plan null.
+nlohmann::json to_json(const AssignmentCertificate& c);
+
 }  // namespace tilt::checkers

@@ -129,7 +129,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } catch (const InputError&) {
         break;
       }
-      fuzz::accepts([&] { (void)mo.model(); });
+      fuzz::accepts([&] { (void)mo.choice(); });
       break;
     }
     case 5: {

@@ -7,6 +7,7 @@
 
 #include "binding.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/model_choice.hpp"
 
 namespace tilt::python {
 
@@ -101,6 +102,26 @@ PYBIND11_MODULE(_tiltlab, m) {
       PyErr_SetString(PyExc_RuntimeError, (std::string("internal error: ") + e.what()).c_str());
     }
   });
+
+  m.def(
+      "choose_model",
+      [](const python::PyWorld& w, const std::optional<std::string>& move, const std::optional<std::string>& particles,
+         std::optional<bool> sticky) {
+        ModelChoice c;
+        if (move) {
+          c.move = parse_move_kind(*move);
+          if (!c.move) throw InputError("model", 0, 0, "unknown move kind '" + *move + "' (expected discrete or maximal)");
+        }
+        if (particles) {
+          c.size = parse_particle_size(*particles);
+          if (!c.size) throw InputError("particles", 0, 0, "unknown particle size '" + *particles + "' (expected small or large)");
+        }
+        c.sticky = sticky;
+        return choose_model(w.world, c);
+      },
+      py::arg("world"), py::arg("move"), py::arg("particles"), py::arg("sticky"),
+      "The model of a call on `world`: each part given wins, else the world's '; model' line, else discrete small "
+      "(tilt::choose_model, as the program's --model/--particles/--no-sticky)");
 
   py::class_<Model>(m, "Model", "A motion model: move kind, particle size, sticky targets")
       .def(py::init([](const std::string& move, const std::string& particles, std::optional<bool> sticky) {

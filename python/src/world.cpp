@@ -13,10 +13,10 @@
 #include <unistd.h>
 
 #include "binding.hpp"
-#include "checkers/plan_validator.hpp"
+#include "checkers/simulation.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
-#include "tilt/geometry/free_space.hpp"
+#include "tilt/geometry/world_info.hpp"
 #include "tilt/geometry/wkt.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/render/frames.hpp"
@@ -28,7 +28,6 @@ namespace {
 using BoolArray = py::array_t<bool, py::array::c_style | py::array::forcecast>;
 
 // `tiltlab info`'s diameter work limit, so that info() gives the program's answer.
-constexpr std::int64_t info_bfs_visits = 100'000'000;
 // As `render --frames`: more frames than this is an error.
 constexpr std::size_t max_frames = 400;
 
@@ -178,32 +177,10 @@ MoveKind move_kind(const std::string& name) {
   return *k;
 }
 
-// `tiltlab info --json`'s object (the program builds it in src/cli/cmd_info.cpp).
+// `tiltlab info --json`'s object: geometry::info_json, the program's own call.
 nlohmann::json info_json(const PyWorld& pw) {
-  const World& w = pw.world;
-  const io::WorldSummary s = io::summarize(w, info_bfs_visits);
-  nlohmann::json j;
+  nlohmann::json j = geometry::info_json(pw.world);
   j["world"] = pw.name;
-  j["dimensions"] = w.dimensions();
-  j["width"] = w.width();
-  j["height"] = w.height();
-  j["layers"] = w.layers();
-  j["free_cells"] = w.free_count();
-  j["obstacle_cells"] = static_cast<std::int64_t>(w.grid_size()) - w.free_count();
-  j["components"] = s.components;
-  j["largest_component"] = s.largest_component;
-  const auto geo = geometry::free_space_geometry(w);
-  j["holes"] = geo ? nlohmann::json(geo->holes) : nlohmann::json(nullptr);
-  j["particles"] = w.particles().size();
-  j["particle_count"] = w.particles().size();
-  j["targets"] = w.targets().size();
-  j["diameter"] = s.diameter;
-  j["diameter_exact"] = s.diameter_exact;
-  j["diameter_upper"] = s.diameter_upper;
-  j["designated"] = w.designated() ? cell_json(w, *w.designated()) : nlohmann::json(nullptr);
-  nlohmann::json meta = nlohmann::json::object();
-  for (const auto& [k, v] : w.metadata()) meta[k] = v;
-  j["metadata"] = meta;
   return j;
 }
 
@@ -224,42 +201,13 @@ py::tuple simulate(const PyWorld& pw, const std::string& moves, const Model& mod
   if (trace && *trace != "unique" && *trace != "occupancy")
     throw InputError("trace", 0, 0, "expected 'unique', 'occupancy' or None, got '" + *trace + "'");
   const Plan plan = parse_plan(moves, w.dimensions(), "plan");
-  const Engine engine(w, model);
-  std::size_t delivered = 0;
-  Bitset config = engine.start(&delivered);
-  delivered += engine.apply(config, plan);
-  const bool collected = engine.collected(config);
-  std::vector<std::int32_t> cells;
-  config.for_each([&](std::size_t i) { cells.push_back(static_cast<std::int32_t>(i)); });
-  if (check) {
-    const auto v = checkers::validate(w, model, plan, Goal{});
-    bool same = v.final.size() == cells.size() && v.delivered == delivered && v.ok == collected;
-    for (std::size_t k = 0; same && k < cells.size(); ++k) same = v.final[k] == w.cell(cells[k]);
-    if (!same) throw std::runtime_error("the fast engine and the reference simulator disagree on this plan (please report)");
-  }
-  // The delivery question of a `; deliver` line: is the designated particle on a target?
-  std::optional<bool> designated_delivered;
-  if (w.designated() && !w.targets().empty()) {
-    Goal deliver;
-    deliver.kind = GoalKind::Deliver;
-    designated_delivered = checkers::validate(w, model, plan, deliver).ok;
-  }
-  nlohmann::json j;
+  // The program's own call (checkers::simulate); `check` replays with the reference simulator.
+  const auto s = checkers::simulate(w, model, plan, check ? checkers::CrossCheck::Always : checkers::CrossCheck::Never);
+  nlohmann::json j = checkers::to_json(s, w);
   j["world"] = pw.name;
-  j["moves"] = to_string(plan);
-  j["length"] = plan.size();
-  j["model"] = std::string(to_string(model.move));
-  j["particles"] = std::string(to_string(model.size));
-  j["sticky"] = engine.sticky();
-  j["particle_count"] = w.particles().size();
-  j["designated_delivered"] = designated_delivered ? nlohmann::json(*designated_delivered) : nlohmann::json(nullptr);
-  nlohmann::json fin = nlohmann::json::array();
-  for (auto i : cells) fin.push_back(cell_json(w, i));
-  j["final"] = std::move(fin);
-  j["unique"] = cells.size();
-  j["delivered"] = delivered;
-  j["collected"] = collected;
-  j["cross_checked"] = check;
+  const Engine engine(w, model);
+  Bitset config(static_cast<std::size_t>(w.grid_size()));
+  for (auto i : s.final_cells) config.set(static_cast<std::size_t>(i));
 
   py::object traced = py::none();
   if (trace && *trace == "unique") {

@@ -137,3 +137,21 @@ def test_collect_sticky_and_bad_requests():
         tiltlab.collect(w, algorithm="sticky")  # small particles
     with pytest.raises(tiltlab.InputError):
         tiltlab.collect(w, strategy="closest")  # a strategy needs collect_ab or greedy
+
+
+def test_a_worlds_model_line_is_the_default_of_every_call(tmp_path):
+    # One particle in a 3 x 2 room; "r" slides it to the wall under maximal moves only.
+    text = "; model maximal small\n#####\n#o..#\n#...#\n#####\n"
+    w = tiltlab.from_text(text)
+    assert tiltlab.simulate(w, "r").final == [[3, 1]]
+    assert tiltlab.simulate(w, "r", model="discrete").final == [[2, 1]]
+    assert tiltlab.collect(w).model == "maximal"
+    assert tiltlab.analyze(w).model == "maximal"
+    assert tiltlab.smt(w, max_horizon=2).model == "maximal"
+    # The same answers as the program, which reads the same line.
+    path = tmp_path / "room.tilt"
+    path.write_text(text)
+    assert run_program("simulate", path, "--moves", "r")["final"] == [[3, 1]]
+    big = tiltlab.from_text("; model discrete large non-sticky\n#####\n#oT.#\n#o..#\n#####\n")
+    assert tiltlab.simulate(big, "r").to_dict()["sticky"] is False
+    assert tiltlab.simulate(big, "r", sticky=True).to_dict()["sticky"] is True

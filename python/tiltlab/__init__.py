@@ -35,13 +35,14 @@ def _input_error(what, message):
     return err
 
 
-def _model(model, particles, sticky):
-    """A Model from the keyword arguments (model may already be a Model)."""
+def _model(world, model, particles, sticky):
+    """The Model of a call on `world` (model may already be a Model): each part given wins,
+    else the world's ``; model`` line, else discrete small -- as in the program."""
     if isinstance(model, Model):
         if particles is not None or sticky is not None:
             raise _input_error("model", "give particles/sticky inside the Model, not beside it")
         return model
-    return Model(model or "discrete", particles or "small", sticky)
+    return _tiltlab.choose_model(world, model, particles, sticky)
 
 
 def _plan_text(plan):
@@ -152,34 +153,35 @@ def from_text(text, *, name="<text>", threshold=0.5, largest_component=False, sw
                               resample, format)
 
 
-def simulate(world, plan, *, model="discrete", particles=None, sticky=None, trace="unique", check=True):
+def simulate(world, plan, *, model=None, particles=None, sticky=None, trace="unique", check=True):
     """Applies the plan (move letters) under a motion model; returns a :class:`SimulationResult`.
 
     ``model`` is "discrete"/"maximal" or a :class:`Model`; ``particles`` "small"/"large";
-    ``sticky`` (default: on for large particles) lets target cells absorb particles.
+    ``sticky`` (default: on for large particles) lets target cells absorb particles. What
+    is not given comes from the world's ``; model`` line, as in every call and the program.
     ``trace`` is "unique", "occupancy" or None; ``check`` replays the plan with the
     independent reference simulator too and raises RuntimeError if the two disagree.
     """
-    m = _model(model, particles, sticky)
+    m = _model(world, model, particles, sticky)
     fields, trace_data, final = _tiltlab.simulate(world, _plan_text(plan), m, trace, check)
     return SimulationResult(fields, trace_data, final, world, m)
 
 
-def render(world, plan=None, *, frames="auto", format="png", model="discrete", particles=None, sticky=None,
+def render(world, plan=None, *, frames="auto", format="png", model=None, particles=None, sticky=None,
            cell_size=0, columns=0, title="", counts=True, grid=True, highlights=None):
     """Draws the world, or the plan as a grid of frames; returns PNG, SVG or PDF bytes.
 
     ``frames``: "every:K", "all", "ends" or "auto" (about eight frames); ``highlights``:
     a dict label -> cells (a bool array of the world's shape or a list of (x, y)).
     """
-    m = _model(model, particles, sticky)
+    m = _model(world, model, particles, sticky)
     marks = list((highlights or {}).items())
     return _tiltlab.render(world, None if plan is None else _plan_text(plan), frames, format, m, cell_size,
                            columns, title, counts, grid, marks)
 
 
 def collect(world, algorithm="auto", *, strategy=None, seed=1, width=0, cell=None, max_horizon=0, threads=0,
-            model="discrete", particles=None, sticky=None, max_nodes=0, max_memory_mb=0, max_seconds=0, progress=None):
+            model=None, particles=None, sticky=None, max_nodes=0, max_memory_mb=0, max_seconds=0, progress=None):
     """A plan that collects the swarm: the fields of ``tiltlab collect --json`` (``status``,
     ``plan``, ``length``, ``optimal``, ``lower_bound``, ``nodes_expanded``, ``verified``,
     ``note``, ...), computed by the library's one collect call (the program's own).
@@ -191,25 +193,25 @@ def collect(world, algorithm="auto", *, strategy=None, seed=1, width=0, cell=Non
     "sticky" (Theorem 4, large particles). ``cell=(x, y)``: collect on that cell.
     ``progress(seconds)`` is called about every 50 ms; return False to stop the search.
     """
-    m = _model(model, particles, sticky)
+    m = _model(world, model, particles, sticky)
     fields = _tiltlab.collect(world, algorithm, strategy, seed, width, cell, max_horizon, threads, m, max_nodes,
                               max_memory_mb, max_seconds, progress)
     return Result("collect", fields, world, m)
 
 
-def analyze(world, *, model="discrete", particles=None, sticky=None, max_nodes=0, max_memory_mb=None, max_seconds=0,
+def analyze(world, *, model=None, particles=None, sticky=None, max_nodes=0, max_memory_mb=None, max_seconds=0,
             progress=None):
     """Can the world's particles be collected? The fields of ``tiltlab analyze --json``:
     ``verdict`` ("collectable", "not_collectable", "unknown"), ``reason``, ``explanation``,
     ``witness``, ``plan`` (validated), ``facts``. ``max_memory_mb=None`` means 2048, the
     program's default. ``progress(seconds)`` is called about every 50 ms; return False to stop.
     """
-    m = _model(model, particles, sticky)
+    m = _model(world, model, particles, sticky)
     memory = 2048 if max_memory_mb is None else max_memory_mb
     return Result("analyze", _tiltlab.analyze(world, m, max_nodes, memory, max_seconds, progress), world, m)
 
 
-def smt(world, *, goal="collect", model="discrete", particles=None, sticky=None, particle=None, cell=None, target=None,
+def smt(world, *, goal="collect", model=None, particles=None, sticky=None, particle=None, cell=None, target=None,
         max_horizon=30, max_seconds=0, max_memory_mb=0, prune=True, smt2=False, progress=None):
     """Bounded-horizon reachability by Z3: the fields of ``tiltlab smt --json``.
 
@@ -219,7 +221,7 @@ def smt(world, *, goal="collect", model="discrete", particles=None, sticky=None,
     "none_within_horizon" (a proof up to ``max_horizon``) or "unknown". ``smt2=True`` adds
     the last query as SMT-LIB 2 text in the field ``smt2``.
     """
-    m = _model(model, particles, sticky)
+    m = _model(world, model, particles, sticky)
     fields = _tiltlab.smt(world, goal, m, particle, cell, target, max_horizon, max_seconds, max_memory_mb, prune, smt2,
                           progress)
     return Result("smt", fields, world, m)

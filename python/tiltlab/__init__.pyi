@@ -107,20 +107,20 @@ def load(path: PathLike, *, threshold: float = 0.5, largest_component: bool = Fa
 def from_text(text: Union[str, bytes], *, name: str = "<text>", threshold: float = 0.5, largest_component: bool = False,
               swamp_water: str = "free", crop: Optional[Sequence[int]] = None, resize: Optional[Sequence[int]] = None,
               resample: str = "nearest", format: Optional[str] = None) -> World: ...
-def simulate(world: World, plan: PlanLike, *, model: ModelLike = "discrete", particles: Optional[str] = None,
+def simulate(world: World, plan: PlanLike, *, model: Optional[ModelLike] = None, particles: Optional[str] = None,
              sticky: Optional[bool] = None, trace: Optional[str] = "unique", check: bool = True) -> SimulationResult: ...
 def render(world: World, plan: Optional[PlanLike] = None, *, frames: str = "auto", format: str = "png",
-           model: ModelLike = "discrete", particles: Optional[str] = None, sticky: Optional[bool] = None,
+           model: Optional[ModelLike] = None, particles: Optional[str] = None, sticky: Optional[bool] = None,
            cell_size: float = 0, columns: int = 0, title: str = "", counts: bool = True, grid: bool = True,
            highlights: Optional[Mapping[str, Cells]] = None) -> bytes: ...
 def collect(world: World, algorithm: str = "auto", *, strategy: Optional[str] = None, seed: int = 1, width: int = 0,
-            cell: Optional[Sequence[int]] = None, max_horizon: int = 0, threads: int = 0, model: ModelLike = "discrete",
+            cell: Optional[Sequence[int]] = None, max_horizon: int = 0, threads: int = 0, model: Optional[ModelLike] = None,
             particles: Optional[str] = None, sticky: Optional[bool] = None, max_nodes: int = 0, max_memory_mb: int = 0,
             max_seconds: float = 0, progress: Progress = None) -> Result: ...
-def analyze(world: World, *, model: ModelLike = "discrete", particles: Optional[str] = None,
+def analyze(world: World, *, model: Optional[ModelLike] = None, particles: Optional[str] = None,
             sticky: Optional[bool] = None, max_nodes: int = 0, max_memory_mb: Optional[int] = None,
             max_seconds: float = 0, progress: Progress = None) -> Result: ...
-def smt(world: World, *, goal: str = "collect", model: ModelLike = "discrete", particles: Optional[str] = None,
+def smt(world: World, *, goal: str = "collect", model: Optional[ModelLike] = None, particles: Optional[str] = None,
         sticky: Optional[bool] = None, particle: Optional[Sequence[int]] = None, cell: Optional[Sequence[int]] = None,
         target: Optional[World] = None, max_horizon: int = 30, max_seconds: float = 0, max_memory_mb: int = 0,
         prune: bool = True, smt2: bool = False, progress: Progress = None) -> Result: ...

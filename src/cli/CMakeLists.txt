@@ -17,7 +17,7 @@ target_sources(tiltlab PRIVATE cmd_smt.cpp)  # smt
 target_link_libraries(tiltlab PRIVATE tilt_smt)  # smt
 target_link_libraries(tiltlab PRIVATE tilt_render)  # render, replay, experiment
 target_sources(tiltlab PRIVATE cmd_experiment.cpp)  # experiment
-target_link_libraries(tiltlab PRIVATE tilt_plan tilt_generate tilt_io)  # experiment
+target_link_libraries(tiltlab PRIVATE tilt_experiments)  # experiment
 set_source_files_properties(cmd_experiment.cpp PROPERTIES COMPILE_DEFINITIONS "TILT_SHARED_DIR=\"${TILT_SHARED_DIR}\"")  # experiment
 target_sources(tiltlab PRIVATE cmd_generate.cpp cmd_check.cpp)  # generate, check
 target_link_libraries(tiltlab PRIVATE tilt_generate tilt_bound_checkers)  # generate, check

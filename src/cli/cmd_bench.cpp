@@ -90,7 +90,7 @@ void add_sweep_options(CLI::App* cmd, SweepOptions& o) {
   cmd->add_option("--particles", o.particles, "Comma-separated particle kinds: small, large")->delimiter(',')->capture_default_str();
   cmd->add_option("--seeds", o.seeds, "Run seeds (collect_ab's random pairs): 1..3, 1,5,9, 10..100/10")->capture_default_str();
   cmd->add_option("--threads", o.threads, "Exact search threads per run (runs in parallel come from --jobs)")
-      ->check(CLI::Range(1, 64))
+      ->check(integer_in(1, 64))
       ->capture_default_str();
   add_limit_options(cmd, o.limits);
 }
@@ -148,7 +148,7 @@ void add_bench(CLI::App& app, Runner& run) {
   auto o = std::make_shared<BenchCliOptions>();
   auto* cmd = app.add_subcommand("bench", "Run sweeps: worlds x algorithms x models x seeds, one row per run (docs/bench.md)");
   add_sweep_options(cmd, o->sweep);
-  cmd->add_option("--jobs", o->sweep.jobs, "Runs at once, each in its own process")->check(CLI::Range(1, 1024))->capture_default_str();
+  cmd->add_option("--jobs", o->sweep.jobs, "Runs at once, each in its own process")->check(integer_in(1, 1024))->capture_default_str();
   cmd->add_option("--shard", o->shard, "Run only the K-th of N shares of the runs (job arrays)")->capture_default_str();
   cmd->add_option("--out", o->sweep.outputs, "Output file (.csv or .jsonl; repeat for both); rows already there are skipped. "
                                              "Default: CSV on stdout");
@@ -172,8 +172,8 @@ void add_bench(CLI::App& app, Runner& run) {
   auto sb = std::make_shared<SweepOptions>();
   auto* sbatch = cmd->add_subcommand("sbatch", "Print a Slurm job-array script that runs the sweep in shards");
   add_sweep_options(sbatch, *sb);
-  sbatch->add_option("--shards", o->sbatch.shards, "Array tasks (shards)")->check(CLI::Range(1, 100000))->required();
-  sbatch->add_option("--jobs", o->sbatch.cpus, "Cores per task (each task's --jobs)")->check(CLI::Range(1, 1024))->capture_default_str();
+  sbatch->add_option("--shards", o->sbatch.shards, "Array tasks (shards)")->check(integer_in(1, 100000))->required();
+  sbatch->add_option("--jobs", o->sbatch.cpus, "Cores per task (each task's --jobs)")->check(integer_in(1, 1024))->capture_default_str();
   sbatch->add_option("--out", o->sbatch.output, "The merged output; shard K writes NAME.shardK.EXT beside it")->capture_default_str();
   sbatch->add_option("--time", o->sbatch.time, "Slurm --time per task (default: from --max-seconds, else one day)");
   sbatch->add_option("--program", o->sbatch.program, "How the cluster's nodes call tiltlab")->capture_default_str();

@@ -11,10 +11,8 @@
 
 #include <fmt/format.h>
 
-#include "checkers/bound_checkers.hpp"
 #include "checkers/bound_plot.hpp"
-#include "checkers/bound_stats.hpp"
-#include "checkers/worst_search.hpp"
+#include "checkers/check_questions.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
@@ -26,12 +24,6 @@ namespace tilt::cli {
 namespace {
 
 // "A..B" or "A" into [lo, hi] with 1 <= lo <= hi.
-std::string checker_list() {
-  std::string names;
-  for (const auto& n : checkers::checker_names()) names += (names.empty() ? "" : ", ") + n;
-  return names;
-}
-
 std::pair<int, int> parse_sizes(const std::string& text) {
   auto number = [&](const std::string& s) -> int {
     if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
@@ -56,18 +48,6 @@ std::vector<std::string> split_list(const std::vector<std::string>& items) {
   return out;
 }
 
-nlohmann::json fit_json(const checkers::LogLogFit& f) {
-  nlohmann::json j;
-  if (f.valid) {
-    j["fitted_exponent"] = f.slope;
-    j["exponent_ci"] = {f.ci_low, f.ci_high};
-  } else {
-    j["fitted_exponent"] = nullptr;
-    j["exponent_ci"] = nullptr;
-  }
-  return j;
-}
-
 std::ofstream open_output(const std::string& path, const char* what) {
   std::ofstream out(path);
   if (!out) throw InputError(path, 0, 0, std::string("cannot write the ") + what + " file");
@@ -89,12 +69,6 @@ int run_bounds(const BoundsOptions& o) {
   checkers::SweepOptions s;
   s.families = split_list(o.families);
   s.checkers = split_list(o.checkers);
-  for (const auto& f : s.families)
-    if (!generate::is_family(f)) throw InputError("--family", 0, 0, "unknown family '" + f + "'");
-  for (const auto& c : s.checkers)
-    if (std::find(checkers::checker_names().begin(), checkers::checker_names().end(), c) ==
-        checkers::checker_names().end())
-      throw InputError("--checker", 0, 0, "unknown checker '" + c + "' (expected " + checker_list() + ")");
   if (!o.sizes.empty()) {
     const auto [lo, hi] = parse_sizes(o.sizes);
     s.min_size = lo, s.max_size = hi;
@@ -106,19 +80,7 @@ int run_bounds(const BoundsOptions& o) {
     s.progress = [](const std::string& c, const std::string& f, int size) {
       std::cerr << "check bounds: " << c << " " << f << " size " << size << "\n";
     };
-  const auto reports = [&] {
-    try {
-      return checkers::check_bounds(s);
-    } catch (const std::invalid_argument& e) {  // a family refuses a size of the range
-      throw InputError("--sizes", 0, 0, e.what());
-    }
-  }();
-  std::size_t runs = 0;
-  for (const auto& r : reports) runs += r.runs.size();
-  if (runs == 0)
-    throw InputError("--sizes", 0, 0, "no world ran: the checkers, families and sizes given have nothing in common "
-                                      "(each checker's families: docs/bounds.md)");
-
+  const auto reports = checkers::run_bounds(s);
   bool holds = true;
   for (const auto& r : reports) holds = holds && r.holds;
 
@@ -140,39 +102,7 @@ int run_bounds(const BoundsOptions& o) {
   }
 
   if (o.json) {
-    nlohmann::json j;
-    j["holds"] = holds;
-    j["quick"] = o.quick;
-    j["seeds"] = o.seeds;
-    j["checkers"] = nlohmann::json::array();
-    for (const auto& r : reports) {
-      nlohmann::json c;
-      c["name"] = r.name;
-      c["theorem"] = r.theorem;
-      c["bound"] = r.bound;
-      c["holds"] = r.holds;
-      c["runs"] = r.runs.size();
-      c["max_ratio"] = r.max_ratio;
-      c.update(fit_json(r.fit));
-      c["bound_exponent"] = r.bound_exponent;
-      c["skipped"] = r.skipped;
-      c["families"] = nlohmann::json::array();
-      for (const auto& g : r.families) {
-        nlohmann::json fj{{"family", g.family},         {"runs", g.runs},   {"max_ratio", g.max_ratio},
-                          {"x_min", g.x_min},           {"x_max", g.x_max}, {"max_scaled", g.max_scaled},
-                          {"exceeds_bound_exponent", g.exceeds_bound_exponent}};
-        fj.update(fit_json(g.fit));
-        c["families"].push_back(fj);
-      }
-      c["violations"] = nlohmann::json::array();
-      for (const auto& run : r.runs)
-        if (!run.holds)
-          c["violations"].push_back({{"family", run.family}, {"size", run.size}, {"seed", run.seed},
-                                     {"strategy", run.strategy}, {"observed", run.observed}, {"bound", run.bound},
-                                     {"valid", run.valid}, {"note", run.note}, {"world", run.world_tilt}});
-      if (!r.note.empty()) c["note"] = r.note;
-      j["checkers"].push_back(c);
-    }
+    const nlohmann::json j = checkers::bounds_json(reports, s);
     print_json(j);
   } else {
     for (const auto& r : reports) {
@@ -228,7 +158,14 @@ int run_worst(const WorstCliOptions& o) {
   const auto strategy = plan::parse_pair_strategy(o.strategy);
   if (!strategy) throw InputError("--strategy", 0, 0, "unknown pair strategy '" + o.strategy + "'");
   const auto [lo, hi] = parse_sizes(o.sizes);
-  if (hi > 64) throw InputError("--sizes", 0, 0, "the worst-case search takes boxes up to 64 x 64");
+  checkers::WorstOptions w;
+  w.objective = *objective;
+  w.strategy = *strategy;
+  w.exponent = o.exponent;
+  w.iterations = o.iterations;
+  w.seed = o.seed;
+  w.limits = o.limits;
+  const checkers::WorstSweep sweep = checkers::run_worst(w, lo, hi);
   if (!o.save.empty()) std::filesystem::create_directories(o.save);
   struct Row {
     int side;
@@ -239,16 +176,7 @@ int run_worst(const WorstCliOptions& o) {
     std::string file;
   };
   std::vector<Row> rows;
-  for (int side = lo; side <= hi; ++side) {
-    checkers::WorstOptions w;
-    w.width = w.height = side;
-    w.objective = *objective;
-    w.strategy = *strategy;
-    w.exponent = o.exponent;
-    w.iterations = o.iterations;
-    w.seed = o.seed;
-    w.limits = o.limits;
-    auto r = checkers::worst_search(w);
+  for (const auto& [side, r] : sweep.rows) {
     Row row{side, static_cast<std::int64_t>(side) * side, r.free_cells, r.commands, r.score, r.valid, r.optimal, ""};
     if (!o.save.empty()) {
       std::string name = std::string(checkers::to_string(*objective));
@@ -259,10 +187,7 @@ int run_worst(const WorstCliOptions& o) {
     }
     rows.push_back(row);
   }
-  std::vector<double> xs, ys;
-  for (const auto& r : rows)
-    if (r.valid && r.commands > 0) xs.push_back(static_cast<double>(r.n)), ys.push_back(static_cast<double>(r.commands));
-  const auto fit = checkers::fit_log_log(xs, ys);
+  const auto& fit = sweep.fit;
   if (!o.csv.empty()) {
     auto out = open_output(o.csv, "CSV");
     out << "objective,strategy,side,n,free_cells,commands,score,cerny,cubic,valid,optimal,file\n";
@@ -295,23 +220,9 @@ int run_worst(const WorstCliOptions& o) {
     p.save(o.plot);
   }
   if (o.json) {
-    nlohmann::json j;
-    j["objective"] = o.objective;
-    if (o.objective.rfind("collect_ab", 0) == 0) j["strategy"] = o.strategy;
-    j["iterations"] = o.iterations;
-    j["seed"] = o.seed;
-    j["exponent"] = o.exponent;
-    j["worlds"] = nlohmann::json::array();
-    for (const auto& r : rows) {
-      const double f = static_cast<double>(r.free_cells);
-      nlohmann::json w{{"side", r.side},       {"n", r.n},         {"free_cells", r.free_cells},
-                       {"commands", r.commands}, {"score", r.score}, {"cerny", (f - 1) * (f - 1)},
-                       {"cubic_bound", (f * f * f - f) / 6},       {"valid", r.valid}, {"optimal", r.optimal}};
-      if (!r.file.empty()) w["file"] = r.file;
-      j["worlds"].push_back(w);
-    }
-    j.update(fit_json(fit));
-    j["bound_exponent"] = 3;
+    nlohmann::json j = checkers::worst_json(sweep);
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (!rows[k].file.empty()) j["worlds"][k]["file"] = rows[k].file;
     print_json(j);
   } else {
     std::cout << fmt::format("worst-case search: {}{}, {} iterations per size, seed {}\n", o.objective,
@@ -341,16 +252,16 @@ void add_check(CLI::App& app, Runner& run) {
   auto b = std::make_shared<BoundsOptions>();
   auto* bounds = check->add_subcommand("bounds", "Run the bound checkers (Theorems 1-4, Corollaries 5-6) over world families");
   bounds->add_option("--family", b->families, "Families to sweep (repeat or comma-separate; default: each checker's own)");
-  bounds->add_option("--checker", b->checkers, "Checkers to run (repeat or comma-separate; default: all): " + checker_list());
+  bounds->add_option("--checker", b->checkers, "Checkers to run (repeat or comma-separate; default: all): " + checkers::checker_list());
   bounds->add_option("--sizes", b->sizes,
                      "Family size range A..B (the family's own parameter; default per family; families with odd sides "
                      "only, such as filled_square, skip the even sizes)");
-  bounds->add_option("--seeds", b->seeds, "Seeds per size")->check(CLI::Range(1, 1000))->capture_default_str();
+  bounds->add_option("--seeds", b->seeds, "Seeds per size")->check(integer_in(1, 1000))->capture_default_str();
   bounds->add_flag("--quick", b->quick, "Small sizes only (seconds to a minute; part of the test suite)");
   bounds->add_option("--csv", b->csv, "Write every run as a CSV row to FILE");
   bounds->add_option("--plot", b->plot, "Log-log growth plots: FILE.svg|png (one per checker, FILE_<checker>.svg)");
   bounds->add_option("--max-seconds", b->max_seconds, "Time limit per planner run (0 = none; stopped runs are skipped)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(real_in(0, max_seconds_option));
   bounds->add_flag("--progress", b->progress, "Report progress on stderr");
   bounds->add_flag("--json", b->json, "Print one JSON object");
   bounds->callback([b, &run] { run = [b] { return run_bounds(*b); }; });
@@ -365,15 +276,16 @@ void add_check(CLI::App& app, Runner& run) {
       ->capture_default_str();
   worst->add_option("--sizes", w->sizes, "Box sides A..B (square boxes)")->capture_default_str();
   worst->add_option("--iterations", w->iterations, "Cell flips proposed per size")
-      ->check(CLI::Range(0, 10000000))
+      ->check(integer_in(0, 10000000))
       ->capture_default_str();
-  worst->add_option("--seed", w->seed, "Random seed")->capture_default_str();
-  worst->add_option("--exponent", w->exponent, "k in the score commands / n^k")->capture_default_str();
+  worst->add_option("--seed", w->seed, "Random seed")->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
+  worst->add_option("--exponent", w->exponent, "k in the score commands / n^k")->check(real_in(0, 10))->capture_default_str();
   worst->add_option("--save", w->save, "Save the worst world of each size as DIR/<objective>_<W>x<H>.tilt");
   worst->add_option("--csv", w->csv, "Write one CSV row per size to FILE");
   worst->add_option("--plot", w->plot, "Log-log plot of the worst found against n, with (F-1)^2 and n^3");
-  worst->add_option("--max-nodes", w->limits.max_nodes, "Per evaluation: node limit (exact objective)");
-  worst->add_option("--max-seconds", w->limits.max_seconds, "Per evaluation: time limit")->check(CLI::NonNegativeNumber);
+  worst->add_option("--max-nodes", w->limits.max_nodes, "Per evaluation: node limit (exact objective)")
+      ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()));
+  worst->add_option("--max-seconds", w->limits.max_seconds, "Per evaluation: time limit")->check(real_in(0, max_seconds_option));
   worst->add_flag("--json", w->json, "Print one JSON object");
   worst->callback([w, &run] { run = [w] { return run_worst(*w); }; });
 }

@@ -108,12 +108,14 @@ void add_collect(CLI::App& app, Runner& run) {
   cmd->add_option("--strategy", o->strategy,
                   "collect_ab: closest, furthest, connect_to_first (default), random, first_to_last; "
                   "greedy: backward (default), eppstein, rate");
-  cmd->add_option("--seed", o->seed, "Seed of the random pair choice")->capture_default_str();
-  cmd->add_option("--width", o->width, "Beam width (greedy backward: 12 on grids of 20,480 cells or more, up to 1000 on smaller ones; beam: 3000)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--seed", o->seed, "Seed of the random pair choice")->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
+  cmd->add_option("--width", o->width, "Beam width (greedy backward: 12 on grids of 20,480 cells or more, up to 1000 on smaller ones; beam: 3000)")->check(integer_in(1, 1000000));
   cmd->add_option("--cell", o->cell, "Small particles: collect on this cell X,Y");
-  cmd->add_option("--max-horizon", o->max_horizon, "Return no plan longer than this, for every algorithm (0 = no limit)")->capture_default_str();
+  cmd->add_option("--max-horizon", o->max_horizon, "Return no plan longer than this, for every algorithm (0 = no limit)")
+      ->check(integer_in(0, std::numeric_limits<std::uint32_t>::max()))
+      ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Exact search, small particles: threads (0 = one per core); the result does not depend on it")
-      ->check(CLI::Range(0, 64))
+      ->check(integer_in(0, 64))
       ->capture_default_str();
   add_model_options(cmd, o->model);
   add_limit_options(cmd, o->limits);

@@ -79,7 +79,7 @@ void add_convert(CLI::App& app, Runner& run) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_option("--cell-size", o->cell_size,
                   "WKT input (.wkt, POLYGON/MULTIPOLYGON): grid cell size; a cell is free when its square lies inside a polygon")
-      ->check(CLI::PositiveNumber);
+      ->check(real_in(0, std::numeric_limits<double>::max(), true));
   cmd->add_flag("--lossy", o->lossy, "Write even when the output format cannot hold the whole world (targets, particles, "
                                      "'; deliver', '; model', 3D); the JSON lists what was dropped");
   add_world_options(cmd, o->world);

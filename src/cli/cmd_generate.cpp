@@ -83,14 +83,14 @@ void add_generate(CLI::App& app, Runner& run) {
                   "teeth; spiral, vascular, square: side of the bounding box (walls included; the world is cropped to "
                   "its free space); rooms: rooms per side; filled_square: side of the filled square, rounded up to odd, "
                   "plus the surrounding ring")
-      ->check(CLI::Range(1, 100000))
+      ->check(integer_in(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Random seed (same seed, same world)")->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
   cmd->add_option("--loops", o->loops, "maze, rooms: probability that a spare wall or door is opened")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(real_in(0, 1))
       ->capture_default_str();
   cmd->add_option("--density", o->density, "square: obstacle density before keeping the largest component")
-      ->check(CLI::Range(0.0, 0.99))
+      ->check(real_in(0, 0.99))
       ->capture_default_str();
   cmd->add_option("--target", o->target, "Make one cell a target: none | centre | random | corner")
       ->check(CLI::IsMember({"none", "centre", "center", "random", "corner"}));

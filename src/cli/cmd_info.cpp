@@ -6,8 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "tilt/geometry/free_space.hpp"
-#include "tilt/io/world_summary.hpp"
+#include "tilt/geometry/world_info.hpp"
 
 namespace tilt::cli {
 namespace {
@@ -16,7 +15,7 @@ struct InfoOptions {
   std::string path;
   WorldOptions world;
   bool json = false;
-  std::int64_t max_bfs_visits = 100'000'000;  // a few seconds; open grids of millions of cells need far more
+  std::int64_t max_bfs_visits = geometry::default_info_bfs_visits;  // a few seconds; open grids of millions of cells need far more
 };
 
 // Text output prints these first, in this order.
@@ -24,34 +23,6 @@ const std::vector<std::string> display_order = {
     "world",      "dimensions",    "width",          "height",         "layers",     "free_cells",
     "obstacle_cells", "components", "holes", "largest_component", "particles", "targets",    "diameter",
     "diameter_exact", "diameter_upper", "designated", "metadata"};
-
-nlohmann::json info_json(const InfoOptions& o, const World& w) {
-  const io::WorldSummary s = io::summarize(w, o.max_bfs_visits);
-  nlohmann::json j;
-  j["world"] = o.path;
-  j["dimensions"] = w.dimensions();
-  j["width"] = w.width();
-  j["height"] = w.height();
-  j["layers"] = w.layers();
-  j["free_cells"] = w.free_count();
-  j["obstacle_cells"] = static_cast<std::int64_t>(w.grid_size()) - w.free_count();
-  j["components"] = s.components;
-  j["largest_component"] = s.largest_component;
-  // Holes of the free space (CGAL polygons with holes, tilt/geometry); none for 3D worlds.
-  const auto geo = geometry::free_space_geometry(w);
-  j["holes"] = geo ? nlohmann::json(geo->holes) : nlohmann::json(nullptr);
-  j["particles"] = w.particles().size();  // kept for scripts: the count, as `particle_count`
-  j["particle_count"] = w.particles().size();
-  j["targets"] = w.targets().size();
-  j["diameter"] = s.diameter;
-  j["diameter_exact"] = s.diameter_exact;
-  j["diameter_upper"] = s.diameter_upper;
-  j["designated"] = w.designated() ? cell_json(w, *w.designated()) : nlohmann::json(nullptr);
-  nlohmann::json meta = nlohmann::json::object();
-  for (const auto& [k, v] : w.metadata()) meta[k] = v;
-  j["metadata"] = meta;
-  return j;
-}
 
 std::string text_value(const nlohmann::json& v) {
   if (v.is_string()) return v.get<std::string>();
@@ -82,12 +53,13 @@ void add_info(CLI::App& app, Runner& run) {
   cmd->add_option("--max-bfs-visits", o->max_bfs_visits,
                   "Work limit for the exact diameter, in visited cells (0 = none); when hit, bounds are reported")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in(0, std::numeric_limits<std::int64_t>::max()));
   add_world_options(cmd, o->world);
   cmd->callback([o, &run] {
     run = [o] {
       const World w = load_world(o->path, o->world);
-      const auto j = info_json(*o, w);
+      nlohmann::json j = geometry::info_json(w, o->max_bfs_visits);
+      j["world"] = o->path;
       if (o->json) {
         print_json(j);
       } else {

@@ -39,26 +39,6 @@ struct ReduceOptions {
 };
 
 const Model kModel{MoveKind::Maximal, ParticleSize::Large, false};
-const Goal kDeliver{GoalKind::Deliver, {}, {}};
-
-nlohmann::json size_json(const Reduction& r, const std::string& formula) {
-  const auto s = size_of(r);
-  nlohmann::json j;
-  j["formula"] = formula;
-  j["variables"] = r.formula.variables;
-  j["clauses"] = r.formula.clauses.size();
-  j["occurrences"] = s.occurrences;
-  j["occurring_variables"] = s.occurring_variables;
-  j["max_clause_width"] = max_width(r.formula);
-  j["width"] = s.width;
-  j["height"] = s.height;
-  j["cells"] = s.cells;
-  j["particles"] = s.particles;
-  j["designated"] = cell_json(r.world, r.designated);
-  j["target"] = cell_json(r.world, r.target);
-  j["gates"] = r.ranks;
-  return j;
-}
 
 std::string cell_text(const World& w, std::int32_t i) {
   const Cell c = w.cell(i);
@@ -80,7 +60,7 @@ int run_reduce(const ReduceOptions& o) {
   Assignment a;
   if (o.has_assignment) a = parse_assignment(o.assignment, f.variables);
   const Reduction r = reduce(f);
-  nlohmann::json j = size_json(r, o.path);
+  nlohmann::json j = checkers::reduction_json(r, o.path);
   if (!o.out.empty()) {
     io::write_world(r.world, o.out, io::Format::Tilt);
     j["world"] = o.out;
@@ -97,34 +77,18 @@ int run_reduce(const ReduceOptions& o) {
   if (!o.verify) {
     std::string plan_note;
     if (o.has_assignment) {
-      j["assignment"] = to_string(a);
-      const bool sat = satisfies(f, a);
-      j["satisfied"] = sat;
-      if (sat) {
-        const auto fp = forward_plan(r, a);
-        if (!fp.ok) throw std::runtime_error("no forward plan for a satisfying assignment: " + fp.reason);
-        const auto v = checkers::validate(r.world, kModel, fp.plan, kDeliver);
-        if (!v.ok) throw std::runtime_error("the forward plan fails validation (" + v.reason + "); please report");
-        j["plan_length"] = fp.plan.size();
-        j["verified"] = true;
+      const auto c = checkers::certify_assignment(f, r, a);
+      j.update(checkers::to_json(c));
+      if (c.plan) {
         if (!o.plan_out.empty()) {
-          write_plan(o.plan_out, fp.plan);
+          write_plan(o.plan_out, *c.plan);
+          j.erase("plan");
           j["plan_out"] = o.plan_out;
-        } else {
-          j["plan"] = to_string(fp.plan);
         }
-        plan_note = "plan: " + (o.plan_out.empty() ? to_string(fp.plan) : o.plan_out) + " (" +
-                    std::to_string(fp.plan.size()) + " commands)\nverified: true\n";
-      } else {
-        for (std::size_t c = 0; c < f.clauses.size(); ++c) {
-          Cnf one{f.variables, {f.clauses[c]}};
-          if (!satisfies(one, a)) {
-            j["unsatisfied_clause"] = c + 1;
-            plan_note = "no plan: clause " + std::to_string(c + 1) + " is not satisfied by the assignment\n";
-            break;
-          }
-        }
-        j["plan"] = nullptr;
+        plan_note = "plan: " + (o.plan_out.empty() ? to_string(*c.plan) : o.plan_out) + " (" +
+                    std::to_string(c.plan->size()) + " commands)\nverified: true\n";
+      } else if (c.unsatisfied_clause) {
+        plan_note = "no plan: clause " + std::to_string(*c.unsatisfied_clause) + " is not satisfied by the assignment\n";
       }
     }
     if (o.json) {

@@ -153,9 +153,9 @@ void add_render(CLI::App& app, Runner& run) {
   cmd->add_option("--highlight", o->highlights,
                   "Cells to highlight as LABEL=X,Y;X,Y;... (repeat for several labelled sets)");
   cmd->add_option("--cell-size", o->cell_size, "Units (pixels/points) per cell; 0 = fit about 1400 units")
-      ->check(CLI::Range(0.0, 200.0))
+      ->check(real_in(0, 200))
       ->capture_default_str();
-  cmd->add_option("--columns", o->columns, "Frames per row (0 = choose)")->check(CLI::Range(0, 400));
+  cmd->add_option("--columns", o->columns, "Frames per row (0 = choose)")->check(integer_in(0, 400));
   cmd->add_option("--title", o->title, "Title above the picture");
   cmd->add_flag("--no-counts", o->no_counts, "Do not print merged-particle counts in the cells");
   cmd->add_flag("--no-grid", o->no_grid, "Do not draw grid lines");

@@ -3,15 +3,13 @@
 // plan (exit 10, after the independent validator accepted it), a proof that none exists
 // within the horizon (exit 20: Z3 said unsat at every horizon), or unknown (exit 30: the
 // time or memory limit hit, or Z3 gave up). --smt2-out writes the last query for any SMT solver.
-#include <fstream>
 #include <iostream>
+#include <optional>
 
-#include "checkers/plan_validator.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
-#include "tilt/smt/bounded_planner.hpp"
+#include "tilt/smt/question.hpp"
 
 namespace tilt::cli {
 namespace {
@@ -24,7 +22,7 @@ struct SmtCliOptions {
   std::string target_config;
   std::uint32_t max_horizon = 30;
   double max_seconds = 0;
-  std::size_t max_memory_mb = 0;
+  std::uint64_t max_memory_mb = 0;
   bool json = false;
   bool no_prune = false;
   std::string smt2_out;
@@ -33,130 +31,33 @@ struct SmtCliOptions {
 };
 
 int run_smt(const SmtCliOptions& o) {
-  World w = load_world(o.path, o.world);
+  const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
+  smt::SmtRequest q;
   const auto kind = parse_goal_kind(o.goal);
   if (!kind) throw InputError("--goal", 0, 0, "unknown goal '" + o.goal + "' (expected collect, deliver, occupy or reach)");
-  Goal goal;
-  goal.kind = *kind;
-  if (!o.cell.empty()) {
-    if (*kind != GoalKind::Collect && *kind != GoalKind::Occupy)
-      throw InputError("--cell", 0, 0, "--cell applies to --goal collect (small particles) and occupy");
-    goal.cell = parse_cell(w, o.cell, "--cell");
+  q.goal = *kind;
+  if (!o.cell.empty()) q.cell = parse_cell(w, o.cell, "--cell");
+  if (!o.particle.empty()) q.particle = parse_cell(w, o.particle, "--particle");
+  std::optional<World> target;
+  if (!o.target_config.empty()) {
+    target = load_world(o.target_config, o.world);
+    q.target = &*target;
+    q.target_name = o.target_config;
   }
-  if (*kind == GoalKind::Occupy && !goal.cell) throw InputError("--cell", 0, 0, "--goal occupy needs --cell X,Y");
-  if (!o.particle.empty()) {
-    if (*kind != GoalKind::Deliver) throw InputError("--particle", 0, 0, "--particle applies to --goal deliver");
-    const auto i = parse_cell(w, o.particle, "--particle");
-    if (!w.initial().test(static_cast<std::size_t>(i)))
-      throw InputError("--particle", 0, 0, "cell " + o.particle + " holds no particle");
-    w.set_designated(i);
-  }
-  if (*kind == GoalKind::Deliver) {
-    if (!w.designated())
-      throw InputError(o.path, 0, 0, "--goal deliver needs a designated particle: --particle X,Y or a '; deliver X,Y' line");
-    if (w.targets().empty()) throw InputError(o.path, 0, 0, "--goal deliver needs target cells (T or *) in the world");
-  }
-  if (*kind == GoalKind::Reach) {
-    if (o.target_config.empty())
-      throw InputError("--target-config", 0, 0, "--goal reach needs --target-config FILE (a world whose particles are the goal)");
-    const World t = load_world(o.target_config, o.world);
-    if (t.width() != w.width() || t.height() != w.height() || t.layers() != w.layers())
-      throw InputError(o.target_config, 0, 0, "the goal world is " + std::to_string(t.width()) + " x " + std::to_string(t.height()) +
-                                                 (t.layers() > 1 ? " x " + std::to_string(t.layers()) : std::string()) +
-                                                 ", the world " + std::to_string(w.width()) + " x " + std::to_string(w.height()) +
-                                                 (w.layers() > 1 ? " x " + std::to_string(w.layers()) : std::string()));
-    Bitset config(static_cast<std::size_t>(w.grid_size()));
-    for (auto i : t.particles()) {
-      if (!w.is_free(i)) {
-        const Cell c = w.cell(i);
-        throw InputError(o.target_config, 0, 0, "goal particle at " + std::to_string(c.x) + "," + std::to_string(c.y) +
-                                                   " is an obstacle in " + o.path);
-      }
-      config.set(static_cast<std::size_t>(i));
-    }
-    goal.configuration = std::move(config);
-  } else if (!o.target_config.empty()) {
-    throw InputError("--target-config", 0, 0, "--target-config applies to --goal reach");
-  }
-
-  smt::SmtOptions so;
-  so.model = model;
-  so.goal = goal;
-  so.designated = w.designated();
-  so.max_horizon = o.max_horizon;
-  so.max_seconds = o.max_seconds;
-  so.max_memory_mb = o.max_memory_mb;
-  so.prune_repeats = !o.no_prune;
-  so.want_smt2 = !o.smt2_out.empty();
-  const smt::SmtAnswer a = smt::solve_bounded(w, so);
-
-  bool verified = false;
-  std::string reason;
-  if (a.status == smt::SmtStatus::Found) {
-    const auto v = checkers::validate(w, model, a.plan, goal);
-    verified = v.ok;
-    reason = v.reason;
-    if (!verified || !a.engine_replay_ok)
-      throw std::runtime_error("Z3's plan " + to_string(a.plan) + " fails validation (" + reason + "); please report");
-  }
-  if (!o.smt2_out.empty()) {
-    std::ofstream out(o.smt2_out);
-    if (!out) throw InputError("--smt2-out", 0, 0, "cannot write '" + o.smt2_out + "'");
-    out << a.smt2;
-  }
-  const Engine engine(w, model);
-  const std::string result(smt::to_string(a.status));
+  q.max_horizon = o.max_horizon;
+  q.prune_repeats = !o.no_prune;
+  q.want_smt2 = !o.smt2_out.empty();
+  const smt::SmtResult r = smt::solve(w, model, q, command_budget(Limits{0, o.max_memory_mb, o.max_seconds, 0}), o.path);
+  const smt::SmtAnswer& a = r.answer;
+  if (!o.smt2_out.empty()) write_text_file(o.smt2_out, "--smt2-out", a.smt2);
   if (o.json) {
-    nlohmann::json j;
+    nlohmann::json j = smt::to_json(r);
     j["world"] = o.path;
-    j["goal"] = o.goal;
-    model_json(j, model, engine.sticky());
-    j["particle_count"] = w.particles().size();
-    j["result"] = result;
-    j["answer"] = a.status == smt::SmtStatus::Found ? "yes" : a.status == smt::SmtStatus::NoneWithinHorizon ? "no" : "unknown";
-    j["horizon"] = a.horizon;
-    j["max_horizon"] = o.max_horizon;
-    j["proven_none_up_to"] = a.proven_none_up_to;
-    plan_json(j, a.status == smt::SmtStatus::Found ? std::optional<Plan>(a.plan) : std::nullopt,
-              a.status == smt::SmtStatus::Found ? std::optional<bool>(verified) : std::nullopt);
-    Outcome out;
-    if (a.status == smt::SmtStatus::Found) {
-      out.lower_bound = a.plan.size();  // Z3 proved no shorter plan
-      out.lower_bound_method = "smt";
-      out.add_upper_bound(a.plan.size(), "smt");
-    } else if (a.proven_none_up_to >= 0) {
-      out.lower_bound = static_cast<std::uint64_t>(a.proven_none_up_to) + 1;
-      out.lower_bound_method = "smt";
-    }
-    if (a.status == smt::SmtStatus::Unknown)
-      out.stop_reason = a.reason_unknown == "time limit"     ? StopReason::Time
-                        : a.reason_unknown == "memory limit" ? StopReason::Memory
-                        : interrupt_flag().load()            ? StopReason::Stopped
-                                                             : StopReason::DiedOut;
-    out.peak_memory_mb = static_cast<std::uint64_t>(a.peak_memory_mb + 0.999);
-    out.seconds = a.seconds;
-    outcome_json(j, out);
-    if (!a.reason_unknown.empty()) j["reason"] = a.reason_unknown;
-    j["variables"] = a.variables;
-    j["clauses"] = a.clauses;
-    nlohmann::json per = nlohmann::json::array();
-    for (const auto& h : a.horizons)
-      per.push_back({{"horizon", h.horizon}, {"answer", h.answer}, {"seconds", h.seconds},
-                     {"variables", h.variables}, {"clauses", h.clauses}});
-    j["horizons"] = std::move(per);
-    nlohmann::json st;
-    st["conflicts"] = a.conflicts;
-    st["decisions"] = a.decisions;
-    st["propagations"] = a.propagations;
-    nlohmann::json all;
-    for (const auto& [k, v] : a.statistics) all[k] = v;
-    st["z3"] = std::move(all);
-    j["solver_stats"] = std::move(st);
     if (!o.smt2_out.empty()) j["smt2_out"] = o.smt2_out;
     print_json(j);
   } else {
-    std::cout << "result: " << result << "\n";
+    std::cout << "result: " << smt::to_string(a.status) << "\n";
     if (a.status == smt::SmtStatus::Found) {
       std::cout << "plan: " << (a.plan.empty() ? "(empty)" : to_string(a.plan)) << " (" << a.plan.size() << ")\n"
                 << "verified: true\n";
@@ -167,7 +68,7 @@ int run_smt(const SmtCliOptions& o) {
                 << "proven_none_up_to: " << a.proven_none_up_to << "\n";
     }
     std::cout << "horizon: " << a.horizon << "\n"
-              << "model: " << to_string(model.move) << " " << to_string(model.size) << (engine.sticky() ? " sticky" : "") << "\n"
+              << "model: " << to_string(model.move) << " " << to_string(model.size) << (r.sticky ? " sticky" : "") << "\n"
               << "formula: " << a.variables << " variables, " << a.clauses << " clauses\n"
               << "solver: " << a.conflicts << " conflicts, " << a.decisions << " decisions\n"
               << "seconds: " << format_seconds(a.seconds) << "\n";
@@ -194,14 +95,14 @@ void add_smt(CLI::App& app, Runner& run) {
   cmd->add_option("--cell", o->cell, "occupy: the cell X,Y; collect with small particles: gather them on this cell");
   cmd->add_option("--target-config", o->target_config, "reach: a world file of the same size whose particles are the goal configuration");
   cmd->add_option("--max-horizon", o->max_horizon, "Largest number of commands tried")
-      ->check(CLI::Range(0u, 100000u))
+      ->check(integer_in(0, 100000))
       ->capture_default_str();
   cmd->add_option("--max-seconds", o->max_seconds, "Stop after this many wall-clock seconds (0 = no limit); answers unknown")
-      ->check(CLI::NonNegativeNumber)
+      ->check(real_in(0, max_seconds_option))
       ->capture_default_str();
   cmd->add_option("--max-memory-mb", o->max_memory_mb,
                   "Memory limit in MiB for the encoding and Z3 together (0 = no limit); answers unknown")
-      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 24))
+      ->check(integer_in(0, max_memory_mb_option))
       ->capture_default_str();
   add_model_options(cmd, o->model);
   cmd->add_flag("--json", o->json, "Print one JSON object");

@@ -3,66 +3,120 @@
 #include "cli/common.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <limits>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/model_choice.hpp"
 #include "tilt/core/outcome_json.hpp"
 #include "tilt/geometry/wkt.hpp"
 #include "tilt/io/file_io.hpp"
+#include "tilt/io/format_detect.hpp"
 #include "tilt/io/world_io.hpp"
 
 namespace tilt::cli {
 
 namespace {
 
-DeclaredModel declared(const World& w) {
-  for (const auto& [k, v] : w.metadata())
-    if (k == "model") return parse_declared_model(v, "; model");
-  return {};
+// The value as the message shows it: a long one (a 309-digit number) only by its length.
+std::string shown(const std::string& text) {
+  return text.size() <= 24 ? "'" + text + "'" : "a " + std::to_string(text.size()) + "-character value";
+}
+
+std::string real_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
+bool digits_only(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+
+// Signed integer options (none has a range of its own today): the int64 range.
+CLI::Validator signed_integer() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool minus = !text.empty() && text[0] == '-';
+        std::int64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, v);
+        if (digits_only(minus ? text.substr(1) : text) && r.ec == std::errc() && r.ptr == end) return "";
+        return "expected an integer from " + std::to_string(std::numeric_limits<std::int64_t>::min()) + " to " +
+               std::to_string(std::numeric_limits<std::int64_t>::max()) + ", got " + shown(text);
+      },
+      "", "number");
 }
 
 }  // namespace
 
-Model ModelOptions::model() const { return resolve({}); }
+CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, v);
+        if (digits_only(text) && r.ec == std::errc() && r.ptr == end && v >= lo && v <= hi) return "";
+        return "expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + shown(text);
+      },
+      std::to_string(lo) + ".." + std::to_string(hi), "number");
+}
 
-Model ModelOptions::model(const World& world) const { return resolve(declared(world)); }
+CLI::Validator real_in(double lo, double hi, bool above_lo) {
+  return CLI::Validator(
+      [lo, hi, above_lo](std::string& text) -> std::string {
+        double v = 0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, v);
+        if (r.ec == std::errc() && r.ptr == end && std::isfinite(v) && (above_lo ? v > lo : v >= lo) && v <= hi)
+          return "";
+        return "expected a number " + (above_lo ? "above " + real_text(lo) + " and at most " : "from " + real_text(lo) + " to ") +
+               real_text(hi) + ", got " + shown(text);
+      },
+      (above_lo ? "(" : "[") + real_text(lo) + ", " + real_text(hi) + "]", "number");
+}
 
-Model ModelOptions::resolve(const DeclaredModel& d) const {
-  Model m;
+void apply_number_rule(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    bool has_rule = true;
+    try {
+      opt->get_validator("number");
+    } catch (const CLI::OptionNotFound&) {
+      has_rule = false;
+    }
+    if (has_rule) continue;
+    const std::string type = opt->get_type_name();
+    if (type == "UINT") opt->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()));
+    else if (type == "INT") opt->check(signed_integer());
+    else if (type == "FLOAT") opt->check(real_in(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()));
+  }
+  for (CLI::App* sub : app.get_subcommands({})) apply_number_rule(*sub);
+}
+
+ModelChoice ModelOptions::choice() const {
+  ModelChoice c;
   if (!move.empty()) {
-    const auto mk = parse_move_kind(move);
-    if (!mk) throw InputError("--model", 0, 0, "unknown move kind '" + move + "' (expected discrete or maximal)");
-    m.move = *mk;
-  } else if (d.move) {
-    m.move = *d.move;
+    c.move = parse_move_kind(move);
+    if (!c.move) throw InputError("--model", 0, 0, "unknown move kind '" + move + "' (expected discrete or maximal)");
   }
   if (!particles.empty()) {
-    const auto ps = parse_particle_size(particles);
-    if (!ps) throw InputError("--particles", 0, 0, "unknown particle size '" + particles + "' (expected small or large)");
-    m.size = *ps;
-  } else if (d.size) {
-    m.size = *d.size;
+    c.size = parse_particle_size(particles);
+    if (!c.size) throw InputError("--particles", 0, 0, "unknown particle size '" + particles + "' (expected small or large)");
   }
-  // Sticky targets apply to large particles; the engine ignores the flag without targets.
-  m.sticky = m.size == ParticleSize::Large && !no_sticky && d.sticky.value_or(true);
-  return m;
+  if (no_sticky) c.sticky = false;
+  return c;
 }
+
+Model ModelOptions::model(const World& world) const { return choose_model(world, choice()); }
 
 bool ModelOptions::conflict(const World& world) const { return !conflict_note(world).empty(); }
 
 std::string ModelOptions::conflict_note(const World& world) const {
-  const DeclaredModel d = declared(world);
-  if (d.text.empty()) return "";
-  std::string given;
-  const auto add = [&](const std::string& s) { given += (given.empty() ? "" : " ") + s; };
-  if (!move.empty() && d.move && parse_move_kind(move) != d.move) add("--model " + move);
-  if (!particles.empty() && d.size && parse_particle_size(particles) != d.size) add("--particles " + particles);
-  if (no_sticky && d.sticky.value_or(true) && d.size == ParticleSize::Large) add("--no-sticky");
-  if (given.empty()) return "";
-  return given + " overrides the world's '; model " + d.text + "'";
+  return override_note(world, choice(), "--model", "--particles", "--no-sticky");
 }
 
 void add_model_options(CLI::App* cmd, ModelOptions& o) {
@@ -78,41 +132,66 @@ void add_model_options(CLI::App* cmd, ModelOptions& o) {
 
 void add_limit_options(CLI::App* cmd, Limits& limits, std::uint64_t memory_default_mb) {
   cmd->add_option("--max-nodes", limits.max_nodes, "Stop after expanding this many configurations (0 = no limit)")
+      ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   cmd->add_option("--max-memory-mb", limits.max_memory_mb,
                   memory_default_mb ? "Stop when the search's storage exceeds this (MiB; 0 or not given = " +
                                           std::to_string(memory_default_mb) + ")"
                                     : std::string("Stop when the search's storage exceeds this (MiB, 0 = no limit)"))
+      ->check(integer_in(0, max_memory_mb_option))
       ->capture_default_str();
   cmd->add_option("--max-seconds", limits.max_seconds, "Stop after this many wall-clock seconds (0 = no limit)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(real_in(0, max_seconds_option))
       ->capture_default_str();
 }
 
 void add_world_options(CLI::App* cmd, WorldOptions& o) {
   auto* g = cmd;
   g->add_option("--threshold", o.threshold, "Images: a pixel is free when brightness/max is above this")
-      ->check(CLI::Range(0.0, 0.999999))
+      ->check(real_in(0.0, 0.999999))
+      ->each([&o](const std::string&) { o.threshold_given = true; })
       ->capture_default_str();
   g->add_flag("--largest-component", o.largest_component, "Keep only the largest connected component of free space");
   g->add_option("--swamp-water", o.swamp_water, ".map files: whether S and W cells are free or blocked")
       ->check(CLI::IsMember({"free", "blocked"}))
+      ->each([&o](const std::string&) { o.swamp_water_given = true; })
       ->capture_default_str();
   g->add_option("--crop", o.crop, "Images: keep only the rectangle X,Y,W,H (pixels) before anything else");
   g->add_option("--resize", o.resize, "Images: resample to a W x H grid first, e.g. 133x148");
   g->add_option("--resample", o.resample, "Images: how --resize samples: nearest (pixel at the cell centre) or average")
       ->check(CLI::IsMember({"nearest", "average"}))
+      ->each([&o](const std::string&) { o.resample_given = true; })
       ->capture_default_str();
   g->add_option("--input-format", o.input_format, "Read the world as this format instead of detecting it")
       ->check(CLI::IsMember({"tilt", "map", "pbm", "pgm", "png", "wkt"}));
   g->add_option("--wkt-cell-size", o.cell_size,
                 "WKT input (.wkt, POLYGON/MULTIPOLYGON): grid cell size; a cell is free when its square lies inside a polygon")
-      ->check(CLI::PositiveNumber);
+      ->check(real_in(0, std::numeric_limits<double>::max(), true));
 }
+
+namespace {
+
+// An option the reader would ignore is refused (issue 24: --crop on .tilt was ignored).
+void check_applies(const WorldOptions& o, const std::string& format) {
+  const bool image = format == "pbm" || format == "pgm" || format == "png";
+  const auto refuse = [&](const char* option, const char* applies) {
+    throw InputError(option, 0, 0, std::string("applies to ") + applies + ", not to a " + format + " world");
+  };
+  if (!image) {
+    if (!o.crop.empty()) refuse("--crop", "images (.pbm, .pgm, .png)");
+    if (!o.resize.empty()) refuse("--resize", "images (.pbm, .pgm, .png)");
+    if (o.resample_given) refuse("--resample", "images (.pbm, .pgm, .png)");
+    if (o.threshold_given) refuse("--threshold", "images (.pbm, .pgm, .png)");
+  }
+  if (o.swamp_water_given && format != "map") refuse("--swamp-water", ".map files");
+}
+
+}  // namespace
 
 World load_world(const std::string& path, const WorldOptions& o) {
   const bool wkt = o.input_format == "wkt" || (path.size() > 4 && path.compare(path.size() - 4, 4, ".wkt") == 0);
   if (wkt) {
+    check_applies(o, "wkt");
     if (!(o.cell_size > 0)) throw InputError("--wkt-cell-size", 0, 0, "WKT input needs --wkt-cell-size S (S > 0; convert: --cell-size S)");
     return geometry::read_wkt_world(path, o.cell_size);
   }
@@ -153,7 +232,9 @@ World load_world(const std::string& path, const WorldOptions& o) {
     r.crop_height = v[3];
   }
   if (!o.input_format.empty()) r.format = io::parse_format(o.input_format);
-  return io::read_world(path, r);
+  const std::string bytes = io::read_input(path);
+  check_applies(o, std::string(io::to_string(io::detect_format(bytes, path, r.format))));
+  return io::parse_world(bytes, path, r);
 }
 
 std::int32_t parse_cell(const World& w, const std::string& text, const std::string& what) {

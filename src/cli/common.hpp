@@ -4,11 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <atomic>
 #include <initializer_list>
+#include <limits>
 #include <string>
 
 #include "tilt/core/limits.hpp"
 #include "tilt/core/outcome_json.hpp"
 #include "tilt/core/model.hpp"
+#include "tilt/core/model_choice.hpp"
 #include "tilt/core/world.hpp"
 
 namespace tilt::cli {
@@ -26,21 +28,32 @@ struct ModelOptions {
   std::string move;
   std::string particles;
   bool no_sticky = false;
-  /// The model from the options alone (discrete small when none is given); large
-  /// particles use sticky targets unless --no-sticky.
-  Model model() const;
   /// The model for `world`: its `; model` line, overridden by the options given.
   Model model(const World& world) const;
   /// Whether a given option contradicts the world's `; model` line.
   bool conflict(const World& world) const;
   /// "--model discrete overrides the world's '; model maximal large non-sticky'".
   std::string conflict_note(const World& world) const;
-
- private:
-  Model resolve(const DeclaredModel& declared) const;
+  /// The options as a ModelChoice (tilt/core/model_choice.hpp).
+  ModelChoice choice() const;
 };
 /// Adds --model, --particles, --no-sticky.
 void add_model_options(CLI::App* cmd, ModelOptions& o);
+
+/// The one rule for every numeric option (issue 24): an integer is plain decimal digits, a
+/// real a finite decimal (no nan, inf or hex), and either lies in [lo, hi] (reals: above lo
+/// when `above_lo`). A bad value is refused with one short line naming the option and the
+/// range ("--max-nodes: expected an integer from 0 to 18446744073709551615, got '-1'"); the
+/// value is echoed only when short. Validators are named "number".
+CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi);
+CLI::Validator real_in(double lo, double hi, bool above_lo = false);
+/// The ranges of the limit options: MiB * 2^20 must fit 64 bits; a billion seconds is 31 years.
+inline constexpr std::uint64_t max_memory_mb_option = std::uint64_t{1} << 24;
+inline constexpr double max_seconds_option = 1e9;
+/// Gives every numeric option of `app` and its subcommands that has no "number" validator
+/// the rule of its type (unsigned: 0 to 2^64-1; signed: the int64 range; real: finite), so
+/// that no option is converted without the rule.
+void apply_number_rule(CLI::App& app);
 
 /// --max-nodes, --max-memory-mb, --max-seconds (0 = unlimited). `memory_default_mb`: the
 /// memory limit the command applies when none is given (0: none), as its help says.
@@ -49,6 +62,7 @@ void add_limit_options(CLI::App* cmd, Limits& limits, std::uint64_t memory_defau
 /// World-reading options (--threshold, --largest-component, --swamp-water blocked|free ...).
 struct WorldOptions {
   double threshold = 0.5;
+  bool threshold_given = false;      ///< --threshold was given (images only)
   bool largest_component = false;
   std::string swamp_water = "free";
   std::string crop;                  ///< image: "X,Y,W,H" rectangle to keep first (empty = all)
@@ -56,11 +70,14 @@ struct WorldOptions {
   std::string resample = "nearest";  ///< image: nearest | average
   std::string input_format;          ///< force a reader (tilt map pbm pgm png wkt); empty = detect
   double cell_size = 0;              ///< WKT polygons: the rasterisation cell size (required for .wkt)
+  bool swamp_water_given = false;    ///< --swamp-water was given (.map only)
+  bool resample_given = false;       ///< --resample was given (images only)
 };
 /// Adds the world-reading options.
 void add_world_options(CLI::App* cmd, WorldOptions& o);
 /// Reads a world file (format by content or extension, WKT polygons with --cell-size;
-/// `-` = stdin); throws InputError.
+/// `-` = stdin); throws InputError, also for an option that does not apply to the world's
+/// format (--crop on a .tilt world, --swamp-water on an image).
 World load_world(const std::string& path, const WorldOptions& o);
 
 /// Parses "X,Y" or "X,Y,Z" into a free cell's grid index; throws InputError naming `what`.

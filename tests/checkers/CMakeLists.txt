@@ -17,3 +17,7 @@ if(TARGET tiltlab)
   add_test(NAME check_bounds_bad_sizes COMMAND tiltlab check bounds --sizes 9..3)
   set_tests_properties(check_bounds_bad_sizes PROPERTIES WILL_FAIL TRUE)
 endif()
+
+# The questions moved out of the program (smt, simulate, check, info, experiment), through the library.
+tilt_add_test(test_questions SOURCES questions_test.cpp
+  LIBS tilt_smt tilt_checkers tilt_bound_checkers tilt_geometry tilt_experiments tilt_plan tilt_generate tilt_io)

@@ -180,3 +180,30 @@ TEST_F(CliIo, RunProgramKeepsArgumentsIntact) {
 }
 
 }  // namespace
+
+namespace {
+
+// `-` is standard input wherever a world, plan or formula file is read (issue 17).
+TEST_F(CliIo, DashReadsWorldsPlansAndFormulasFromStdin) {
+  const std::string file = write("room.tilt", room);
+  auto from_file = parse_json(run_tiltlab({"info", file, "--json"}));
+  auto from_stdin = parse_json(run_tiltlab({"info", "-", "--json"}, 30, room));
+  EXPECT_EQ(from_stdin["world"], "-");
+  from_file.erase("world");
+  from_stdin.erase("world");
+  EXPECT_EQ(from_stdin, from_file);
+  // simulate: the world from stdin, and the plan from stdin.
+  const auto world_in = parse_json(run_tiltlab({"simulate", "-", "--moves", "lu", "--json"}, 30, room));
+  const auto plan_in = parse_json(run_tiltlab({"simulate", file, "--plan-file", "-", "--json"}, 30, "lu\n"));
+  EXPECT_EQ(world_in["final"], plan_in["final"]);
+  EXPECT_EQ(plan_in["moves"], "lu");
+  // collect and analyze read the world from stdin as from a file.
+  const auto c = parse_json(run_tiltlab({"collect", "-", "--json"}, 30, room));
+  EXPECT_EQ(c["length"], parse_json(run_tiltlab({"collect", file, "--json"}))["length"]);
+  // reduce: a DIMACS formula on stdin (x1 or x2; not x1).
+  const auto r = run_tiltlab({"reduce", "-", "--verify", "--json"}, 60, "p cnf 2 2\n1 2 0\n-1 0\n");
+  EXPECT_EQ(r.exit_code, 10) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["formula_result"], "sat");
+}
+
+}  // namespace

@@ -55,7 +55,8 @@ std::string too_large(std::uint64_t max_bytes) { return "file too large (limit "
 
 std::string read_input(const std::string& path, std::uint64_t max_bytes) {
   if (path.empty()) throw InputError("the file name is empty");
-  const Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  // `-` is standard input for every reader (SPEC.md: worlds and plans may come from stdin).
+  const Fd f{::open(path == "-" ? "/dev/stdin" : path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
   if (f.fd < 0) throw InputError(path, 0, 0, "cannot open: " + reason(errno));
   struct stat st {};
   if (::fstat(f.fd, &st) != 0) throw InputError(path, 0, 0, "cannot read: " + reason(errno));

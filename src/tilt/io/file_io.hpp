@@ -16,8 +16,8 @@ namespace tilt::io {
 /// max_grid_cells cells with its line ends fits).
 inline constexpr std::uint64_t max_input_bytes = std::uint64_t{1} << 29;
 
-/// The whole content of `path`: a regular file, or the process's standard input named by a
-/// path such as /dev/stdin. Throws InputError(path, 0, 0, ...) for an empty name, a file
+/// The whole content of `path`: a regular file, or the process's standard input named `-`
+/// or by a path such as /dev/stdin. Throws InputError(path, 0, 0, ...) for an empty name, a file
 /// that cannot be opened (the reason: no such file, symlink loop, permission denied, ...),
 /// a directory, a FIFO, device or socket that is not standard input, more than `max_bytes`
 /// bytes ("file too large (limit N bytes)"), or a read error.

@@ -6,6 +6,7 @@
 
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/file_io.hpp"
+#include "tilt/io/format_detect.hpp"
 
 namespace tilt::io {
 namespace {
@@ -57,13 +58,16 @@ std::optional<Format> format_from_extension(const std::string& path) {
   return parse_format(std::string_view(ext).substr(1));
 }
 
+Format detect_format(std::string_view bytes, const std::string& name, std::optional<Format> forced) {
+  if (forced) return *forced;
+  if (const auto f = sniff(bytes)) return *f;
+  return format_from_extension(name).value_or(Format::Tilt);
+}
+
 World parse_world(std::string_view bytes, const std::string& name, const ReadOptions& o) {
-  std::optional<Format> f = o.format;
-  if (!f) f = sniff(bytes);
-  if (!f) f = format_from_extension(name);
-  if (!f) f = Format::Tilt;
+  const Format f = detect_format(bytes, name, o.format);
   World w = [&] {
-    switch (*f) {
+    switch (f) {
       case Format::Map: return parse_map(bytes, name, o.swamp_water_blocked);
       case Format::Pbm:
       case Format::Pgm: return parse_pnm(bytes, name, o);

@@ -5,6 +5,9 @@ add_library(tilt_smt
   cnf_builder.cpp
   encoding.cpp
   bounded_planner.cpp
+  question.cpp
 )
 target_include_directories(tilt_smt PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_smt PUBLIC tilt_core PRIVATE PkgConfig::Z3 Threads::Threads)
+# The smt question (question.cpp) replays every plan with the independent validator.
+target_link_libraries(tilt_smt PRIVATE tilt_checkers)
