@@ -6,6 +6,8 @@
 // (CollectAB <= n^3 commands per pair, Theorem 3 <= m n^3, Theorem 4 <= m D).
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <random>
 #include <string>
 
@@ -15,6 +17,7 @@
 #include "tilt/core/engine.hpp"
 #include "tilt/core/progress.hpp"
 #include "tilt/generate/families.hpp"
+#include "tilt/plan/anytime.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
 #include "tilt/plan/collect_ab.hpp"
@@ -489,4 +492,29 @@ TEST(Sticky, RejectsOtherModels) {
 }
 
 }  // namespace
+
+// Greedy and the thorough planner say why they stopped (plan::collect no longer infers it).
+TEST(Heuristics, SearchesSayWhyTheyStopped) {
+  const World w = generate::filled_square(9);
+  const Engine e(w, small_discrete);
+  const auto pg = analysis::build_pair_graph(w, MoveKind::Discrete, Limits{});
+  ASSERT_TRUE(pg);
+  Limits nodes;
+  nodes.max_nodes = 1;
+  const auto n = plan::greedy_collect(e, e.start(), *pg, nodes, plan::GreedyOptions{});
+  EXPECT_EQ(n.status, plan::Status::LimitReached);
+  EXPECT_EQ(n.stop_reason, StopReason::Nodes);
+  Limits horizon;
+  horizon.max_horizon = 1;
+  EXPECT_EQ(plan::greedy_collect(e, e.start(), *pg, horizon, plan::GreedyOptions{}).stop_reason, StopReason::Horizon);
+  const std::atomic<bool> stop{true};
+  const Budget b(Limits{}, &stop);
+  const Budget::Scope scope(b);
+  EXPECT_EQ(plan::greedy_collect(e, e.start(), *pg, Limits{}, plan::GreedyOptions{}).stop_reason, StopReason::Stopped);
+  plan::ThoroughOptions to;
+  to.stop = &stop;
+  const auto t = plan::thorough_collect(e, e.start(), Limits{}, to);
+  if (!t.has_plan) EXPECT_EQ(t.stop_reason, StopReason::Stopped);
+}
+
 }  // namespace tilt

@@ -5,6 +5,8 @@
 // components; medium generated worlds (vascular trees, mazes, rooms, combs) all collect.
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <random>
 #include <string>
 
@@ -146,13 +148,22 @@ TEST(ScalePlanner, LimitsAndUnsupportedModels) {
   EXPECT_EQ(r.status, plan::Status::LimitReached);
   EXPECT_FALSE(r.has_plan);
   EXPECT_NE(r.note.find("node limit"), std::string::npos) << r.note;
+  EXPECT_EQ(r.stop_reason, StopReason::Nodes);  // said by the planner, not inferred by collect
   Limits tiny_memory;
   tiny_memory.max_memory_mb = 1;
-  EXPECT_EQ(plan::scale_collect(e, e.start(), tiny_memory).status, plan::Status::LimitReached);
+  const auto m = plan::scale_collect(e, e.start(), tiny_memory);
+  EXPECT_EQ(m.status, plan::Status::LimitReached);
+  EXPECT_EQ(m.stop_reason, StopReason::Memory);
   const Engine maximal(w, Model{MoveKind::Maximal, ParticleSize::Small, false});
   EXPECT_EQ(plan::scale_collect(maximal, maximal.start(), Limits{}).status, plan::Status::LimitReached);
   const Engine large(w, Model{MoveKind::Discrete, ParticleSize::Large, false});
   EXPECT_EQ(plan::scale_collect(large, large.start(), Limits{}).status, plan::Status::LimitReached);
+  EXPECT_EQ(plan::scale_collect(large, large.start(), Limits{}).stop_reason, StopReason::DiedOut);
+  // A raised stop flag in scope: the planner says it was stopped from outside.
+  const std::atomic<bool> stop{true};
+  const Budget b(Limits{}, &stop);
+  const Budget::Scope scope(b);
+  EXPECT_EQ(plan::scale_collect(e, e.start(), Limits{}).stop_reason, StopReason::Stopped);
 }
 
 }  // namespace

@@ -78,15 +78,16 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     st.note = what;
     options.progress->update(st);
   };
-  const auto finish = [&](Status s) {
+  // Every stop says why itself (collect's front door no longer infers it).
+  const auto finish = [&](Status s, StopReason why = StopReason::None) {
     show("done");
     if (options.progress) options.progress->finish();
-    return finished(result, s, "", clock.elapsed());
+    return finished(result, s, why, "", clock.elapsed());
   };
   const auto say = [&](const std::string& n) { result.note += (result.note.empty() ? "" : "; ") + n; };
   if (engine.model().large()) {
     say("the thorough planner is for small particles only");
-    return finish(Status::LimitReached);
+    return finish(Status::LimitReached, StopReason::DiedOut);
   }
   const auto collects = [&](const Bitset& from, const Plan& p) {
     Bitset c = from;
@@ -152,7 +153,9 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   }
   if (!result.has_plan) {
     say(stop_requested() ? "stopped on request" : "no plan found");
-    return finish(Status::LimitReached);
+    return finish(Status::LimitReached, stop_requested() || clock.stopped() ? StopReason::Stopped
+                                        : left() <= 0 || clock.expired()  ? StopReason::Time
+                                                                          : StopReason::DiedOut);
   }
 
   ShortenOptions so;

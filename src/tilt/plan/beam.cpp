@@ -509,7 +509,16 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     }
     if (r.plan.size() < before || report.stopped_by_limit) r.note += (r.note.empty() ? "" : "; ") + what;
   }
-  r.conclude(r.has_plan ? (limited ? Status::LimitReached : Status::Found) : r.status, "", clock.elapsed());
+  if (r.has_plan && limited) {
+    // A plan stopped by a limit says which itself (the wide beam's reason, else the clock).
+    const bool stopped = clock.stopped() || (options.stop && options.stop->load(std::memory_order_relaxed));
+    const StopReason why = stopped ? StopReason::Stopped
+                           : r.stop_reason != StopReason::None && r.stop_reason != StopReason::DiedOut ? r.stop_reason
+                                                                                                        : StopReason::Time;
+    r.conclude(Status::LimitReached, why, "", clock.elapsed());
+  } else {
+    r.conclude(r.has_plan ? Status::Found : r.status, "", clock.elapsed());
+  }
   return r;
 }
 

@@ -203,7 +203,8 @@ void check_request(const Run& run) {
     throw InputError("--cell", 0, 0, "--cell is not supported by the pair-graph greedy; use --strategy backward");
 }
 
-// Fills in why a run stopped when the search said only that a limit did.
+// Fills in why a run stopped when the search said only that a limit did: the exact solvers
+// (their stops are the exact branch's to change); greedy, beam, scale and thorough say why.
 void settle_stop_reason(PlanResult& r, const Budget& budget, const Limits& stage) {
   if (r.status != Status::LimitReached || r.stop_reason != StopReason::None) return;
   StopReason why = StopReason::DiedOut;

@@ -53,22 +53,27 @@ PlanResult greedy_collect(const Engine& engine, const Bitset& start, const analy
   result.algorithm = "greedy";
   result.strategy = std::string(to_string(options.rule));
   result.peak_memory_mb = pg.memory_bytes() >> 20;
-  const auto finish = [&](Status s, std::string_view note) { return finished(result, s, note, deadline.elapsed()); };
-  if (engine.model().large()) return finish(Status::LimitReached, "pair merging is defined for small particles only");
+  // Every stop says why itself (collect's front door no longer infers it).
+  const auto finish = [&](Status s, StopReason why, std::string_view note) {
+    return finished(result, s, why, note, deadline.elapsed());
+  };
+  if (engine.model().large())
+    return finish(Status::LimitReached, StopReason::DiedOut, "pair merging is defined for small particles only");
   if (pg.move() != engine.model().move) throw std::invalid_argument("greedy_collect: pair graph built for another move kind");
 
   Bitset config = start;
   auto cells = dense_cells(world, config);
   const auto lb = max_merge_distance(pg, cells);
-  if (lb < 0) return finish(Status::Infeasible, "two occupied cells can never be merged");
+  if (lb < 0) return finish(Status::Infeasible, StopReason::None, "two occupied cells can never be merged");
   result.lower_bound = static_cast<std::uint64_t>(lb);
   const bool check_mergeable = !pg.all_mergeable();
   const auto grid = [&](std::int32_t dense) { return world.free_cells()[static_cast<std::size_t>(dense)]; };
 
   while (cells.size() > 1) {
-    if (deadline.expired()) return finish(Status::LimitReached, "time limit reached");
+    if (deadline.expired())
+      return finish(Status::LimitReached, deadline.stopped() ? StopReason::Stopped : StopReason::Time, "time limit reached");
     if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes)
-      return finish(Status::LimitReached, "node limit reached");
+      return finish(Status::LimitReached, StopReason::Nodes, "node limit reached");
     ++result.nodes_expanded;
     const std::size_t want = options.rule == GreedyRule::Eppstein ? 1 : std::max<std::size_t>(1, options.candidates);
     // Under maximal moves a word may strand another pair: then more candidates are tried.
@@ -106,11 +111,12 @@ PlanResult greedy_collect(const Engine& engine, const Bitset& start, const analy
       if (options.rule == GreedyRule::Eppstein) break;
     }
     if (best.empty())
-      return finish(Status::LimitReached, "every candidate merge word strands an unmergeable pair (maximal moves)");
+      return finish(Status::LimitReached, StopReason::DiedOut,
+                    "every candidate merge word strands an unmergeable pair (maximal moves)");
     config = std::move(best_config);
     result.plan.insert(result.plan.end(), best.begin(), best.end());
     if (limits.max_horizon && result.plan.size() > limits.max_horizon)
-      return finish(Status::LimitReached, "plan length limit (max_horizon) reached");
+      return finish(Status::LimitReached, StopReason::Horizon, "plan length limit (max_horizon) reached");
     cells = dense_cells(world, config);
   }
   result.has_plan = true;
@@ -121,7 +127,7 @@ PlanResult greedy_collect(const Engine& engine, const Bitset& start, const analy
     so.pairs = &pg;
     result.plan = shorten_plan(engine, start, result.plan, rest, so);
   }
-  return finish(Status::Found, "");
+  return finish(Status::Found, StopReason::None, "");
 }
 
 }  // namespace tilt::plan

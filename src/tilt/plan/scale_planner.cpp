@@ -223,13 +223,19 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
   PlanResult result;
   result.algorithm = "scale";
   result.strategy = options.endgame_width ? "merge_beam" : "merge_collect_ab";
-  const auto finish = [&](Status s, std::string_view note) { return finished(result, s, note, deadline.elapsed()); };
-  if (engine.model().large()) return finish(Status::LimitReached, "the scale planner is for small particles only");
-  if (engine.model().maximal()) return finish(Status::LimitReached, "the scale planner handles discrete moves only");
+  // Every stop says why itself (collect's front door no longer infers it).
+  const auto finish = [&](Status s, StopReason why, std::string_view note) {
+    return finished(result, s, why, note, deadline.elapsed());
+  };
+  const auto time_reason = [&] { return deadline.stopped() ? StopReason::Stopped : StopReason::Time; };
+  if (engine.model().large())
+    return finish(Status::LimitReached, StopReason::DiedOut, "the scale planner is for small particles only");
+  if (engine.model().maximal())
+    return finish(Status::LimitReached, StopReason::DiedOut, "the scale planner handles discrete moves only");
   const std::size_t need = start.count();
   if (need <= 1) {
     result.has_plan = true;
-    return finish(Status::Found, "");
+    return finish(Status::Found, StopReason::None, "");
   }
   // Tables: marks, stamps, values (4 bytes per grid cell each), two bitsets, the component
   // ids, plus the lower bound's two distance arrays and its pair budget.
@@ -238,10 +244,10 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
   const std::uint64_t bytes = grid * 4 * 6 + grid / 4 + (options.lower_bound ? bound_options.pair_nodes * 40 : 0);
   result.peak_memory_mb = bytes >> 20;
   if (limits.max_memory_mb && bytes > (limits.max_memory_mb << 20))
-    return finish(Status::LimitReached, "memory limit below the planner's linear tables (" +
+    return finish(Status::LimitReached, StopReason::Memory, "memory limit below the planner's linear tables (" +
                                             std::to_string(bytes >> 20) + " MiB)");
   if (!in_one_component(free_components(world), start))
-    return finish(Status::Infeasible, "the particles lie in different components of the free space");
+    return finish(Status::Infeasible, StopReason::None, "the particles lie in different components of the free space");
 
   // The bound first, so that every result carries it (a tenth of the time when limited).
   result.lower_bound = 1;
@@ -259,10 +265,12 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
   Swarm swarm(engine, start);
   LocalSearch search(world);
   std::size_t merge_steps = 0, pair_rounds = 0;
-  const auto stop = [&]() -> std::optional<std::string> {
-    if (deadline.expired()) return "time limit reached";
-    if (limits.max_horizon && result.plan.size() > limits.max_horizon) return "plan length limit (max_horizon) reached";
-    if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes) return "node limit reached";
+  const auto stop = [&]() -> std::optional<std::pair<StopReason, std::string>> {
+    if (deadline.expired()) return std::pair{time_reason(), std::string("time limit reached")};
+    if (limits.max_horizon && result.plan.size() > limits.max_horizon)
+      return std::pair{StopReason::Horizon, std::string("plan length limit (max_horizon) reached")};
+    if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes)
+      return std::pair{StopReason::Nodes, std::string("node limit reached")};
     return std::nullopt;
   };
   const auto dirs = world.directions();
@@ -270,7 +278,7 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
   std::string phases;
   bool beam_tried = false;
   while (swarm.count() > 1) {
-    if (auto why = stop()) return finish(Status::LimitReached, *why);
+    if (auto why = stop()) return finish(Status::LimitReached, why->first, why->second);
     ++result.nodes_expanded;
     const auto m = swarm.merges();
     Direction best = last;
@@ -328,7 +336,7 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
     if (a == no_cell) throw std::logic_error("scale_collect: no two occupied cells share a component");
     const std::size_t before = swarm.count();
     while (swarm.count() == before) {
-      if (auto why = stop()) return finish(Status::LimitReached, *why);
+      if (auto why = stop()) return finish(Status::LimitReached, why->first, why->second);
       ++pair_rounds;
       ++result.nodes_expanded;
       const Plan p = search.path(a, b);
@@ -340,7 +348,7 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
         b = small_step(engine, b, d);
         last = d;
         if (swarm.count() < before) break;
-        if (deadline.expired()) return finish(Status::LimitReached, "time limit reached");
+        if (deadline.expired()) return finish(Status::LimitReached, time_reason(), "time limit reached");
       }
     }
   }
@@ -367,7 +375,7 @@ PlanResult scale_collect(const Engine& engine, const Bitset& start, const Limits
     }
   }
   note += bound_note;
-  return finish(limited ? Status::LimitReached : Status::Found, note);
+  return finish(limited ? Status::LimitReached : Status::Found, limited ? time_reason() : StopReason::None, note);
 }
 
 }  // namespace tilt::plan
