@@ -4,6 +4,7 @@
 // the program's --json object as a dict. Where the program builds that object in
 // src/cli/cmd_*.cpp, the same fields are built here from the library's result.
 #include <algorithm>
+#include <cstdio>
 
 #include "binding.hpp"
 #include "checkers/check_questions.hpp"
@@ -15,6 +16,7 @@
 #include "tilt/analysis/decide.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/limit_ranges.hpp"
 #include "tilt/core/limits.hpp"
 #include "tilt/generate/families.hpp"
 #include "tilt/core/outcome_json.hpp"
@@ -26,8 +28,16 @@
 namespace tilt::python {
 namespace {
 
+// The limits as keywords, under the program's ranges for them (limit_ranges.hpp).
 Limits make_limits(std::uint64_t max_nodes, std::uint64_t max_memory_mb, double max_seconds, std::uint32_t max_horizon = 0) {
-  if (!(max_seconds >= 0)) throw InputError("max_seconds", 0, 0, "expected max_seconds >= 0");
+  if (!(max_seconds >= 0 && max_seconds <= max_seconds_accepted)) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", max_seconds);
+    throw InputError("max_seconds", 0, 0, std::string("expected a number from 0 to 1000000000, got ") + got);
+  }
+  if (max_memory_mb > max_memory_mb_accepted)
+    throw InputError("max_memory_mb", 0, 0, "expected an integer from 0 to " + std::to_string(max_memory_mb_accepted) +
+                                                ", got " + std::to_string(max_memory_mb));
   return Limits{max_nodes, max_memory_mb, max_seconds, max_horizon};
 }
 

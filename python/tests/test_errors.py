@@ -94,3 +94,13 @@ def test_bad_arguments_raise_input_error(call):
     with pytest.raises(tiltlab.InputError) as e:
         call(w)
     assert str(e.value)
+
+
+def test_limits_have_the_programs_ranges():
+    # 2^44 + 1 MiB wrapped to 1 MiB once (issue 24); nan and inf meant "no limit".
+    w = tiltlab.load(DEFAULT)
+    with pytest.raises(tiltlab.InputError, match="max_memory_mb: expected an integer from 0 to 16777216"):
+        tiltlab.collect(w, max_memory_mb=2**44 + 1)
+    for bad in (float("nan"), float("inf"), 1e308, -1.0):
+        with pytest.raises(tiltlab.InputError, match="max_seconds: expected a number from 0 to 1000000000"):
+            tiltlab.analyze(w, max_seconds=bad)

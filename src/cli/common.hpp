@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "tilt/core/limit_ranges.hpp"
 #include "tilt/core/limits.hpp"
 #include "tilt/core/outcome_json.hpp"
 #include "tilt/core/model.hpp"
@@ -47,9 +48,9 @@ void add_model_options(CLI::App* cmd, ModelOptions& o);
 /// value is echoed only when short. Validators are named "number".
 CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi);
 CLI::Validator real_in(double lo, double hi, bool above_lo = false);
-/// The ranges of the limit options: MiB * 2^20 must fit 64 bits; a billion seconds is 31 years.
-inline constexpr std::uint64_t max_memory_mb_option = std::uint64_t{1} << 24;
-inline constexpr double max_seconds_option = 1e9;
+/// The ranges of the limit options (tilt/core/limit_ranges.hpp, shared with the Python package).
+inline constexpr std::uint64_t max_memory_mb_option = max_memory_mb_accepted;
+inline constexpr double max_seconds_option = max_seconds_accepted;
 /// Gives every numeric option of `app` and its subcommands that has no "number" validator
 /// the rule of its type (unsigned: 0 to 2^64-1; signed: the int64 range; real: finite), so
 /// that no option is converted without the rule.
