@@ -7,9 +7,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <functional>
 
 #include "checkers/check_questions.hpp"
+#include "support/test_support.hpp"
 #include "checkers/simulation.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
@@ -199,6 +202,45 @@ TEST(PaperExperiment, RefusesASharedFolderWithoutWorlds) {
   std::filesystem::create_directories(dir);
   EXPECT_EQ(input_error_file([&] { (void)experiments::run_paper(q, Budget()); }), "--shared");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));  // refused before anything was written
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PaperExperiment, RunsOnTheSharedMapsThroughTheLibrary) {
+  // The quick experiment on ../shared's 21 maps, without the program.
+  const auto shared = test::shared_path("worlds/becker");
+  if (!shared) GTEST_SKIP() << "../shared/worlds/becker not present";
+  const auto dir = std::filesystem::temp_directory_path() / ("tiltlab_paper_run_" + std::to_string(::getpid()));
+  experiments::PaperRequest q;
+  q.out = dir.string();
+  q.shared = shared->parent_path().parent_path().string();
+  q.quick = true;
+  q.png = false;
+  const auto r = experiments::run_paper(q, Budget());
+  EXPECT_GT(r.runs, 21u);
+  const auto& o = r.numbers["optimal_vs_greedy"];
+  EXPECT_EQ(o["maps"], 21);
+  for (const auto& [rule, ratio] : o["mean_ratio"].items()) EXPECT_GE(ratio.get<double>(), 1.0) << rule;
+  EXPECT_GE(o["mean_ratio_best_greedy"].get<double>(), 1.0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.md"));
+  // Every optimum the paper gives is tiltlab's (columns 3 and 4 of the table; the paper's
+  // BFS did not finish the largest maps, whose column 3 is empty).
+  std::ifstream csv(dir / "optimal_vs_greedy.csv");
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0, compared = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_GE(f.size(), 4u) << line;
+    if (!f[2].empty()) {
+      EXPECT_EQ(f[2], f[3]) << line;
+      ++compared;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 21);
+  EXPECT_GE(compared, 15);
   std::filesystem::remove_all(dir);
 }
 
