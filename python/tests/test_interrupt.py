@@ -27,11 +27,13 @@ def interrupt_after(seconds):
     return sent
 
 
-# The paper's BFS polls its budget at every node. (The exact solver does not poll while it
-# builds its bound tables: on this world it notices the flag only after tens of seconds.)
+# The paper's BFS polls its budget at every node; the exact solver polls it in its searches
+# and in its bound-table builds too (on this world a second in is the triple table's build,
+# which alone takes many seconds).
 @pytest.mark.parametrize("call", [
     lambda w: tiltlab.collect(w, algorithm="bfs"),
-], ids=["bfs"])
+    lambda w: tiltlab.collect(w, algorithm="exact"),
+], ids=["bfs", "exact"])
 def test_ctrl_c_stops_a_search_within_half_a_second(call):
     w = big_world()
     sent = interrupt_after(1.0)
