@@ -200,6 +200,7 @@ nlohmann::json info_json(const PyWorld& pw) {
   j["diameter"] = s.diameter;
   j["diameter_exact"] = s.diameter_exact;
   j["diameter_upper"] = s.diameter_upper;
+  j["stop_reason"] = std::string(tilt::to_string(s.stop_reason));
   j["designated"] = w.designated() ? cell_json(w, *w.designated()) : nlohmann::json(nullptr);
   nlohmann::json meta = nlohmann::json::object();
   for (const auto& [k, v] : w.metadata()) meta[k] = v;

@@ -31,9 +31,10 @@ std::string cell_words(const World& w, std::int32_t i) {
 }
 
 int analyze_command(const AnalyzeOptions& o) {
+  const Budget budget = command_budget(o.limits);  // from the start: loading counts against --max-seconds
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
-  const analysis::Decision d = analysis::decide(w, model, command_budget(o.limits));
+  const analysis::Decision d = analysis::decide(w, model, budget);
   const analysis::Analysis& a = d.analysis;
   const int code = a.verdict == analysis::Verdict::Collectable      ? exit_yes
                    : a.verdict == analysis::Verdict::NotCollectable ? exit_no

@@ -62,6 +62,9 @@ struct CollectCliOptions {
 };
 
 int run_collect(const CollectCliOptions& o) {
+  Limits limits = o.limits;
+  limits.max_horizon = o.max_horizon;
+  const Budget budget = command_budget(limits);  // from the start: loading counts against --max-seconds
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
   plan::CollectRequest q;
@@ -74,9 +77,7 @@ int run_collect(const CollectCliOptions& o) {
     if (model.large()) throw InputError("--cell", 0, 0, "--cell applies to small particles");
     q.cell = parse_cell(w, o.cell, "--cell");
   }
-  Limits limits = o.limits;
-  limits.max_horizon = o.max_horizon;
-  const auto r = plan::collect(w, model, q, command_budget(limits));
+  const auto r = plan::collect(w, model, q, budget);
   if (!o.plan_out.empty() && r.has_plan) write_text_file(o.plan_out, "--plan-out", to_string(r.plan) + "\n");
   const int code = r.has_plan ? exit_ok : (r.status == plan::Status::Infeasible ? exit_no : exit_unknown);
   nlohmann::json j;

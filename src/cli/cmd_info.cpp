@@ -2,6 +2,9 @@
 // space, particles, targets and the exact diameter of the free space (iFUB, see
 // tilt/io/world_summary.hpp). The answer is built as one JSON object; text output prints
 // its fields in `display_order` and then any other field, so adding a field is one line.
+// Its limits (--max-bfs-visits, and --max-seconds from the start of the command, loading
+// included) bound the diameter's searches; the rest is linear in the grid, so the default
+// visit cap finishes on every world the readers accept (then the diameter may be an interval).
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -17,13 +20,14 @@ struct InfoOptions {
   WorldOptions world;
   bool json = false;
   std::int64_t max_bfs_visits = 100'000'000;  // a few seconds; open grids of millions of cells need far more
+  double max_seconds = 0;  // none: the visit cap alone bounds the work (and keeps the answer load-independent)
 };
 
 // Text output prints these first, in this order.
 const std::vector<std::string> display_order = {
     "world",      "dimensions",    "width",          "height",         "layers",     "free_cells",
     "obstacle_cells", "components", "holes", "largest_component", "particles", "targets",    "diameter",
-    "diameter_exact", "diameter_upper", "designated", "metadata"};
+    "diameter_exact", "diameter_upper", "stop_reason", "designated", "metadata"};
 
 nlohmann::json info_json(const InfoOptions& o, const World& w) {
   const io::WorldSummary s = io::summarize(w, o.max_bfs_visits);
@@ -46,6 +50,7 @@ nlohmann::json info_json(const InfoOptions& o, const World& w) {
   j["diameter"] = s.diameter;
   j["diameter_exact"] = s.diameter_exact;
   j["diameter_upper"] = s.diameter_upper;
+  j["stop_reason"] = std::string(to_string(s.stop_reason));  // why the diameter is an interval
   j["designated"] = w.designated() ? cell_json(w, *w.designated()) : nlohmann::json(nullptr);
   nlohmann::json meta = nlohmann::json::object();
   for (const auto& [k, v] : w.metadata()) meta[k] = v;
@@ -83,9 +88,18 @@ void add_info(CLI::App& app, Runner& run) {
                   "Work limit for the exact diameter, in visited cells (0 = none); when hit, bounds are reported")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-seconds", o->max_seconds,
+                  "Time limit from the start, loading included, for the diameter's searches (0 = none); when hit, "
+                  "bounds are reported")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   add_world_options(cmd, o->world);
   cmd->callback([o, &run] {
     run = [o] {
+      Limits limits;
+      limits.max_seconds = o->max_seconds;
+      const Budget budget = command_budget(limits);
+      const Budget::Scope scope(budget);
       const World w = load_world(o->path, o->world);
       const auto j = info_json(*o, w);
       if (o->json) {

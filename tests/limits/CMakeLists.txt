@@ -7,7 +7,7 @@ tilt_add_test(test_reader_memory SOURCES reader_memory_test.cpp LIBS tilt_io til
 if(NOT COMMAND tilt_add_cli_test OR NOT TARGET tiltlab)
   return()
 endif()
-tilt_add_cli_test(test_limits SOURCES limits_test.cpp determinism_test.cpp replay_test.cpp allocation_test.cpp
+tilt_add_cli_test(test_limits SOURCES limits_test.cpp determinism_test.cpp replay_test.cpp allocation_test.cpp command_budget_test.cpp
   reader_limits_test.cpp
   LIBS tilt_io tilt_checkers tilt_geometry)
 target_include_directories(test_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)

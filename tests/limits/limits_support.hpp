@@ -33,6 +33,12 @@ inline ProgramResult tiltlab(std::vector<std::string> args, double timeout = 300
   return run_program(args, timeout);
 }
 
+/// A process that ended by itself: not killed by the test's timeout, nor by a signal.
+inline void expect_stopped_by_itself(const ProgramResult& r) {
+  EXPECT_FALSE(r.timed_out) << "killed by the test's timeout";
+  EXPECT_EQ(r.signal, 0) << "ended by signal " << r.signal << "\nstderr: " << r.err;
+}
+
 /// Parses the one JSON object a --json command printed (fails the test on bad JSON).
 inline nlohmann::json json_of(const ProgramResult& r) {
   try {

@@ -12,11 +12,6 @@
 namespace tilt::test::limits {
 namespace {
 
-void expect_stopped_by_itself(const ProgramResult& r) {
-  EXPECT_FALSE(r.timed_out) << "killed by the test's timeout";
-  EXPECT_EQ(r.signal, 0) << "ended by signal " << r.signal << "\nstderr: " << r.err;
-}
-
 // Exact search (small particles) on 400 particles with 2 s: the greedy seed is the best plan.
 TEST(Limits, ExactSearchTimeLimitKeepsBestPlan) {
   const auto r = tiltlab({"collect", poly400(), "--algorithm", "exact", "--max-seconds", "2", "--json"});

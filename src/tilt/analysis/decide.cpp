@@ -16,14 +16,41 @@ const char* answer_word(Verdict v) {
   return "unknown";
 }
 
+namespace {
+
+// What the world's own tables hold (World: cell kinds, dense index and neighbour tables per
+// grid cell, two bitsets, the free-cell, particle and target lists): spent before any
+// criterion runs.
+std::uint64_t world_bytes(const World& w) {
+  const auto grid = static_cast<std::uint64_t>(w.grid_size());
+  const auto lists = static_cast<std::uint64_t>(w.free_count()) + w.particles().size() + w.targets().size();
+  return grid * (1 + 4 + 8 * static_cast<std::uint64_t>(w.dimensions())) + grid / 4 + 4 * lists;
+}
+
+}  // namespace
+
 Decision decide(const World& world, const Model& model, const Budget& budget) {
   const Budget::Scope scope(budget);
   Decision d;
   d.limits = budget.stage();
   if (!d.limits.max_memory_mb) d.limits.max_memory_mb = default_memory_mb;
-  d.analysis = analyze(world, model, d.limits);
   d.model = model;
   d.sticky = model.sticky && model.large() && !world.targets().empty();
+  // The memory limit covers the whole question, the world included.
+  if (const std::uint64_t need = world_bytes(world); need > (d.limits.max_memory_mb << 20)) {
+    Analysis& a = d.analysis;
+    a.verdict = Verdict::Unknown;
+    a.reason = Reason::LimitReached;
+    a.facts.free_cells = world.free_count();
+    a.facts.particles = static_cast<std::int32_t>(world.particles().size());
+    a.explanation = "the world's own tables take " + std::to_string((need + (1 << 20) - 1) >> 20) +
+                    " MiB, more than the memory limit of " + std::to_string(d.limits.max_memory_mb) +
+                    " MiB, which covers the world too";
+    d.stop_reason = StopReason::Memory;  // whatever the clock says: no time would make it fit
+    d.peak_memory_mb = (need + (1 << 20) - 1) >> 20;
+    return d;
+  }
+  d.analysis = analyze(world, model, d.limits);
   const Analysis& a = d.analysis;
   if (a.plan) {
     const auto v = checkers::validate(world, model, *a.plan, Goal{});

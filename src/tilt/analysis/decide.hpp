@@ -31,8 +31,9 @@ struct Decision : Outcome {
 const char* answer_word(Verdict v);
 
 /// Decides whether the world's particles can be collected under `model` within `budget`
-/// (a budget without a memory limit gets default_memory_mb). Throws std::runtime_error if
-/// a plan found fails the independent validator (a bug).
+/// (a budget without a memory limit gets default_memory_mb). The memory limit covers the
+/// world too: a world whose own tables exceed it is not analysed (unknown, stop_reason
+/// memory). Throws std::runtime_error if a plan found fails the independent validator (a bug).
 Decision decide(const World& world, const Model& model, const Budget& budget);
 
 /// The decision in the JSON vocabulary (without `world`).

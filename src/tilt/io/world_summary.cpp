@@ -1,6 +1,7 @@
 #include "tilt/io/world_summary.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <span>
 
 #include "tilt/core/components.hpp"
@@ -11,9 +12,11 @@ namespace {
 // Breadth-first search over the free cells with stamped distances (a search costs only
 // the size of its component). Neighbours come from the World's own tables, so the summary
 // adds 12 bytes per free cell and no adjacency copy (8000 x 8000 worlds: docs/benchmarks.md).
+// A search stops part-way once the visit cap (0 = none) is reached or the deadline (the
+// budget in scope: `info --max-seconds`, Ctrl-C) expires; from then on stopped() holds.
 class FreeGraph {
  public:
-  explicit FreeGraph(const World& w) : w_(w), dirs_(w.directions()) {
+  FreeGraph(const World& w, std::int64_t max_visits = 0) : w_(w), dirs_(w.directions()), max_visits_(max_visits) {
     const auto n = static_cast<std::size_t>(w.free_count());
     dist_.assign(n, 0);
     stamp_.assign(n, 0);
@@ -21,7 +24,8 @@ class FreeGraph {
   }
   std::size_t size() const { return dist_.size(); }
 
-  // BFS from s; returns the eccentricity; order() lists the component's cells by distance.
+  // BFS from s; returns the eccentricity (when stopped part-way: the largest distance
+  // reached, a lower bound of it); order() lists the cells reached by distance.
   std::int64_t bfs(std::int32_t s) {
     ++cur_;
     std::size_t head = 0, tail = 0;
@@ -30,6 +34,7 @@ class FreeGraph {
     dist_[static_cast<std::size_t>(s)] = 0;
     const auto& free = w_.free_cells();
     while (head < tail) {
+      if ((head & 0xFFFF) == 0xFFFF && over(tail)) break;
       const std::int32_t v = queue_[head++];
       const std::int32_t dv = dist_[static_cast<std::size_t>(v)] + 1;
       const std::int32_t cell = free[static_cast<std::size_t>(v)];
@@ -55,8 +60,16 @@ class FreeGraph {
   // Distances of the last BFS by dense index (valid on its component).
   const std::vector<std::int32_t>& distances() const { return dist_; }
   std::int64_t visits() const { return visits_; }
+  // Whether a search was stopped part-way (then no more are run).
+  bool stopped() const { return stopped_; }
 
  private:
+  bool over(std::size_t tail) {
+    if (max_visits_ > 0 && visits_ + static_cast<std::int64_t>(tail) >= max_visits_) stopped_ = true;
+    if (clock_.expired()) stopped_ = true;
+    return stopped_;
+  }
+
   const World& w_;
   std::span<const Direction> dirs_;
   std::vector<std::int32_t> dist_, queue_;
@@ -64,6 +77,9 @@ class FreeGraph {
   std::uint32_t cur_ = 0;
   std::size_t reached_ = 0;
   std::int64_t visits_ = 0;
+  const std::int64_t max_visits_;
+  const Deadline clock_{0};
+  bool stopped_ = false;
 };
 
 struct Bounds {
@@ -73,36 +89,37 @@ struct Bounds {
 };
 
 // iFUB on the component of `start`; stops early once upper <= skip_below (the component
-// cannot beat the best diameter found elsewhere) or when the visit budget is exhausted.
-Bounds ifub(FreeGraph& g, std::int32_t start, std::int64_t skip_below, std::int64_t budget) {
+// cannot beat the best diameter found elsewhere) or when the graph stops its searches (the
+// visit cap or the deadline): a search stopped part-way still gives a lower bound, and an
+// upper bound only from complete ones (none yet: the caller's component size).
+Bounds ifub(FreeGraph& g, std::int32_t start, std::int64_t skip_below) {
   Bounds b;
   auto run = [&](std::int32_t s) {
     ++b.runs;
     return g.bfs(s);
   };
+  constexpr std::int64_t open = std::numeric_limits<std::int64_t>::max();
   // 4-sweep: a -> farthest r1 -> farthest a2; the middle of the r1-a2 path is the start u.
-  // The budget is checked after every sweep too (one sweep over a 38 M-cell component is
-  // 38 M visits): any eccentricity e gives diameter in [e, 2e].
-  const auto over = [&] { return budget > 0 && g.visits() >= budget; };
+  // Any eccentricity e gives diameter in [e, 2e].
   const std::int64_t e_start = run(start);
   b.lower = e_start;
-  b.upper = 2 * e_start;
-  if (over()) {
+  b.upper = g.stopped() ? open : 2 * e_start;
+  if (g.stopped()) {
     b.out_of_budget = true;
     return b;
   }
   const std::int32_t r1 = g.order(g.reached() - 1);
   const std::int64_t e_r1 = run(r1);
   b.lower = std::max(b.lower, e_r1);
-  b.upper = std::min(b.upper, 2 * e_r1);
-  if (over()) {
+  if (g.stopped()) {
     b.out_of_budget = true;
     return b;
   }
+  b.upper = std::min(b.upper, 2 * e_r1);
   const std::int32_t a2 = g.order(g.reached() - 1);
   const std::vector<std::int32_t> dist_r1 = g.distances();  // the next BFS overwrites them
   b.lower = std::max(b.lower, run(a2));
-  if (over()) {
+  if (g.stopped()) {
     b.out_of_budget = true;
     return b;
   }
@@ -119,6 +136,10 @@ Bounds ifub(FreeGraph& g, std::int32_t start, std::int64_t skip_below, std::int6
   }
   const std::int64_t ecc_u = run(u);
   b.lower = std::max(b.lower, ecc_u);
+  if (g.stopped()) {
+    b.out_of_budget = true;
+    return b;
+  }
   // Cells by decreasing distance from u (the BFS order reversed).
   std::vector<std::int32_t> by_level(g.reached()), level(g.reached());
   for (std::size_t k = 0; k < g.reached(); ++k) {
@@ -132,7 +153,7 @@ Bounds ifub(FreeGraph& g, std::int32_t start, std::int64_t skip_below, std::int6
     if (b.upper <= skip_below) return b;
     // Process the fringe F_i: every cell at distance i from u.
     while (k < by_level.size() && level[k] == i) {
-      if (budget > 0 && g.visits() >= budget) {
+      if (g.stopped()) {
         b.out_of_budget = true;
         return b;
       }
@@ -195,7 +216,7 @@ std::int64_t count_holes(const World& w) {
 
 WorldSummary summarize(const World& world, std::int64_t max_bfs_visits) {
   WorldSummary s;
-  FreeGraph g(world);
+  FreeGraph g(world, max_bfs_visits);
   const auto n = g.size();
   std::vector<std::int32_t> comp_start;
   std::vector<std::int64_t> comp_size;
@@ -215,15 +236,14 @@ WorldSummary summarize(const World& world, std::int64_t max_bfs_visits) {
       comp_size.push_back(c.first);
     }
   }
-  const std::int64_t budget = max_bfs_visits > 0 ? max_bfs_visits : 0;
   std::int64_t upper = 0;  // proven bound for components whose diameter stayed open
   for (std::size_t c = 0; c < comp_start.size(); ++c) {
     if (comp_size[c] - 1 <= s.diameter) break;  // sorted by size: no later component can beat it
-    if (budget > 0 && g.visits() >= budget) {
+    if (g.stopped()) {
       upper = std::max(upper, comp_size[c] - 1);  // a component of k cells has diameter <= k-1
       continue;
     }
-    const Bounds b = ifub(g, comp_start[c], s.diameter, budget);
+    const Bounds b = ifub(g, comp_start[c], s.diameter);
     s.bfs_runs += b.runs;
     s.diameter = std::max(s.diameter, b.lower);
     if (b.out_of_budget) upper = std::max(upper, std::min(b.upper, comp_size[c] - 1));
@@ -231,6 +251,10 @@ WorldSummary summarize(const World& world, std::int64_t max_bfs_visits) {
   }
   s.diameter_upper = std::max(upper, s.diameter);
   s.diameter_exact = s.diameter_upper == s.diameter;
+  if (g.stopped() && !s.diameter_exact) {
+    const Deadline clock(0);
+    s.stop_reason = clock.expired() ? (clock.stopped() ? StopReason::Stopped : StopReason::Time) : StopReason::Nodes;
+  }
   if (world.dimensions() == 2) s.holes = count_holes(world);
   return s;
 }

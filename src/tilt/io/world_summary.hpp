@@ -11,6 +11,7 @@
 // World itself.
 #include <cstdint>
 
+#include "tilt/core/limits.hpp"
 #include "tilt/core/world.hpp"
 
 namespace tilt::io {
@@ -26,10 +27,15 @@ struct WorldSummary {
   /// Holes of the free space (8-connected obstacle regions not reaching the border, the
   /// count geometry::free_space_geometry finds with CGAL, in linear time); -1 for 3D.
   std::int64_t holes = -1;
+  /// Why the diameter stayed a proven interval: none (exact), nodes (the visit limit),
+  /// time (the deadline of the budget in scope) or stopped (its stop flag).
+  StopReason stop_reason = StopReason::None;
 };
 
 /// Computes the summary. `max_bfs_visits` bounds the diameter's work in visited cells
-/// (0 = no limit); when hit, the diameter is reported as bounds.
+/// (0 = no limit), and the deadline of the Budget in scope on this thread its time (the
+/// searches poll it every 65,536 cells); when either is hit, the diameter is reported as
+/// bounds. Components and holes are one linear pass each.
 WorldSummary summarize(const World& world, std::int64_t max_bfs_visits = 0);
 
 /// Plain BFS diameter (all-pairs, O(n^2)): the oracle for tests on small worlds.

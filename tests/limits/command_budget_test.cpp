@@ -1,0 +1,110 @@
+// The budget covers the whole command, loading and tables included (issue 24 item 3): each
+// case is a world far too big for the limits given, and the command must end by itself
+// with its best answer or "limit reached". The process timeout given to run_program is the
+// bound under test (a generous multiple of the limit, for loaded machines); it is a limit,
+// not a speed target. The big open squares are written by the test, not committed.
+#include <filesystem>
+#include <fstream>
+
+#include "limits/limits_support.hpp"
+#include "support/test_support.hpp"
+
+namespace tilt::test::limits {
+namespace {
+
+// An open n x n square (every cell free and holding a particle) in the scratch folder.
+std::string open_square(int n) {
+  const auto p = (scratch() / ("open" + std::to_string(n) + ".tilt")).string();
+  if (!std::filesystem::exists(p)) {
+    std::ofstream out(p);
+    const std::string row = std::string(static_cast<std::size_t>(n), '.') + "\n";
+    for (int y = 0; y < n; ++y) out << row;
+  }
+  return p;
+}
+
+// A collection that ends within its time limit, with a verified plan or without one.
+void expect_collect_ends(const ProgramResult& r) {
+  expect_stopped_by_itself(r);
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 30) << r.out << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["status"], "limit_reached");
+  if (r.exit_code == 0) {
+    EXPECT_EQ(j["verified"], true);
+  }
+}
+
+// The 203,603-cell leaf with 15 s: returned after 38.9 s before (issue 24).
+TEST(CommandBudget, CollectOnTheBigLeafEndsWithinItsTime) {
+  const auto leaf = shared_path("worlds/leaf/leafBWbig.png");
+  if (!leaf) GTEST_SKIP() << "../shared/worlds/leaf/leafBWbig.png absent";
+  expect_collect_ends(tiltlab({"collect", leaf->string(), "--max-seconds", "15", "--json"}, 15 + 15));
+}
+
+// Boston_0_256 with 5 s, by the default policy and by the pair-graph greedy (whose pair
+// graph build sat past 35 s before).
+TEST(CommandBudget, CollectOnBostonDoesNotSitInAPairGraphBuild) {
+  const auto boston = shared_path("worlds/movingai/Boston_0_256.map");
+  if (!boston) GTEST_SKIP() << "../shared/worlds/movingai/Boston_0_256.map absent";
+  for (const std::vector<std::string>& how : {std::vector<std::string>{}, {"--algorithm", "greedy", "--strategy", "eppstein"}}) {
+    std::vector<std::string> args{"collect", boston->string(), "--max-seconds", "5", "--json"};
+    args.insert(args.end(), how.begin(), how.end());
+    SCOPED_TRACE(how.empty() ? "auto" : "eppstein");
+    expect_collect_ends(tiltlab(args, 5 + 15));
+  }
+}
+
+// analyze on a 4000 x 4000 open square with 2 s and 64 MiB: the world's own tables take
+// about 470 MiB, so the answer is unknown for the memory limit, at once (before: 6.5 GB).
+TEST(CommandBudget, AnalyzeRefusesAWorldLargerThanItsMemoryLimit) {
+  const auto square = open_square(4000);
+  const auto r = tiltlab({"analyze", square, "--max-seconds", "2", "--max-memory-mb", "64", "--json"}, 2 + 30);
+  std::filesystem::remove(square);
+  expect_stopped_by_itself(r);
+  ASSERT_EQ(r.exit_code, 30) << r.out << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["verdict"], "unknown");
+  EXPECT_EQ(j["reason"], "limit_reached");
+  EXPECT_EQ(j["stop_reason"], "memory");
+  EXPECT_GT(j["peak_memory_mb"].get<double>(), 64);
+}
+
+// info's own limits: --max-bfs-visits bounds every search of the diameter (1000 did not
+// before), --max-seconds counts from the start (loading included), and the defaults finish
+// on an 8000 x 8000 open square (64 M cells, near the readers' cap; more than 30 s before)
+// with the diameter as a proven interval, stopped by the default visit cap.
+TEST(CommandBudget, InfoLimitsBoundTheDiameter) {
+  {
+    const auto square = open_square(4000);
+    const auto r = tiltlab({"info", square, "--max-bfs-visits", "1000", "--json"}, 60);
+    expect_stopped_by_itself(r);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = json_of(r);
+    EXPECT_EQ(j["stop_reason"], "nodes");
+    EXPECT_EQ(j["diameter_exact"], false);
+    EXPECT_LE(j["diameter"].get<long>(), 2 * 3999);
+    EXPECT_EQ(j["components"], 1);
+    EXPECT_GE(j["diameter_upper"].get<long>(), 2 * 3999);
+    // iFUB needs thousands of searches on an open square: far more than a second.
+    const auto t = tiltlab({"info", square, "--max-bfs-visits", "0", "--max-seconds", "1", "--json"}, 60);
+    std::filesystem::remove(square);
+    expect_stopped_by_itself(t);
+    ASSERT_EQ(t.exit_code, 0) << t.err;
+    EXPECT_EQ(json_of(t)["stop_reason"], "time");
+  }
+  const auto square = open_square(8000);
+  const auto r = tiltlab({"info", square, "--json"}, 120);
+  std::filesystem::remove(square);
+  expect_stopped_by_itself(r);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = json_of(r);
+  EXPECT_EQ(j["free_cells"], 64'000'000);
+  EXPECT_EQ(j["components"], 1);
+  EXPECT_LE(j["diameter"].get<long>(), 2 * 7999);
+  EXPECT_GE(j["diameter_upper"].get<long>(), 2 * 7999);
+  EXPECT_EQ(j["diameter_exact"], false);
+  EXPECT_EQ(j["stop_reason"], "nodes");
+}
+
+}  // namespace
+}  // namespace tilt::test::limits
