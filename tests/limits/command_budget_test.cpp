@@ -23,14 +23,16 @@ std::string open_square(int n) {
   return p;
 }
 
-// A collection that ends within its time limit, with a verified plan or without one.
+// A collection that ends within its time limit: with a verified plan (found in time, or
+// the best one when the limit came), or without one and "limit reached".
 void expect_collect_ends(const ProgramResult& r) {
   expect_stopped_by_itself(r);
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 30) << r.out << r.err;
   const auto j = json_of(r);
-  EXPECT_EQ(j["status"], "limit_reached");
   if (r.exit_code == 0) {
     EXPECT_EQ(j["verified"], true);
+  } else {
+    EXPECT_EQ(j["status"], "limit_reached");
   }
 }
 
@@ -93,7 +95,9 @@ TEST(CommandBudget, InfoLimitsBoundTheDiameter) {
     EXPECT_EQ(json_of(t)["stop_reason"], "time");
   }
   const auto square = open_square(8000);
-  const auto r = tiltlab({"info", square, "--json"}, 120);
+  // The default cap's 10^8 visits are cache misses here: about 50 s of CPU on a loaded
+  // 2-core machine, minutes of wall time under a parallel suite; hence the wide bound.
+  const auto r = tiltlab({"info", square, "--json"}, 540);
   std::filesystem::remove(square);
   expect_stopped_by_itself(r);
   ASSERT_EQ(r.exit_code, 0) << r.err;
