@@ -102,7 +102,9 @@ TEST(CollectFrontDoor, TheStopFlagStopsALongSearch) {
 // names no triples), and the call returns with the greedy plan, which is built before the
 // long tables. The wall bound tests a limit, not speed: generous for a loaded machine.
 TEST(CollectFrontDoor, TheStopFlagEndsATableBuild) {
-  const World w = generate::generate("polyomino", 400, 1);
+  // 600 cells: the triple table takes seconds even on an idle machine (at 400 cells an idle
+  // machine could finish it within the 1.5 s).
+  const World w = generate::generate("polyomino", 600, 1);
   std::atomic<bool> stop{false};
   std::chrono::steady_clock::time_point raised;
   std::thread raiser([&] {

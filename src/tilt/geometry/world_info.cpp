@@ -27,6 +27,7 @@ nlohmann::json info_json(const World& w, std::int64_t max_bfs_visits) {
   j["diameter"] = s.diameter;
   j["diameter_exact"] = s.diameter_exact;
   j["diameter_upper"] = s.diameter_upper;
+  j["stop_reason"] = std::string(to_string(s.stop_reason));  // why the diameter is an interval
   j["designated"] = w.designated() ? cell_json(w, *w.designated()) : nlohmann::json(nullptr);
   nlohmann::json meta = nlohmann::json::object();
   for (const auto& [k, v] : w.metadata()) meta[k] = v;
