@@ -231,17 +231,174 @@ bool wanted(const SweepOptions& o, const std::string& checker) {
 
 }  // namespace
 
-std::vector<CheckerReport> check_bounds(const SweepOptions& o) {
+namespace {
+
+void check_names(const SweepOptions& o) {
   for (const auto& c : o.checkers)
     if (std::find(checker_names().begin(), checker_names().end(), c) == checker_names().end())
       throw std::invalid_argument("unknown checker '" + c + "'");
   for (const auto& f : o.families)
     if (!generate::is_family(f)) throw std::invalid_argument("unknown family '" + f + "'");
+}
+
+bool any_collect(const SweepOptions& o) {
+  return wanted(o, "theorem1_pair") || wanted(o, "theorem1_refined") || wanted(o, "theorem2_work") ||
+         wanted(o, "theorem3_swarm");
+}
+
+std::vector<std::string> families_or(const SweepOptions& o, const std::vector<std::string>& defaults) {
+  if (o.families.empty()) return defaults;
+  std::vector<std::string> out;
+  for (const auto& f : o.families)
+    if (std::find(defaults.begin(), defaults.end(), f) != defaults.end()) out.push_back(f);
+  return out;
+}
+
+std::vector<int> sizes_for(const SweepOptions& o, const std::string& f, bool sticky) {
+  const Range d = default_range(f, o.quick, sticky);
+  return size_steps(o.min_size.value_or(d.lo), std::max(o.min_size.value_or(d.lo), o.max_size.value_or(d.hi)));
+}
+
+// CollectAB with every pair rule on each seed of one family size: Theorems 1-3.
+void collect_unit(const SweepOptions& o, const BoundUnit& u, BoundUnitRuns& out) {
+  const int seeds = std::max(1, o.seeds);
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+    World w = generate::generate(u.family, u.size, seed);
+    for (auto strategy : plan::all_pair_strategies) {
+      // Furthest pair costs O(m^2) per pair choice: keep it to small swarms.
+      if (strategy == plan::PairStrategy::Furthest && w.free_count() > (o.quick ? 150 : 500)) continue;
+      const auto m = measure_collect_ab(w, strategy, seed, o.limits);
+      if (stopped_by_limit(m)) {
+        for (auto* name : {"theorem1_pair", "theorem1_refined", "theorem2_work", "theorem3_swarm"})
+          if (wanted(o, name)) ++out.skipped[name];
+        continue;
+      }
+      const bool ok = m.status == plan::Status::Found && m.valid;
+      const double n = static_cast<double>(m.n);
+      const double dirs = static_cast<double>(w.directions().size());
+      BoundRun r = base_run(u.family, u.size, seed, w);
+      r.strategy = std::string(plan::to_string(strategy));
+      r.status = plan::to_string(m.status);
+      r.particles = m.particles;
+      r.x = n;
+      if (wanted(o, "theorem1_pair")) {
+        BoundRun a = r;
+        a.observed = static_cast<double>(m.max_pair_commands);
+        a.bound = n * n * n;
+        finish_run(a, ok, m.reason, w);
+        out.runs["theorem1_pair"].push_back(std::move(a));
+      }
+      if (wanted(o, "theorem1_refined")) {
+        BoundRun a = r;
+        // per run: the pair closest to (or above) its own refined bound
+        a.observed = static_cast<double>(m.worst_refined_commands);
+        a.bound = m.worst_refined_bound;
+        finish_run(a, ok, m.reason, w);
+        if (!a.holds && ok) a.note += " (pair " + std::to_string(m.worst_refined_pair) + ")";
+        out.runs["theorem1_refined"].push_back(std::move(a));
+      }
+      if (wanted(o, "theorem2_work")) {
+        BoundRun a = r;
+        a.observed = static_cast<double>(m.max_pair_steps);
+        a.bound = (dirs + 1) * n * n * n;
+        finish_run(a, ok, m.reason, w);
+        out.runs["theorem2_work"].push_back(std::move(a));
+      }
+      if (wanted(o, "theorem3_swarm")) {
+        BoundRun a = r;
+        a.observed = static_cast<double>(m.commands);
+        a.bound = static_cast<double>(m.particles) * n * n * n;
+        finish_run(a, ok, m.reason, w);
+        out.runs["theorem3_swarm"].push_back(std::move(a));
+      }
+    }
+  }
+}
+
+// One sticky-target run against m D; x_kind: 0 = m D, 1 = side, 2 = m.
+void sticky_run(const SweepOptions& o, const std::string& checker, const std::string& label, const World& w, int size,
+                std::uint64_t seed, int x_kind, BoundUnitRuns& out) {
+  const auto m = measure_sticky(w, o.limits);
+  if (stopped_by_limit(m)) {
+    ++out.skipped[checker];
+    return;
+  }
+  BoundRun r = base_run(label, size, seed, w);
+  r.status = plan::to_string(m.status);
+  r.particles = m.particles;
+  r.observed = static_cast<double>(m.commands);
+  r.bound = static_cast<double>(m.particles) * static_cast<double>(m.diameter);
+  r.x = x_kind == 0 ? r.bound : x_kind == 1 ? static_cast<double>(m.side) : static_cast<double>(m.particles);
+  finish_run(r, m.status == plan::Status::Found && m.valid, m.reason, w);
+  out.runs[checker].push_back(std::move(r));
+}
+
+}  // namespace
+
+std::vector<BoundUnit> bound_units(const SweepOptions& o) {
+  check_names(o);
+  std::vector<BoundUnit> units;
+  if (any_collect(o))
+    for (const auto& family : families_or(o, collect_families))
+      for (int size : sizes_for(o, family, false)) units.push_back({"collect_ab", family, size});
+  if (wanted(o, "theorem4_sticky"))
+    for (const auto& family : families_or(o, collect_families))
+      for (int size : sizes_for(o, family, true)) units.push_back({"theorem4_sticky", family, size});
+  if (wanted(o, "corollary5_nxn"))
+    for (const std::string variant : {"square", "square_0.2", "spiral"}) {
+      const std::string family = variant == "spiral" ? "spiral" : "square";
+      if (!o.families.empty() && std::find(o.families.begin(), o.families.end(), family) == o.families.end()) continue;
+      for (int size : sizes_for(o, "square", true)) units.push_back({"corollary5_nxn", variant, size});
+    }
+  if (wanted(o, "corollary6_square") &&
+      (o.families.empty() || std::find(o.families.begin(), o.families.end(), "filled_square") != o.families.end())) {
+    std::vector<int> odd;
+    for (int size : sizes_for(o, "filled_square", true))
+      if (odd.empty() || (size | 1) != odd.back()) odd.push_back(size | 1);
+    for (int size : odd) units.push_back({"corollary6_square", "filled_square", size});
+  }
+  return units;
+}
+
+BoundUnitRuns run_bound_unit(const SweepOptions& o, const BoundUnit& u) {
+  BoundUnitRuns out;
+  if (o.progress) o.progress(u.kind, u.family, u.size);
+  const int seeds = std::max(1, o.seeds);
+  if (u.kind == "collect_ab") {
+    collect_unit(o, u, out);
+  } else if (u.kind == "theorem4_sticky") {
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+      generate::FamilyOptions fo;
+      fo.target = generate::TargetPlacement::Random;
+      const World w = generate::generate(u.family, u.size, seed, fo);
+      if (!w.particles().empty()) sticky_run(o, u.kind, u.family, w, u.size, seed, 0, out);
+    }
+  } else if (u.kind == "corollary5_nxn") {
+    // n x n worlds: the empty square and random obstacles (density 0.2), target in a
+    // corner (the worst place in the empty square); spirals fill an n x n box with a
+    // corridor of length ~n^2/2 (D = Theta(n^2)).
+    const std::string& variant = u.family;
+    const int variant_seeds = variant == "square_0.2" ? seeds : 1;  // the others do not depend on the seed
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(variant_seeds); ++seed) {
+      generate::FamilyOptions fo;
+      fo.density = variant == "square_0.2" ? 0.2 : 0.0;
+      fo.target = variant == "spiral" ? generate::TargetPlacement::Centre : generate::TargetPlacement::Corner;
+      const World w = generate::generate(variant == "spiral" ? "spiral" : "square", u.size, seed, fo);
+      if (!w.particles().empty()) sticky_run(o, u.kind, variant, w, u.size, seed, 1, out);
+    }
+  } else if (u.kind == "corollary6_square") {
+    sticky_run(o, u.kind, "filled_square", generate::filled_square(u.size), u.size, 1, 2, out);
+  } else {
+    throw std::invalid_argument("unknown bound unit '" + u.kind + "'");
+  }
+  return out;
+}
+
+std::vector<CheckerReport> join_bound_units(const SweepOptions& o, const std::vector<BoundUnitRuns>& units) {
   std::map<std::string, CheckerReport> reports;
-  auto report = [&](const std::string& name) -> CheckerReport& { return reports[name]; };
   auto define = [&](const std::string& name, std::string theorem, std::string bound, std::string x_label,
                     std::string y_label, double exponent) {
-    CheckerReport& r = report(name);
+    CheckerReport& r = reports[name];
     r.name = name;
     r.theorem = std::move(theorem);
     r.bound = std::move(bound);
@@ -263,152 +420,26 @@ std::vector<CheckerReport> check_bounds(const SweepOptions& o) {
           "n (side)", "commands", 3);
   define("corollary6_square", "Corollary 6", "filled square around a sticky target: commands <= m D = O(m^{3/2})",
           "m (particles)", "commands", 1.5);
-  const bool any_collect = wanted(o, "theorem1_pair") || wanted(o, "theorem1_refined") || wanted(o, "theorem2_work") ||
-                           wanted(o, "theorem3_swarm");
-  const auto families_or = [&](const std::vector<std::string>& defaults) {
-    if (o.families.empty()) return defaults;
-    std::vector<std::string> out;
-    for (const auto& f : o.families)
-      if (std::find(defaults.begin(), defaults.end(), f) != defaults.end()) out.push_back(f);
-    return out;
-  };
-  const auto sizes_for = [&](const std::string& f, bool sticky) {
-    const Range d = default_range(f, o.quick, sticky);
-    return size_steps(o.min_size.value_or(d.lo), std::max(o.min_size.value_or(d.lo), o.max_size.value_or(d.hi)));
-  };
-  const int seeds = std::max(1, o.seeds);
-
-  if (any_collect) {
-    for (const auto& family : families_or(collect_families)) {
-      for (int size : sizes_for(family, false)) {
-        if (o.progress) o.progress("collect_ab", family, size);
-        for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
-          World w = generate::generate(family, size, seed);
-          for (auto strategy : plan::all_pair_strategies) {
-            // Furthest pair costs O(m^2) per pair choice: keep it to small swarms.
-            if (strategy == plan::PairStrategy::Furthest && w.free_count() > (o.quick ? 150 : 500)) continue;
-            const auto m = measure_collect_ab(w, strategy, seed, o.limits);
-            if (stopped_by_limit(m)) {
-              for (auto* name : {"theorem1_pair", "theorem1_refined", "theorem2_work", "theorem3_swarm"}) {
-                ++report(name).skipped;
-              }
-              continue;
-            }
-            const bool ok = m.status == plan::Status::Found && m.valid;
-            const double n = static_cast<double>(m.n);
-            const double dirs = static_cast<double>(w.directions().size());
-            BoundRun r = base_run(family, size, seed, w);
-            r.strategy = std::string(plan::to_string(strategy));
-            r.status = plan::to_string(m.status);
-            r.particles = m.particles;
-            r.x = n;
-            if (wanted(o, "theorem1_pair")) {
-              BoundRun a = r;
-              a.observed = static_cast<double>(m.max_pair_commands);
-              a.bound = n * n * n;
-              finish_run(a, ok, m.reason, w);
-              report("theorem1_pair").runs.push_back(std::move(a));
-            }
-            if (wanted(o, "theorem1_refined")) {
-              BoundRun a = r;
-              // per run: the pair closest to (or above) its own refined bound
-              a.observed = static_cast<double>(m.worst_refined_commands);
-              a.bound = m.worst_refined_bound;
-              finish_run(a, ok, m.reason, w);
-              if (!a.holds && ok) a.note += " (pair " + std::to_string(m.worst_refined_pair) + ")";
-              report("theorem1_refined").runs.push_back(std::move(a));
-            }
-            if (wanted(o, "theorem2_work")) {
-              BoundRun a = r;
-              a.observed = static_cast<double>(m.max_pair_steps);
-              a.bound = (dirs + 1) * n * n * n;
-              finish_run(a, ok, m.reason, w);
-              report("theorem2_work").runs.push_back(std::move(a));
-            }
-            if (wanted(o, "theorem3_swarm")) {
-              BoundRun a = r;
-              a.observed = static_cast<double>(m.commands);
-              a.bound = static_cast<double>(m.particles) * n * n * n;
-              finish_run(a, ok, m.reason, w);
-              report("theorem3_swarm").runs.push_back(std::move(a));
-            }
-          }
-        }
-      }
-    }
+  for (const auto& u : units) {
+    for (const auto& [name, runs] : u.runs)
+      reports[name].runs.insert(reports[name].runs.end(), runs.begin(), runs.end());
+    for (const auto& [name, n] : u.skipped) reports[name].skipped += n;
   }
-
-  auto sticky_run = [&](const std::string& checker, const std::string& label, const World& w, int size,
-                        std::uint64_t seed, double x_kind) {
-    const auto m = measure_sticky(w, o.limits);
-    if (stopped_by_limit(m)) {
-      ++report(checker).skipped;
-      return;
-    }
-    BoundRun r = base_run(label, size, seed, w);
-    r.status = plan::to_string(m.status);
-    r.particles = m.particles;
-    r.observed = static_cast<double>(m.commands);
-    r.bound = static_cast<double>(m.particles) * static_cast<double>(m.diameter);
-    r.x = x_kind == 0 ? r.bound : x_kind == 1 ? static_cast<double>(m.side) : static_cast<double>(m.particles);
-    finish_run(r, m.status == plan::Status::Found && m.valid, m.reason, w);
-    report(checker).runs.push_back(std::move(r));
-  };
-  if (wanted(o, "theorem4_sticky")) {
-    for (const auto& family : families_or(collect_families)) {
-      for (int size : sizes_for(family, true)) {
-        if (o.progress) o.progress("theorem4_sticky", family, size);
-        for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
-          generate::FamilyOptions fo;
-          fo.target = generate::TargetPlacement::Random;
-          const World w = generate::generate(family, size, seed, fo);
-          if (w.particles().empty()) continue;
-          sticky_run("theorem4_sticky", family, w, size, seed, 0);
-        }
-      }
-    }
-  }
-  if (wanted(o, "corollary5_nxn")) {
-    // n x n worlds: the empty square and random obstacles (density 0.2), target in a
-    // corner (the worst place in the empty square); spirals fill an n x n box with a
-    // corridor of length ~n^2/2 (D = Theta(n^2)).
-    for (const std::string variant : {"square", "square_0.2", "spiral"}) {
-      const std::string family = variant == "spiral" ? "spiral" : "square";
-      if (!o.families.empty() && std::find(o.families.begin(), o.families.end(), family) == o.families.end()) continue;
-      for (int size : sizes_for("square", true)) {
-        if (o.progress) o.progress("corollary5_nxn", variant, size);
-        const int variant_seeds = variant == "square_0.2" ? seeds : 1;  // the others do not depend on the seed
-        for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(variant_seeds); ++seed) {
-          generate::FamilyOptions fo;
-          fo.density = variant == "square_0.2" ? 0.2 : 0.0;
-          fo.target = variant == "spiral" ? generate::TargetPlacement::Centre : generate::TargetPlacement::Corner;
-          const World w = generate::generate(family, size, seed, fo);
-          if (w.particles().empty()) continue;
-          sticky_run("corollary5_nxn", variant, w, size, seed, 1);
-        }
-      }
-    }
-  }
-  if (wanted(o, "corollary6_square") &&
-      (o.families.empty() || std::find(o.families.begin(), o.families.end(), "filled_square") != o.families.end())) {
-    std::vector<int> odd;
-    for (int size : sizes_for("filled_square", true))
-      if (odd.empty() || (size | 1) != odd.back()) odd.push_back(size | 1);
-    for (int size : odd) {
-      if (o.progress) o.progress("corollary6_square", "filled_square", size);
-      sticky_run("corollary6_square", "filled_square", generate::filled_square(size), size, 1, 2);
-    }
-  }
-
   std::vector<CheckerReport> out;
   for (const auto& name : checker_names()) {
     if (!wanted(o, name)) continue;
-    auto& r = report(name);
+    auto& r = reports[name];
     summarise(r);
     if (r.skipped) r.note = std::to_string(r.skipped) + " runs stopped by limits (not counted)";
     out.push_back(std::move(r));
   }
   return out;
+}
+
+std::vector<CheckerReport> check_bounds(const SweepOptions& o) {
+  std::vector<BoundUnitRuns> runs;
+  for (const auto& u : bound_units(o)) runs.push_back(run_bound_unit(o, u));
+  return join_bound_units(o, runs);
 }
 
 }  // namespace tilt::checkers

@@ -17,6 +17,7 @@
 // docs/bounds.md explains each bound's constant and what the measurements show.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -140,8 +141,28 @@ struct SweepOptions {
 const std::vector<std::string>& checker_names();
 
 /// Runs the checkers over the sweep. Throws std::invalid_argument for unknown checker or
-/// family names.
+/// family names. The same as join_bound_units over run_bound_unit of every bound_units.
 std::vector<CheckerReport> check_bounds(const SweepOptions& options);
+
+/// One unit of a sweep: a family (or corollary 5's variant) at one size, every seed, for
+/// all the checkers it feeds (one CollectAB or sticky measurement serves several), so that
+/// units can run apart (`check bounds --jobs`, MPI ranks) and be joined in order.
+struct BoundUnit {
+  std::string kind;    ///< collect_ab, theorem4_sticky, corollary5_nxn or corollary6_square
+  std::string family;  ///< the family, or square / square_0.2 / spiral for corollary5_nxn
+  int size = 0;
+};
+/// A unit's runs and skipped runs per checker name.
+struct BoundUnitRuns {
+  std::map<std::string, std::vector<BoundRun>> runs;
+  std::map<std::string, std::size_t> skipped;
+};
+/// The units of the sweep in check_bounds' order (std::invalid_argument for unknown names).
+std::vector<BoundUnit> bound_units(const SweepOptions& options);
+/// Runs one unit (calls options.progress once); std::invalid_argument for a size its family refuses.
+BoundUnitRuns run_bound_unit(const SweepOptions& options, const BoundUnit& unit);
+/// The reports of the checkers the sweep asks for, from its units' runs in unit order.
+std::vector<CheckerReport> join_bound_units(const SweepOptions& options, const std::vector<BoundUnitRuns>& units);
 
 /// Computes holds/max_ratio/fits of a report from its runs (used by check_bounds and by
 /// the worst-case search).

@@ -2,10 +2,12 @@
 #include "checkers/check_questions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "tilt/core/input_error.hpp"
 #include "tilt/generate/families.hpp"
+#include "tilt/io/world_io.hpp"
 
 namespace tilt::checkers {
 namespace {
@@ -34,7 +36,7 @@ std::string checker_list() {
   return names;
 }
 
-std::vector<CheckerReport> run_bounds(const SweepOptions& s) {
+std::vector<CheckerReport> run_bounds(const SweepOptions& s, const TaskMap& map) {
   for (const auto& f : s.families)
     if (!generate::is_family(f)) throw InputError("--family", 0, 0, "unknown family '" + f + "'");
   for (const auto& c : s.checkers)
@@ -43,7 +45,22 @@ std::vector<CheckerReport> run_bounds(const SweepOptions& s) {
   if (s.seeds < 1) throw InputError("--seeds", 0, 0, "expected at least one seed");
   const auto reports = [&] {
     try {
-      return check_bounds(s);
+      if (!map) return check_bounds(s);
+      const auto units = bound_units(s);
+      const auto texts = map(units.size(), [&](std::size_t i) {
+        try {
+          return unit_runs_json(run_bound_unit(s, units[i])).dump();
+        } catch (const std::invalid_argument& e) {  // carried back to be refused as in one process
+          return nlohmann::json{{"invalid_argument", e.what()}}.dump();
+        }
+      });
+      std::vector<BoundUnitRuns> runs;
+      for (const auto& t : texts) {
+        const auto j = nlohmann::json::parse(t);
+        if (j.contains("invalid_argument")) throw std::invalid_argument(j["invalid_argument"].get<std::string>());
+        runs.push_back(unit_runs_from_json(j));
+      }
+      return join_bound_units(s, runs);
     } catch (const std::invalid_argument& e) {  // a family refuses a size of the range
       throw InputError("--sizes", 0, 0, e.what());
     }
@@ -95,21 +112,30 @@ nlohmann::json bounds_json(const std::vector<CheckerReport>& reports, const Swee
   return j;
 }
 
-WorstSweep run_worst(const WorstOptions& options, int lo, int hi) {
+WorstSweep run_worst(const WorstOptions& options, int lo, int hi, const TaskMap& map) {
   if (lo < 1 || hi < lo) throw InputError("--sizes", 0, 0, "expected 1 <= A <= B");
   if (hi > 64) throw InputError("--sizes", 0, 0, "the worst-case search takes boxes up to 64 x 64");
   if (options.iterations < 0) throw InputError("--iterations", 0, 0, "expected at least 0 iterations");
   WorstSweep sweep;
   sweep.options = options;
-  std::vector<double> xs, ys;
-  for (int side = lo; side <= hi; ++side) {
+  const auto search = [&](int side) {
     WorstOptions w = options;
     w.width = w.height = side;
-    sweep.rows.push_back({side, worst_search(w)});
-    const auto& r = sweep.rows.back().result;
+    return worst_search(w);
+  };
+  if (!map) {
+    for (int side = lo; side <= hi; ++side) sweep.rows.push_back({side, search(side)});
+  } else {
+    const auto texts = map(static_cast<std::size_t>(hi - lo + 1), [&](std::size_t i) {
+      return worst_result_json(search(lo + static_cast<int>(i))).dump();
+    });
+    for (std::size_t i = 0; i < texts.size(); ++i)
+      sweep.rows.push_back({lo + static_cast<int>(i), worst_result_from_json(nlohmann::json::parse(texts[i]))});
+  }
+  std::vector<double> xs, ys;
+  for (const auto& [side, r] : sweep.rows)
     if (r.valid && r.commands > 0)
       xs.push_back(static_cast<double>(side) * side), ys.push_back(static_cast<double>(r.commands));
-  }
   sweep.fit = fit_log_log(xs, ys);
   return sweep;
 }
@@ -134,6 +160,79 @@ nlohmann::json worst_json(const WorstSweep& sweep) {
   j.update(fit_json(sweep.fit));
   j["bound_exponent"] = 3;
   return j;
+}
+
+nlohmann::json unit_runs_json(const BoundUnitRuns& u) {
+  nlohmann::json j{{"runs", nlohmann::json::object()}, {"skipped", u.skipped}};
+  for (const auto& [name, runs] : u.runs) {
+    auto& a = j["runs"][name] = nlohmann::json::array();
+    for (const auto& r : runs)
+      a.push_back({{"family", r.family},
+                   {"size", r.size},
+                   {"seed", r.seed},
+                   {"strategy", r.strategy},
+                   {"width", r.width},
+                   {"height", r.height},
+                   {"free_cells", r.free_cells},
+                   {"particles", r.particles},
+                   {"x", r.x},
+                   {"observed", r.observed},
+                   {"bound", r.bound},
+                   {"ratio", std::isinf(r.ratio) ? nlohmann::json(nullptr) : nlohmann::json(r.ratio)},  // JSON has no inf
+                   {"valid", r.valid},
+                   {"holds", r.holds},
+                   {"status", r.status},
+                   {"note", r.note},
+                   {"world_tilt", r.world_tilt}});
+  }
+  return j;
+}
+
+BoundUnitRuns unit_runs_from_json(const nlohmann::json& j) {
+  BoundUnitRuns u;
+  u.skipped = j.at("skipped").get<std::map<std::string, std::size_t>>();
+  for (const auto& [name, runs] : j.at("runs").items())
+    for (const auto& a : runs) {
+      BoundRun r;
+      a.at("family").get_to(r.family);
+      a.at("size").get_to(r.size);
+      a.at("seed").get_to(r.seed);
+      a.at("strategy").get_to(r.strategy);
+      a.at("width").get_to(r.width);
+      a.at("height").get_to(r.height);
+      a.at("free_cells").get_to(r.free_cells);
+      a.at("particles").get_to(r.particles);
+      a.at("x").get_to(r.x);
+      a.at("observed").get_to(r.observed);
+      a.at("bound").get_to(r.bound);
+      r.ratio = a.at("ratio").is_null() ? INFINITY : a.at("ratio").get<double>();
+      a.at("valid").get_to(r.valid);
+      a.at("holds").get_to(r.holds);
+      a.at("status").get_to(r.status);
+      a.at("note").get_to(r.note);
+      a.at("world_tilt").get_to(r.world_tilt);
+      u.runs[name].push_back(std::move(r));
+    }
+  return u;
+}
+
+nlohmann::json worst_result_json(const WorstResult& r) {
+  return {{"world", io::format_tilt(r.world)}, {"commands", r.commands},       {"score", r.score},
+          {"optimal", r.optimal},              {"valid", r.valid},             {"free_cells", r.free_cells},
+          {"evaluations", r.evaluations},      {"improvements", r.improvements}, {"trace", r.trace}};
+}
+
+WorstResult worst_result_from_json(const nlohmann::json& j) {
+  WorstResult r(io::parse_tilt(j.at("world").get<std::string>(), "worst"));
+  j.at("commands").get_to(r.commands);
+  j.at("score").get_to(r.score);
+  j.at("optimal").get_to(r.optimal);
+  j.at("valid").get_to(r.valid);
+  j.at("free_cells").get_to(r.free_cells);
+  j.at("evaluations").get_to(r.evaluations);
+  j.at("improvements").get_to(r.improvements);
+  j.at("trace").get_to(r.trace);
+  return r;
 }
 
 }  // namespace tilt::checkers

@@ -16,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/experiments/child_pool.hpp"
 #include "tilt/generate/families.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/render/plot.hpp"
@@ -48,6 +49,14 @@ std::vector<std::string> split_list(const std::vector<std::string>& items) {
   return out;
 }
 
+// --jobs N > 1: the sweep's independent units each in a child process (run_in_children).
+checkers::TaskMap children(unsigned jobs, const std::string& what) {
+  if (jobs <= 1) return {};
+  return [jobs, what](std::size_t n, const std::function<std::string(std::size_t)>& work) {
+    return experiments::map_in_children(n, jobs, work, what);
+  };
+}
+
 std::ofstream open_output(const std::string& path, const char* what) {
   std::ofstream out(path);
   if (!out) throw InputError(path, 0, 0, std::string("cannot write the ") + what + " file");
@@ -63,6 +72,7 @@ struct BoundsOptions {
   bool quick = false, json = false, progress = false;
   std::string csv, plot;
   double max_seconds = 0;
+  unsigned jobs = 1;
 };
 
 int run_bounds(const BoundsOptions& o) {
@@ -80,7 +90,7 @@ int run_bounds(const BoundsOptions& o) {
     s.progress = [](const std::string& c, const std::string& f, int size) {
       std::cerr << "check bounds: " << c << " " << f << " size " << size << "\n";
     };
-  const auto reports = checkers::run_bounds(s);
+  const auto reports = checkers::run_bounds(s, children(o.jobs, "check bounds: unit"));
   bool holds = true;
   for (const auto& r : reports) holds = holds && r.holds;
 
@@ -149,6 +159,7 @@ struct WorstCliOptions {
   double exponent = 3;
   std::string save, csv, plot;
   bool json = false;
+  unsigned jobs = 1;
   Limits limits;
 };
 
@@ -165,7 +176,7 @@ int run_worst(const WorstCliOptions& o) {
   w.iterations = o.iterations;
   w.seed = o.seed;
   w.limits = o.limits;
-  const checkers::WorstSweep sweep = checkers::run_worst(w, lo, hi);
+  const checkers::WorstSweep sweep = checkers::run_worst(w, lo, hi, children(o.jobs, "check worst: size"));
   if (!o.save.empty()) std::filesystem::create_directories(o.save);
   struct Row {
     int side;
@@ -262,6 +273,8 @@ void add_check(CLI::App& app, Runner& run) {
   bounds->add_option("--plot", b->plot, "Log-log growth plots: FILE.svg|png (one per checker, FILE_<checker>.svg)");
   bounds->add_option("--max-seconds", b->max_seconds, "Time limit per planner run (0 = none; stopped runs are skipped)")
       ->check(real_in(0, max_seconds_option));
+  bounds->add_option("--jobs", b->jobs, "Units (a family at one size, all its checkers) at once, each in its own process")
+      ->check(integer_in(1, 1024))->capture_default_str();
   bounds->add_flag("--progress", b->progress, "Report progress on stderr");
   bounds->add_flag("--json", b->json, "Print one JSON object");
   bounds->callback([b, &run] { run = [b] { return run_bounds(*b); }; });
@@ -286,6 +299,8 @@ void add_check(CLI::App& app, Runner& run) {
   worst->add_option("--max-nodes", w->limits.max_nodes, "Per evaluation: node limit (exact objective)")
       ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()));
   worst->add_option("--max-seconds", w->limits.max_seconds, "Per evaluation: time limit")->check(real_in(0, max_seconds_option));
+  worst->add_option("--jobs", w->jobs, "Sizes searched at once, each in its own process (the same answer for a seed)")
+      ->check(integer_in(1, 1024))->capture_default_str();
   worst->add_flag("--json", w->json, "Print one JSON object");
   worst->callback([w, &run] { run = [w] { return run_worst(*w); }; });
 }
