@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 
@@ -14,6 +15,7 @@
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/model_choice.hpp"
+#include "tilt/experiments/child_pool.hpp"
 #include "tilt/experiments/paper.hpp"
 #include "tilt/generate/polyomino.hpp"
 #include "tilt/geometry/world_info.hpp"
@@ -179,6 +181,83 @@ TEST(CheckQuestions, WorstSweepsEverySide) {
   EXPECT_EQ(j["worlds"][1]["commands"], sweep.rows[1].result.commands);
   EXPECT_EQ(j["objective"], "collect_ab");
   EXPECT_EQ(j["strategy"], "connect_to_first");
+}
+
+// Two child processes at once, as `--jobs 2` does.
+const checkers::TaskMap two_children = [](std::size_t n, const std::function<std::string(std::size_t)>& work) {
+  return experiments::map_in_children(n, 2, work, "unit");
+};
+
+// Every field of a run, doubles to the last bit.
+std::string describe(const checkers::BoundRun& r) {
+  char nums[160];
+  std::snprintf(nums, sizeof nums, "%a %a %a %a", r.x, r.observed, r.bound, r.ratio);
+  return r.family + " " + std::to_string(r.size) + " " + std::to_string(r.seed) + " " + r.strategy + " " +
+         std::to_string(r.width) + "x" + std::to_string(r.height) + " " + std::to_string(r.free_cells) + " " +
+         std::to_string(r.particles) + " " + nums + " " + std::to_string(r.valid) + std::to_string(r.holds) + " " +
+         r.status + " " + r.note + " " + r.world_tilt;
+}
+
+TEST(CheckQuestions, BoundsUnitsInChildrenGiveTheSameReports) {
+  checkers::SweepOptions s;
+  s.quick = true;
+  const auto serial = checkers::run_bounds(s);
+  const auto parallel = checkers::run_bounds(s, two_children);
+  ASSERT_EQ(serial.size(), checkers::checker_names().size());
+  ASSERT_EQ(parallel.size(), serial.size());
+  std::size_t runs = 0;
+  for (std::size_t k = 0; k < serial.size(); ++k) {
+    ASSERT_EQ(parallel[k].runs.size(), serial[k].runs.size()) << serial[k].name;
+    EXPECT_EQ(parallel[k].skipped, serial[k].skipped);
+    EXPECT_EQ(parallel[k].note, serial[k].note);
+    for (std::size_t i = 0; i < serial[k].runs.size(); ++i)
+      EXPECT_EQ(describe(parallel[k].runs[i]), describe(serial[k].runs[i])) << serial[k].name << " run " << i;
+    runs += serial[k].runs.size();
+  }
+  EXPECT_GT(runs, 1000u);  // the whole quick sweep, not an empty one
+  EXPECT_EQ(checkers::bounds_json(parallel, s).dump(), checkers::bounds_json(serial, s).dump());
+  // A size a family refuses is refused the same way from a child.
+  s.checkers = {"theorem1_pair"};
+  s.min_size = 3;
+  s.max_size = 4;
+  EXPECT_EQ(input_error_file([&] { (void)checkers::run_bounds(s, two_children); }), "--sizes");
+}
+
+TEST(CheckQuestions, UnitRunsSurviveTheirJson) {
+  checkers::BoundUnitRuns u;
+  checkers::BoundRun r;
+  r.family = "comb";
+  r.size = 7;
+  r.seed = 3;
+  r.x = 0.1;
+  r.observed = 5;
+  r.bound = 0;
+  r.ratio = INFINITY;  // observed > 0 against a bound of 0
+  r.note = "observed 5 > bound 0";
+  r.world_tilt = "###\n#o#\n###\n";
+  u.runs["theorem1_refined"].push_back(r);
+  u.skipped["theorem3_swarm"] = 2;
+  const auto back = checkers::unit_runs_from_json(nlohmann::json::parse(checkers::unit_runs_json(u).dump()));
+  ASSERT_EQ(back.runs.at("theorem1_refined").size(), 1u);
+  EXPECT_EQ(describe(back.runs.at("theorem1_refined")[0]), describe(r));
+  EXPECT_EQ(back.skipped, u.skipped);
+}
+
+TEST(CheckQuestions, WorstSidesInChildrenGiveTheSameAnswer) {
+  checkers::WorstOptions o;
+  o.iterations = 150;
+  o.seed = 7;
+  const auto serial = checkers::run_worst(o, 3, 6);
+  const auto parallel = checkers::run_worst(o, 3, 6, two_children);
+  EXPECT_EQ(checkers::worst_json(parallel).dump(), checkers::worst_json(serial).dump());
+  ASSERT_EQ(parallel.rows.size(), 4u);
+  for (std::size_t k = 0; k < serial.rows.size(); ++k) {
+    const auto &a = serial.rows[k].result, &b = parallel.rows[k].result;
+    EXPECT_EQ(io::format_tilt(b.world), io::format_tilt(a.world));
+    EXPECT_EQ(b.trace, a.trace);
+    EXPECT_EQ(b.evaluations, a.evaluations);
+    EXPECT_EQ(b.improvements, a.improvements);
+  }
 }
 
 TEST(InfoQuestion, CountsTheRoom) {

@@ -1,0 +1,20 @@
+# Runs one tiltlab sweep with --jobs 1 and --jobs 2 and fails unless stdout and the CSV
+# file are the same byte for byte. -DPROGRAM=tiltlab -DARGS="check;bounds;--quick;--json" -DDIR=scratch
+file(MAKE_DIRECTORY ${DIR})
+foreach(jobs 1 2)
+  execute_process(COMMAND ${PROGRAM} ${ARGS} --jobs ${jobs} --csv ${DIR}/jobs${jobs}.csv
+                  OUTPUT_FILE ${DIR}/jobs${jobs}.out RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "--jobs ${jobs} exited ${rc}")
+  endif()
+endforeach()
+foreach(file out csv)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${DIR}/jobs1.${file} ${DIR}/jobs2.${file} RESULT_VARIABLE diff)
+  if(NOT diff EQUAL 0)
+    message(FATAL_ERROR "--jobs 1 and --jobs 2 differ in ${DIR}/jobs*.${file}")
+  endif()
+  file(SIZE ${DIR}/jobs1.${file} size)
+  if(size LESS 100)
+    message(FATAL_ERROR "${DIR}/jobs1.${file} is nearly empty")
+  endif()
+endforeach()
