@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -16,7 +17,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
-#include "tilt/experiments/child_pool.hpp"
+#include "tilt/experiments/bench.hpp"
 #include "tilt/generate/families.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/render/plot.hpp"
@@ -47,14 +48,6 @@ std::vector<std::string> split_list(const std::vector<std::string>& items) {
       if (!part.empty()) out.push_back(part);
   }
   return out;
-}
-
-// --jobs N > 1: the sweep's independent units each in a child process (run_in_children).
-checkers::TaskMap children(unsigned jobs, const std::string& what) {
-  if (jobs <= 1) return {};
-  return [jobs, what](std::size_t n, const std::function<std::string(std::size_t)>& work) {
-    return experiments::map_in_children(n, jobs, work, what);
-  };
 }
 
 std::ofstream open_output(const std::string& path, const char* what) {
@@ -90,7 +83,12 @@ int run_bounds(const BoundsOptions& o) {
     s.progress = [](const std::string& c, const std::string& f, int size) {
       std::cerr << "check bounds: " << c << " " << f << " size " << size << "\n";
     };
-  const auto reports = checkers::run_bounds(s, children(o.jobs, "check bounds: unit"));
+  std::vector<checkers::CheckerReport> reports;
+  try {
+    reports = checkers::run_bounds(s, experiments::sweep_map(o.jobs, "check bounds: unit"));
+  } catch (const experiments::RankServed&) {
+    return exit_ok;  // an MPI rank other than 0: rank 0 prints
+  }
   bool holds = true;
   for (const auto& r : reports) holds = holds && r.holds;
 
@@ -176,7 +174,15 @@ int run_worst(const WorstCliOptions& o) {
   w.iterations = o.iterations;
   w.seed = o.seed;
   w.limits = o.limits;
-  const checkers::WorstSweep sweep = checkers::run_worst(w, lo, hi, children(o.jobs, "check worst: size"));
+  const auto found = [&] {
+    try {
+      return std::optional(checkers::run_worst(w, lo, hi, experiments::sweep_map(o.jobs, "check worst: size")));
+    } catch (const experiments::RankServed&) {
+      return std::optional<checkers::WorstSweep>();  // an MPI rank other than 0: rank 0 prints
+    }
+  }();
+  if (!found) return exit_ok;
+  const checkers::WorstSweep& sweep = *found;
   if (!o.save.empty()) std::filesystem::create_directories(o.save);
   struct Row {
     int side;

@@ -10,13 +10,15 @@ if(TARGET tiltlab)
   set_tests_properties(check_bounds_full PROPERTIES LABELS long TIMEOUT 7200)
   add_test(NAME check_worst_quick COMMAND tiltlab check worst --sizes 3..4 --iterations 60 --json)
   set_tests_properties(check_worst_quick PROPERTIES PASS_REGULAR_EXPRESSION "\"valid\":true" FAIL_REGULAR_EXPRESSION "\"valid\":false")
-  # --jobs 2 (units in child processes) writes the same JSON and CSV as --jobs 1.
+  # --jobs 2 (units in child processes) and mpirun -np 3 (units handed out by rank 0; when
+  # built with MPI) write the same JSON and CSV as --jobs 1.
   add_test(NAME check_bounds_quick_jobs COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tiltlab>
-           "-DARGS=check;bounds;--quick;--json" -DDIR=${CMAKE_CURRENT_BINARY_DIR}/bounds_jobs
+           "-DARGS=check;bounds;--quick;--json" -DDIR=${CMAKE_CURRENT_BINARY_DIR}/bounds_jobs "-DMPIEXEC=${TILT_MPIEXEC}"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_with_jobs.cmake)
   add_test(NAME check_worst_jobs COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tiltlab>
-           "-DARGS=check;worst;--sizes;3..6;--iterations;200;--json" -DDIR=${CMAKE_CURRENT_BINARY_DIR}/worst_jobs
+           "-DARGS=check;worst;--sizes;3..6;--iterations;200;--json" -DDIR=${CMAKE_CURRENT_BINARY_DIR}/worst_jobs "-DMPIEXEC=${TILT_MPIEXEC}"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/same_with_jobs.cmake)
+  set_tests_properties(check_bounds_quick_jobs check_worst_jobs PROPERTIES TIMEOUT 300)
   add_test(NAME generate_json COMMAND tiltlab generate maze --size 5 --seed 3 --loops 0 --json)
   set_tests_properties(generate_json PROPERTIES PASS_REGULAR_EXPRESSION "\"free_cells\":49")
   add_test(NAME generate_bad_family COMMAND tiltlab generate nope --size 5)
