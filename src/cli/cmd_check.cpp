@@ -81,7 +81,8 @@ int run_bounds(const BoundsOptions& o) {
   s.limits.max_seconds = o.max_seconds;
   if (o.progress)
     s.progress = [](const std::string& c, const std::string& f, int size) {
-      std::cerr << "check bounds: " << c << " " << f << " size " << size << "\n";
+      // one write per line: with --jobs, children report at once
+      std::cerr << ("check bounds: " + c + " " + f + " size " + std::to_string(size) + "\n");
     };
   std::vector<checkers::CheckerReport> reports;
   try {
