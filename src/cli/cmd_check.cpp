@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -16,6 +17,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/experiments/bench.hpp"
 #include "tilt/generate/families.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/render/plot.hpp"
@@ -63,6 +65,7 @@ struct BoundsOptions {
   bool quick = false, json = false, progress = false;
   std::string csv, plot;
   double max_seconds = 0;
+  unsigned jobs = 1;
 };
 
 int run_bounds(const BoundsOptions& o) {
@@ -78,9 +81,15 @@ int run_bounds(const BoundsOptions& o) {
   s.limits.max_seconds = o.max_seconds;
   if (o.progress)
     s.progress = [](const std::string& c, const std::string& f, int size) {
-      std::cerr << "check bounds: " << c << " " << f << " size " << size << "\n";
+      // one write per line: with --jobs, children report at once
+      std::cerr << ("check bounds: " + c + " " + f + " size " + std::to_string(size) + "\n");
     };
-  const auto reports = checkers::run_bounds(s);
+  std::vector<checkers::CheckerReport> reports;
+  try {
+    reports = checkers::run_bounds(s, experiments::sweep_map(o.jobs, "check bounds: unit"));
+  } catch (const experiments::RankServed&) {
+    return exit_ok;  // an MPI rank other than 0: rank 0 prints
+  }
   bool holds = true;
   for (const auto& r : reports) holds = holds && r.holds;
 
@@ -149,6 +158,7 @@ struct WorstCliOptions {
   double exponent = 3;
   std::string save, csv, plot;
   bool json = false;
+  unsigned jobs = 1;
   Limits limits;
 };
 
@@ -165,7 +175,15 @@ int run_worst(const WorstCliOptions& o) {
   w.iterations = o.iterations;
   w.seed = o.seed;
   w.limits = o.limits;
-  const checkers::WorstSweep sweep = checkers::run_worst(w, lo, hi);
+  const auto found = [&] {
+    try {
+      return std::optional(checkers::run_worst(w, lo, hi, experiments::sweep_map(o.jobs, "check worst: size")));
+    } catch (const experiments::RankServed&) {
+      return std::optional<checkers::WorstSweep>();  // an MPI rank other than 0: rank 0 prints
+    }
+  }();
+  if (!found) return exit_ok;
+  const checkers::WorstSweep& sweep = *found;
   if (!o.save.empty()) std::filesystem::create_directories(o.save);
   struct Row {
     int side;
@@ -262,6 +280,8 @@ void add_check(CLI::App& app, Runner& run) {
   bounds->add_option("--plot", b->plot, "Log-log growth plots: FILE.svg|png (one per checker, FILE_<checker>.svg)");
   bounds->add_option("--max-seconds", b->max_seconds, "Time limit per planner run (0 = none; stopped runs are skipped)")
       ->check(real_in(0, max_seconds_option));
+  bounds->add_option("--jobs", b->jobs, "Units (a family at one size, all its checkers) at once, each in its own process")
+      ->check(integer_in(1, 1024))->capture_default_str();
   bounds->add_flag("--progress", b->progress, "Report progress on stderr");
   bounds->add_flag("--json", b->json, "Print one JSON object");
   bounds->callback([b, &run] { run = [b] { return run_bounds(*b); }; });
@@ -286,6 +306,8 @@ void add_check(CLI::App& app, Runner& run) {
   worst->add_option("--max-nodes", w->limits.max_nodes, "Per evaluation: node limit (exact objective)")
       ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()));
   worst->add_option("--max-seconds", w->limits.max_seconds, "Per evaluation: time limit")->check(real_in(0, max_seconds_option));
+  worst->add_option("--jobs", w->jobs, "Sizes searched at once, each in its own process (the same answer for a seed)")
+      ->check(integer_in(1, 1024))->capture_default_str();
   worst->add_flag("--json", w->json, "Print one JSON object");
   worst->callback([w, &run] { run = [w] { return run_worst(*w); }; });
 }
