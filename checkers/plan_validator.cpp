@@ -15,15 +15,33 @@ Validation validate(const World& world, const Model& model, const Plan& plan, co
     }
   }
   ReferenceSimulator sim(world, model);
-  sim.apply(plan);
+  bool sensitive = false;  // checked here from the cell kinds, not the World's masks
+  for (std::int32_t i = 0; i < world.grid_size(); ++i) sensitive = sensitive || world.kind(i) == CellKind::Sensitive;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    sim.apply(plan[k]);
+    if (!sensitive || v.sensitive_step) continue;
+    for (const auto& c : sim.occupied_cells())
+      if (world.kind(world.index(c)) == CellKind::Sensitive) v.sensitive_step = k + 1;
+  }
   v.final = sim.occupied_cells();
   v.delivered = sim.delivered();
+  v.lost = sim.lost();
   switch (goal.kind) {
     case GoalKind::Collect:
       v.ok = sim.collected();
       if (v.ok && goal.cell && !model.large())
         v.ok = v.final.size() == 1 && world.index(v.final.front()) == *goal.cell;
-      if (!v.ok) v.reason = "not collected: " + std::to_string(v.final.size()) + " occupied cells remain";
+      if (!v.ok) {
+        v.reason = v.final.empty() ? "not collected: every particle was lost"
+                                   : "not collected: " + std::to_string(v.final.size()) + " occupied cells remain";
+      } else if (v.lost > 0 && v.lost == world.particles().size()) {
+        v.ok = false;
+        v.reason = "not collected: every particle was lost";
+      } else if (goal.allow_loss != any_loss && v.lost > goal.allow_loss) {
+        v.ok = false;
+        v.reason = std::to_string(v.lost) + " particle" + (v.lost == 1 ? "" : "s") + " lost through exits (allowed: " +
+                   std::to_string(goal.allow_loss) + ")";
+      }
       break;
     case GoalKind::Deliver: {
       if (!world.designated()) {
@@ -49,6 +67,10 @@ Validation validate(const World& world, const Model& model, const Plan& plan, co
       if (!v.ok) v.reason = "final configuration differs from the goal configuration";
       break;
     }
+  }
+  if (v.ok && v.sensitive_step && !goal.ignore_sensitive) {
+    v.ok = false;
+    v.reason = "a particle rests on a sensitive cell after command " + std::to_string(*v.sensitive_step);
   }
   return v;
 }

@@ -14,10 +14,13 @@
 
 namespace tilt::checkers {
 
-/// A particle state: its cell and whether a sticky target has absorbed it.
+/// A particle state: its cell and whether a sticky target has absorbed it or an exit has
+/// lost it.
 struct RefParticle {
   Cell cell;
   bool delivered = false;
+  bool lost = false;
+  bool active() const { return !delivered && !lost; }
 };
 
 /// Particle-by-particle simulator. Small particles that meet are kept as separate entries
@@ -37,21 +40,26 @@ class ReferenceSimulator {
 
   /// All particles, in their initial order (identity is kept).
   const std::vector<RefParticle>& particles() const { return particles_; }
-  /// Sorted distinct cells of the particles not yet delivered.
+  /// Sorted distinct cells of the particles neither delivered nor lost.
   std::vector<Cell> occupied_cells() const;
   /// Number of delivered particles.
   std::size_t delivered() const;
-  /// SPEC.md's collection goal, checked independently.
+  /// Number of initial particles lost through exits.
+  std::size_t lost() const;
+  /// SPEC.md's collection goal, checked independently (losses are the caller's to bound;
+  /// in a world with exits at least one particle must remain).
   bool collected() const;
 
  private:
   bool free_at(Cell c) const;
   bool target_at(Cell c) const;
+  bool exit_at(Cell c) const;
   bool unit_step(Direction d);  // returns whether anything moved
 
   const World* world_;
   Model model_;
   bool sticky_;
+  bool exits_;
   std::vector<RefParticle> particles_;
 };
 

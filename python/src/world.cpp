@@ -197,6 +197,8 @@ nlohmann::json info_json(const PyWorld& pw) {
   j["particles"] = w.particles().size();
   j["particle_count"] = w.particles().size();
   j["targets"] = w.targets().size();
+  j["exits"] = w.exits().size();
+  j["sensitive_cells"] = w.sensitive_cells().size();
   j["diameter"] = s.diameter;
   j["diameter_exact"] = s.diameter_exact;
   j["diameter_upper"] = s.diameter_upper;
@@ -225,15 +227,38 @@ py::tuple simulate(const PyWorld& pw, const std::string& moves, const Model& mod
     throw InputError("trace", 0, 0, "expected 'unique', 'occupancy' or None, got '" + *trace + "'");
   const Plan plan = parse_plan(moves, w.dimensions(), "plan");
   const Engine engine(w, model);
-  std::size_t delivered = 0;
-  Bitset config = engine.start(&delivered);
-  delivered += engine.apply(config, plan);
+  // As `tiltlab simulate` (src/cli/cmd_simulate.cpp): losses by initial particle, and the
+  // first command leaving a particle on a sensitive cell.
+  std::size_t delivered = 0, lost = 0;
+  Bitset config = engine.start(&delivered, &lost);
+  const bool sensitive = !w.sensitive_cells().empty();
+  std::optional<std::size_t> sensitive_step;
+  std::vector<std::uint32_t> count;
+  if (engine.has_exits()) {
+    count.assign(static_cast<std::size_t>(w.grid_size()), 0);
+    config.for_each([&](std::size_t i) { count[i] = 1; });
+  }
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    if (engine.has_exits())
+      lost += engine.apply_counted(config, count, plan[k], &delivered);
+    else
+      delivered += engine.apply(config, plan[k]);
+    if (sensitive && !sensitive_step) {
+      Bitset on = config;
+      on &= w.sensitive_mask();
+      if (on.any()) sensitive_step = k + 1;
+    }
+  }
   const bool collected = engine.collected(config);
   std::vector<std::int32_t> cells;
   config.for_each([&](std::size_t i) { cells.push_back(static_cast<std::int32_t>(i)); });
   if (check) {
-    const auto v = checkers::validate(w, model, plan, Goal{});
-    bool same = v.final.size() == cells.size() && v.delivered == delivered && v.ok == collected;
+    Goal raw;
+    raw.allow_loss = any_loss;
+    raw.ignore_sensitive = true;
+    const auto v = checkers::validate(w, model, plan, raw);
+    bool same = v.final.size() == cells.size() && v.delivered == delivered && v.ok == collected && v.lost == lost &&
+                v.sensitive_step == sensitive_step;
     for (std::size_t k = 0; same && k < cells.size(); ++k) same = v.final[k] == w.cell(cells[k]);
     if (!same) throw std::runtime_error("the fast engine and the reference simulator disagree on this plan (please report)");
   }
@@ -242,6 +267,7 @@ py::tuple simulate(const PyWorld& pw, const std::string& moves, const Model& mod
   if (w.designated() && !w.targets().empty()) {
     Goal deliver;
     deliver.kind = GoalKind::Deliver;
+    deliver.ignore_sensitive = true;
     designated_delivered = checkers::validate(w, model, plan, deliver).ok;
   }
   nlohmann::json j;
@@ -258,6 +284,8 @@ py::tuple simulate(const PyWorld& pw, const std::string& moves, const Model& mod
   j["final"] = std::move(fin);
   j["unique"] = cells.size();
   j["delivered"] = delivered;
+  j["lost"] = lost;
+  if (sensitive) j["sensitive_rest_step"] = sensitive_step ? nlohmann::json(*sensitive_step) : nlohmann::json(nullptr);
   j["collected"] = collected;
   j["cross_checked"] = check;
 

@@ -25,6 +25,7 @@ target_sources(tiltlab PRIVATE cmd_collect.cpp)  # collect
 target_link_libraries(tiltlab PRIVATE tilt_plan)  # collect
 target_sources(tiltlab PRIVATE cmd_reduce.cpp)  # reduce
 target_link_libraries(tiltlab PRIVATE tilt_reductions tilt_reduction_checkers tilt_smt tilt_render)  # reduce
+target_sources(tiltlab PRIVATE cmd_repair.cpp)  # repair
 target_sources(tiltlab PRIVATE cmd_bench.cpp)  # bench
 target_link_libraries(tiltlab PRIVATE tilt_experiments)  # bench
 # The program sits at the top of the build folder: build/tiltlab (README.md, scripts/).

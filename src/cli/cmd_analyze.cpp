@@ -20,6 +20,7 @@ struct AnalyzeOptions {
   Limits limits;
   bool json = false;
   bool full_regions = false;
+  GoalOptions goal;
 };
 
 std::string cell_words(const World& w, std::int32_t i) {
@@ -33,7 +34,10 @@ std::string cell_words(const World& w, std::int32_t i) {
 int analyze_command(const AnalyzeOptions& o) {
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
-  const analysis::Decision d = analysis::decide(w, model, command_budget(o.limits));
+  Goal goal;
+  goal.allow_loss = o.goal.loss();
+  goal.ignore_sensitive = o.goal.ignore_sensitive;
+  const analysis::Decision d = analysis::decide(w, model, command_budget(o.limits), goal);
   const analysis::Analysis& a = d.analysis;
   const int code = a.verdict == analysis::Verdict::Collectable      ? exit_yes
                    : a.verdict == analysis::Verdict::NotCollectable ? exit_no
@@ -83,6 +87,7 @@ void add_analyze(CLI::App& app, Runner& run) {
   add_model_options(cmd, o->model);
   add_limit_options(cmd, o->limits, analysis::default_memory_mb);
   add_world_options(cmd, o->world);
+  add_goal_options(cmd, o->goal);
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_flag("--full-regions", o->full_regions, "Text output: list every cell of the witness regions");
   cmd->footer("Criteria and their soundness: docs/theory.md. JSON fields: docs/json.md.");

@@ -59,6 +59,7 @@ struct CollectCliOptions {
   Limits limits;
   WorldOptions world;
   ModelOptions model;
+  GoalOptions goal;
 };
 
 int run_collect(const CollectCliOptions& o) {
@@ -70,6 +71,8 @@ int run_collect(const CollectCliOptions& o) {
   q.seed = o.seed;
   q.width = o.width;
   q.threads = o.threads;
+  q.allow_loss = o.goal.loss();
+  q.ignore_sensitive = o.goal.ignore_sensitive;
   if (!o.cell.empty()) {
     if (model.large()) throw InputError("--cell", 0, 0, "--cell applies to small particles");
     q.cell = parse_cell(w, o.cell, "--cell");
@@ -87,7 +90,7 @@ int run_collect(const CollectCliOptions& o) {
     print_json(j);
   } else {
     print_text(j, {"algorithm", "strategy", "status", "stop_reason", "plan", "length", "optimal", "lower_bound",
-                   "lower_bound_method", "upper_bounds", "nodes_expanded", "peak_memory_mb", "seconds", "verified", "note"});
+                   "lower_bound_method", "upper_bounds", "nodes_expanded", "peak_memory_mb", "seconds", "verified", "lost", "note"});
   }
   return code;
 }
@@ -116,6 +119,7 @@ void add_collect(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
   add_model_options(cmd, o->model);
+  add_goal_options(cmd, o->goal);
   add_limit_options(cmd, o->limits);
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_option("--plan-out", o->plan_out, "Write the plan (one line of move letters) to this file");

@@ -22,7 +22,7 @@ struct InfoOptions {
 // Text output prints these first, in this order.
 const std::vector<std::string> display_order = {
     "world",      "dimensions",    "width",          "height",         "layers",     "free_cells",
-    "obstacle_cells", "components", "holes", "largest_component", "particles", "targets",    "diameter",
+    "obstacle_cells", "components", "holes", "largest_component", "particles", "targets", "exits", "sensitive_cells", "diameter",
     "diameter_exact", "diameter_upper", "designated", "metadata"};
 
 nlohmann::json info_json(const InfoOptions& o, const World& w) {
@@ -43,6 +43,8 @@ nlohmann::json info_json(const InfoOptions& o, const World& w) {
   j["particles"] = w.particles().size();  // kept for scripts: the count, as `particle_count`
   j["particle_count"] = w.particles().size();
   j["targets"] = w.targets().size();
+  j["exits"] = w.exits().size();
+  j["sensitive_cells"] = w.sensitive_cells().size();
   j["diameter"] = s.diameter;
   j["diameter_exact"] = s.diameter_exact;
   j["diameter_upper"] = s.diameter_upper;

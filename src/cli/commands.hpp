@@ -30,6 +30,8 @@ void add_check(CLI::App& app, Runner& run);
 void add_collect(CLI::App& app, Runner& run);
 /// `tiltlab reduce`: 3SAT -> full-tilt gadget worlds and their verification (cmd_reduce.cpp).
 void add_reduce(CLI::App& app, Runner& run);
+/// `tiltlab repair`: fewest virtual walls that make the world collectable (cmd_repair.cpp).
+void add_repair(CLI::App& app, Runner& run);
 /// `tiltlab bench`, `bench merge|sbatch|report`: sweeps over many worlds (cmd_bench.cpp).
 void add_bench(CLI::App& app, Runner& run);
 

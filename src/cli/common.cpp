@@ -3,11 +3,13 @@
 #include "cli/common.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 
+#include "tilt/core/goal.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/outcome_json.hpp"
 #include "tilt/geometry/wkt.hpp"
@@ -74,6 +76,23 @@ void add_model_options(CLI::App* cmd, ModelOptions& o) {
                   "Particle size: small (merge) or large (block each other); default: the world's '; model' line, else small")
       ->check(CLI::IsMember({"small", "large"}));
   cmd->add_flag("--no-sticky", o.no_sticky, "Large particles: target cells do not absorb particles");
+}
+
+std::size_t GoalOptions::loss() const {
+  if (allow_loss.empty()) return 0;
+  if (allow_loss == "all") return any_loss;
+  std::size_t k = 0;
+  const auto* end = allow_loss.data() + allow_loss.size();
+  const auto [p, ec] = std::from_chars(allow_loss.data(), end, k);
+  if (ec != std::errc() || p != end || k == any_loss)
+    throw InputError("--allow-loss", 0, 0, "expected a number of particles or 'all', got '" + allow_loss + "'");
+  return k;
+}
+
+void add_goal_options(CLI::App* cmd, GoalOptions& o) {
+  cmd->add_option("--allow-loss", o.allow_loss,
+                  "Worlds with exits: allow up to K particles lost (all: any number, at least one remains); default 0");
+  cmd->add_flag("--ignore-sensitive", o.ignore_sensitive, "Worlds with sensitive cells: particles may rest on them");
 }
 
 void add_limit_options(CLI::App* cmd, Limits& limits, std::uint64_t memory_default_mb) {

@@ -42,6 +42,16 @@ struct ModelOptions {
 /// Adds --model, --particles, --no-sticky.
 void add_model_options(CLI::App* cmd, ModelOptions& o);
 
+/// --allow-loss K|all and --ignore-sensitive (SPEC.md "Exits, sensitive cells, losses").
+struct GoalOptions {
+  std::string allow_loss;
+  bool ignore_sensitive = false;
+  /// The goal's loss allowance (any_loss for "all"); throws InputError when malformed.
+  std::size_t loss() const;
+};
+/// Adds --allow-loss and --ignore-sensitive.
+void add_goal_options(CLI::App* cmd, GoalOptions& o);
+
 /// --max-nodes, --max-memory-mb, --max-seconds (0 = unlimited). `memory_default_mb`: the
 /// memory limit the command applies when none is given (0: none), as its help says.
 void add_limit_options(CLI::App* cmd, Limits& limits, std::uint64_t memory_default_mb = 0);

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   tilt::cli::add_collect(app, run);
   tilt::cli::add_reduce(app, run);
   tilt::cli::add_bench(app, run);
+  tilt::cli::add_repair(app, run);
   // An unknown first word is a misspelt command: say so instead of CLI11's generic line.
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -30,6 +30,7 @@ room = world("room.tilt", "#####\n#...#\n#...#\n#####\n")
 split = world("split.tilt", "#####\n#.#.#\n#####\n")
 corridor = world("corridor.tilt", "######\n#oo.T#\n######\n")
 default = os.path.join(source, "instances", "default.tilt")
+exits = world("exits.tilt", "#####\n#..E#\n#X..#\n#####\n")
 cnf = world("s.cnf", "p cnf 3 3\n1 2 3 0\n-1 -2 0\n-3 0\n")
 unsat = world("u.cnf", "p cnf 2 4\n1 2 0\n-1 2 0\n1 -2 0\n-1 -2 0\n")
 
@@ -50,6 +51,15 @@ runs = [
     ("analyze", ["analyze", split], {20}),
     ("analyze", ["analyze", room, "--model", "maximal"], {10, 20}),
     ("analyze", ["analyze", corridor, "--particles", "large"], {10}),
+    ("info", ["info", exits], {0}),
+    ("simulate", ["simulate", exits, "--moves", "rd"], {0}),
+    ("collect", ["collect", exits], {0, 20}),
+    ("collect", ["collect", exits, "--allow-loss", "all", "--ignore-sensitive"], {0}),
+    ("analyze", ["analyze", exits], {10, 20}),
+    ("analyze", ["analyze", exits, "--allow-loss", "1", "--particles", "large"], {10, 20}),
+    ("simulate", ["simulate", exits, "--moves", "rdl", "--slip", "0.2", "--trials", "50"], {0}),
+    ("repair", ["repair", split], {10, 20}),
+    ("repair", ["repair", exits, "--max-walls", "1"], {10, 20}),
 ]
 for extra in sorted(f for f in os.listdir(schemas_dir) if f.endswith(".runs.json")):
     with open(os.path.join(schemas_dir, extra)) as f:

@@ -1,6 +1,7 @@
 // Differential test: the fast engine against the independent reference simulator on
 // seeded random worlds and plans, comparing the configuration after every command, in
-// 2D and 3D, for all four models, with and without sticky targets.
+// 2D and 3D, for all four models, with and without sticky targets, exits (losses counted
+// by initial particle) and sensitive cells.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -23,6 +24,8 @@ struct Case {
   int layers;
   double targets;
   double particles;
+  double exits = 0.0;
+  double sensitive = 0.0;
 };
 
 void run_differential(std::uint64_t seed, int worlds, const Case& c) {
@@ -33,6 +36,8 @@ void run_differential(std::uint64_t seed, int worlds, const Case& c) {
   opt.max_layers = c.layers;
   opt.target_density = c.targets;
   opt.particle_density = c.particles;
+  opt.exit_density = c.exits;
+  opt.sensitive_density = c.sensitive;
   for (int k = 0; k < worlds; ++k) {
     opt.obstacle_density = std::uniform_real_distribution<double>(0.0, 0.5)(rng);
     const World world = test::random_world(rng, opt);
@@ -42,26 +47,47 @@ void run_differential(std::uint64_t seed, int worlds, const Case& c) {
         const Model model{move, size, c.targets > 0};
         const Engine engine(world, model);
         checkers::ReferenceSimulator ref(world, model);
-        std::size_t absorbed = 0;
-        Bitset config = engine.start(&absorbed);
+        std::size_t absorbed = 0, lost_cells = 0;
+        Bitset config = engine.start(&absorbed, &lost_cells);
         ASSERT_EQ(cells_of(world, config), ref.occupied_cells()) << "seed " << seed << " world " << k;
+        ASSERT_EQ(lost_cells, ref.lost()) << "seed " << seed << " world " << k;
+        // apply_counted keeps how many initial particles each cell holds.
+        Bitset counted = config;
+        std::vector<std::uint32_t> count(static_cast<std::size_t>(world.grid_size()), 0);
+        counted.for_each([&](std::size_t i) { count[i] = 1; });
+        std::size_t lost = lost_cells, counted_delivered = absorbed;
         // Follow one particle's identity with track().
         const auto& init = world.particles();
         const std::size_t who = std::uniform_int_distribution<std::size_t>(0, init.size() - 1)(rng);
-        std::int32_t tracked = ref.particles()[who].delivered ? no_cell : init[who];
+        std::int32_t tracked = ref.particles()[who].active() ? init[who] : no_cell;
         for (std::size_t step = 0; step < plan.size(); ++step) {
           if (tracked != no_cell) tracked = engine.track(config, tracked, plan[step]);
-          absorbed += engine.apply(config, plan[step]);
+          absorbed += engine.apply(config, plan[step], &lost_cells);
+          lost += engine.apply_counted(counted, count, plan[step], &counted_delivered);
           ref.apply(plan[step]);
           ASSERT_EQ(cells_of(world, config), ref.occupied_cells())
               << "seed " << seed << " world " << k << " model " << to_string(move) << "+" << to_string(size)
               << " step " << step << " plan " << to_string(plan);
           ASSERT_EQ(absorbed, ref.delivered()) << "seed " << seed << " world " << k;
+          ASSERT_EQ(counted, config) << "seed " << seed << " world " << k << " step " << step;
+          ASSERT_EQ(counted_delivered, absorbed) << "seed " << seed << " world " << k;
+          ASSERT_EQ(lost, ref.lost()) << "seed " << seed << " world " << k << " step " << step;
           if (size == ParticleSize::Large) {
-            const auto& p = ref.particles()[who];
-            ASSERT_EQ(tracked, p.delivered ? no_cell : world.index(p.cell))
-                << "seed " << seed << " world " << k << " step " << step;
+            ASSERT_EQ(lost_cells, ref.lost()) << "seed " << seed << " world " << k;
           }
+          // Every initial particle is somewhere, delivered or lost.
+          std::size_t held = 0;
+          counted.for_each([&](std::size_t i) { held += count[i]; });
+          ASSERT_EQ(held + lost + counted_delivered, init.size()) << "seed " << seed << " world " << k;
+          const auto& p = ref.particles()[who];
+          ASSERT_EQ(tracked, p.active() ? world.index(p.cell) : no_cell)
+                << "seed " << seed << " world " << k << " step " << step;
+          Bitset resting = config;
+          resting &= world.sensitive_mask();
+          const auto ref_cells = ref.occupied_cells();
+          ASSERT_EQ(resting.any(), std::any_of(ref_cells.begin(), ref_cells.end(), [&](const Cell& r) {
+                      return world.kind(world.index(r)) == CellKind::Sensitive;
+                    })) << "seed " << seed << " world " << k;
           ASSERT_EQ(engine.collected(config), ref.collected()) << "seed " << seed << " world " << k;
         }
       }
@@ -74,6 +100,12 @@ TEST(EngineDifferential, TwoDimensionalPartial) { run_differential(2, 300, {1, 0
 TEST(EngineDifferential, TwoDimensionalStickyTargets) { run_differential(3, 300, {1, 0.1, 0.6}); }
 TEST(EngineDifferential, ThreeDimensional) { run_differential(4, 200, {3, 0.0, 0.5}); }
 TEST(EngineDifferential, ThreeDimensionalStickyTargets) { run_differential(5, 200, {3, 0.1, 0.6}); }
+// Exits and sensitive cells: 1,300 worlds x 4 models.
+TEST(EngineDifferential, TwoDimensionalExits) { run_differential(6, 300, {1, 0.0, 1.0, 0.06, 0.0}); }
+TEST(EngineDifferential, TwoDimensionalExitsSensitive) { run_differential(7, 300, {1, 0.0, 0.5, 0.08, 0.1}); }
+TEST(EngineDifferential, TwoDimensionalExitsStickyTargets) { run_differential(8, 300, {1, 0.1, 0.7, 0.06, 0.05}); }
+TEST(EngineDifferential, ThreeDimensionalExits) { run_differential(9, 200, {3, 0.0, 0.6, 0.05, 0.1}); }
+TEST(EngineDifferential, ThreeDimensionalExitsStickyTargets) { run_differential(10, 200, {3, 0.1, 0.6, 0.05, 0.05}); }
 
 }  // namespace
 }  // namespace tilt

@@ -63,7 +63,7 @@ TEST(TiltFormat, ErrorsAreLocated) {
     io::parse_tilt("...\n.?.\n", "e.tilt");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.located(), "e.tilt:2:2: unknown character '?' (expected # . o T * or ; comment)");
+    EXPECT_EQ(e.located(), "e.tilt:2:2: unknown character '?' (expected # . o T * E X or ; comment)");
   }
   EXPECT_THROW(io::parse_tilt("", "e.tilt"), InputError);
   EXPECT_THROW(io::parse_tilt("###\n", "e.tilt"), InputError);
@@ -76,7 +76,18 @@ TEST(TiltFormat, RoundTripsRandomWorlds) {
     o.max_layers = seed % 3 == 0 ? 3 : 1;
     o.particle_density = seed % 2 ? 1.0 : 0.4;
     o.target_density = seed % 4 == 1 ? 0.2 : 0.0;
+    o.exit_density = seed % 6 == 2 ? 0.15 : 0.0;
+    o.sensitive_density = seed % 6 == 2 ? 0.15 : 0.0;
     World w = test::random_world(rng, o);
+    // .tilt marks no particle on an exit or sensitive cell: keep the others (or the default).
+    if (o.exit_density > 0 && w.particles() != w.default_particles()) {
+      std::vector<std::int32_t> keep;
+      for (auto p : w.particles())
+        if (!w.is_exit(p) && !w.is_sensitive(p)) keep.push_back(p);
+      if (keep.empty()) keep = w.default_particles();
+      if (keep.empty()) continue;
+      w.set_particles(keep);
+    }
     if (seed % 5 == 0) w.set_designated(w.particles().front());
     if (seed % 7 == 0) w.add_metadata("seed", std::to_string(seed));
     const std::string text = io::format_tilt(w);
@@ -84,6 +95,35 @@ TEST(TiltFormat, RoundTripsRandomWorlds) {
     ASSERT_TRUE(same_world(w, back)) << "seed " << seed << "\n" << text;
     EXPECT_EQ(io::format_tilt(back), text) << "seed " << seed;
   }
+}
+
+TEST(TiltFormat, ExitsAndSensitiveCells) {
+  // No o/*: every free cell except the exit holds a particle (sensitive cells included).
+  const World w = io::parse_tilt("#####\n#..E#\n#X.T#\n#####\n", "e.tilt");
+  ASSERT_EQ(w.exits().size(), 1u);
+  EXPECT_EQ(w.cell(w.exits()[0]), (Cell{3, 1, 0}));
+  EXPECT_TRUE(w.is_exit(w.index(3, 1)));
+  ASSERT_EQ(w.sensitive_cells().size(), 1u);
+  EXPECT_TRUE(w.is_sensitive(w.index(1, 2)));
+  EXPECT_TRUE(w.is_free(w.index(1, 2)));
+  EXPECT_EQ(w.free_count(), 6);
+  EXPECT_EQ(w.particles().size(), 5u);
+  EXPECT_EQ(w.particles(), w.default_particles());
+  EXPECT_EQ(io::format_tilt(w), "#####\n#..E#\n#X.T#\n#####\n");
+  // Marked particles: exits and sensitive cells keep their letters.
+  const World m = io::parse_tilt("o.E\nX..\n", "m.tilt");
+  EXPECT_EQ(m.particles().size(), 1u);
+  EXPECT_EQ(io::format_tilt(m), "o.E\nX..\n");
+  // The paper's default with a particle on an exit: lost before the first move.
+  const Engine e(m, Model{});
+  World full = m;
+  full.set_particles(full.free_cells());
+  std::size_t lost = 0;
+  EXPECT_EQ(e.start(nullptr, &lost).count(), 1u);
+  EXPECT_EQ(lost, 0u);
+  const Engine ef(full, Model{});
+  EXPECT_EQ(ef.start(nullptr, &lost).count(), 5u);
+  EXPECT_EQ(lost, 1u);
 }
 
 TEST(MapFormat, ReadsHeaderCrlfAndSwampWater) {

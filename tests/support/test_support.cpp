@@ -47,6 +47,14 @@ World random_world(std::mt19937_64& rng, const RandomWorldOptions& o) {
     if (free.empty()) continue;
     for (auto i : free)
       if (u(rng) < o.target_density) kinds[static_cast<std::size_t>(i)] = CellKind::Target;
+    // Drawn only when asked for, so that older tests keep their random sequences.
+    auto mark = [&](double density, CellKind kind) {
+      if (density <= 0) return;
+      for (auto i : free)
+        if (kinds[static_cast<std::size_t>(i)] == CellKind::Free && u(rng) < density) kinds[static_cast<std::size_t>(i)] = kind;
+    };
+    mark(o.exit_density, CellKind::Exit);
+    mark(o.sensitive_density, CellKind::Sensitive);
     std::vector<std::int32_t> particles;
     for (auto i : free)
       if (u(rng) < o.particle_density) particles.push_back(i);

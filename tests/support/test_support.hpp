@@ -17,6 +17,8 @@ struct RandomWorldOptions {
   double obstacle_density = 0.3;
   double particle_density = 1.0;  ///< fraction of free cells with a particle (>= 1 cell)
   double target_density = 0.0;    ///< fraction of free cells that are targets
+  double exit_density = 0.0;      ///< fraction of the other free cells that are exits
+  double sensitive_density = 0.0; ///< fraction of the remaining free cells that are sensitive
   bool connected = false;         ///< keep only the largest component of free space
 };
 

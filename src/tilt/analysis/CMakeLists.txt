@@ -5,6 +5,7 @@ add_library(tilt_analysis
   verdict.cpp
   pair_graph.cpp
   decide.cpp
+  constrained_search.cpp
 )
 target_include_directories(tilt_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_analysis PUBLIC tilt_core PRIVATE Boost::boost)

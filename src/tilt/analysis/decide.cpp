@@ -1,8 +1,12 @@
 #include "tilt/analysis/decide.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "checkers/plan_validator.hpp"
+#include "tilt/analysis/constrained_search.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/core/input_error.hpp"
 #include "tilt/core/outcome_json.hpp"
 
 namespace tilt::analysis {
@@ -16,22 +20,75 @@ const char* answer_word(Verdict v) {
   return "unknown";
 }
 
-Decision decide(const World& world, const Model& model, const Budget& budget) {
+namespace {
+
+std::string cell_words(const World& w, std::int32_t i) {
+  const Cell c = w.cell(i);
+  std::string s = "(" + std::to_string(c.x) + "," + std::to_string(c.y);
+  if (w.dimensions() == 3) s += "," + std::to_string(c.z);
+  return s + ")";
+}
+
+// Exits or sensitive cells: an unmergeable pair, else the constrained search.
+Analysis analyze_constrained(const World& world, const Model& model, const Limits& limits, const Goal& goal) {
+  const Deadline clock(0);
+  const Engine engine(world, model);
+  Analysis a;
+  a.facts.free_cells = world.free_count();
+  a.facts.particles = static_cast<std::int32_t>(world.particles().size());
+  const bool avoid = !world.sensitive_cells().empty() && !goal.ignore_sensitive;
+  if (const auto pair = unmergeable_pair(engine, goal)) {
+    a.verdict = Verdict::NotCollectable;
+    a.reason = Reason::UnmergeablePair;
+    a.witness_cells = {pair->first, pair->second};
+    a.explanation = "the particles at " + cell_words(world, pair->first) + " and " + cell_words(world, pair->second) +
+                    " cannot merge by commands that lose neither of them" +
+                    (avoid ? " and leave neither on a sensitive cell" : "") +
+                    " (no loss allowed), so the swarm cannot be collected";
+    a.facts.seconds = clock.elapsed();
+    return a;
+  }
+  const auto c = constrained_collect(engine, goal, limits);
+  a.facts.configurations = c.nodes;
+  using S = ConstrainedResult::Status;
+  if (c.status == S::Found) {
+    a.verdict = Verdict::Collectable;
+    a.reason = c.plan.empty() ? Reason::AlreadyCollected : Reason::Found;
+    a.plan = c.plan;
+    a.explanation = "a collecting plan of " + std::to_string(c.plan.size()) +
+                    " commands honours the loss allowance" + (avoid ? " and the sensitive cells" : "") +
+                    " (shortest, breadth-first under the constraints)";
+  } else if (c.status == S::Infeasible) {
+    a.verdict = Verdict::NotCollectable;
+    a.reason = Reason::Exhausted;
+    a.witness_cells = c.witness_cells;
+    a.explanation = c.explanation;
+  } else {
+    a.explanation = "a limit stopped the search under the constraints (" + std::string(to_string(c.stop_reason)) + ")";
+  }
+  a.facts.seconds = clock.elapsed();
+  return a;
+}
+
+}  // namespace
+
+Decision decide(const World& world, const Model& model, const Budget& budget, const Goal& goal) {
   const Budget::Scope scope(budget);
   Decision d;
   d.limits = budget.stage();
   if (!d.limits.max_memory_mb) d.limits.max_memory_mb = default_memory_mb;
-  d.analysis = analyze(world, model, d.limits);
+  if (goal.allow_loss && world.exits().empty()) throw InputError("--allow-loss", 0, 0, "the world has no exit cells");
+  d.analysis = constrained(world, goal) ? analyze_constrained(world, model, d.limits, goal) : analyze(world, model, d.limits);
   d.model = model;
   d.sticky = model.sticky && model.large() && !world.targets().empty();
   const Analysis& a = d.analysis;
   if (a.plan) {
-    const auto v = checkers::validate(world, model, *a.plan, Goal{});
+    const auto v = checkers::validate(world, model, *a.plan, goal);
     if (!v.ok) throw std::runtime_error("the analysis found a plan that the validator rejects: " + v.reason);
     d.verified = true;
     d.add_upper_bound(a.plan->size(), "configuration_search");
   }
-  if (a.facts.merge_lower_bound && *a.facts.merge_lower_bound > 0)
+  if (a.facts.merge_lower_bound && *a.facts.merge_lower_bound > 0 && !constrained(world, goal))
     d.raise_lower_bound(static_cast<std::uint64_t>(*a.facts.merge_lower_bound), "pair_merge_distance");
   if (a.verdict == Verdict::Unknown) {
     StopReason why = StopReason::Memory;  // the pair graph or the search outgrew the memory limit

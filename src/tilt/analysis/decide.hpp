@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tilt/analysis/verdict.hpp"
+#include "tilt/core/goal.hpp"
 #include "tilt/core/limits.hpp"
 #include "tilt/core/outcome.hpp"
 
@@ -31,9 +32,12 @@ struct Decision : Outcome {
 const char* answer_word(Verdict v);
 
 /// Decides whether the world's particles can be collected under `model` within `budget`
-/// (a budget without a memory limit gets default_memory_mb). Throws std::runtime_error if
-/// a plan found fails the independent validator (a bug).
-Decision decide(const World& world, const Model& model, const Budget& budget);
+/// (a budget without a memory limit gets default_memory_mb). `goal` carries the loss
+/// allowance and whether sensitive cells are ignored: in a world with exits or sensitive
+/// cells (constrained_search.hpp) the answer is "collectable under them", decided by an
+/// unmergeable pair (small particles, no loss allowed) or the constrained search. Throws
+/// std::runtime_error if a plan found fails the independent validator (a bug).
+Decision decide(const World& world, const Model& model, const Budget& budget, const Goal& goal = {});
 
 /// The decision in the JSON vocabulary (without `world`).
 nlohmann::json to_json(const Decision& d, const World& world);

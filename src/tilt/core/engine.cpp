@@ -39,7 +39,7 @@ void masked_shift(std::uint64_t* w, const std::uint64_t* m, std::size_t n, std::
 // particles along d is resolved once (it moves iff the cell beyond its front is free and
 // empty); a particle that reaches an already resolved one adopts its answer. Cost is
 // proportional to the particles plus n/64 words, not to the free cells.
-std::size_t large_discrete_sparse(const World& world, Bitset& config, Direction d, bool sticky) {
+std::size_t large_discrete_sparse(const World& world, Bitset& config, Direction d, bool sticky, std::size_t* lost) {
   const std::size_t nw = config.word_count();
   thread_local std::vector<std::uint64_t> decided, moves;
   thread_local std::vector<std::int32_t> run, movers;
@@ -85,19 +85,34 @@ std::size_t large_discrete_sparse(const World& world, Bitset& config, Direction 
   for (const auto r : movers) config.reset(static_cast<std::size_t>(r));
   std::size_t absorbed = 0;
   const Bitset& target = world.target_mask();
+  const Bitset& exit = world.exit_mask();
   for (const auto r : movers) {
     const auto a = static_cast<std::size_t>(world.neighbour(r, d));
-    if (sticky && target.test(a))
+    if (exit.test(a)) {
+      if (lost) ++*lost;
+    } else if (sticky && target.test(a)) {
       ++absorbed;
-    else
+    } else {
       config.set(a);
+    }
   }
   return absorbed;
 }
 
+
+// Clears the occupied exit cells of `config` and adds their number to `lost`.
+void drop_exits(const World& world, Bitset& config, std::size_t* lost) {
+  if (lost) {
+    Bitset on = config;
+    on &= world.exit_mask();
+    *lost += on.count();
+  }
+  config.and_not(world.exit_mask());
+}
+
 }  // namespace
 
-Engine::Engine(const World& world, Model model) : world_(&world), model_(model) {
+Engine::Engine(const World& world, Model model) : world_(&world), model_(model), has_exits_(!world.exits().empty()) {
   if (!model_.large() || world.targets().empty()) model_.sticky = false;
   const auto n = static_cast<std::size_t>(world.grid_size());
   const std::int64_t w = world.width(), plane = std::int64_t{world.width()} * world.height();
@@ -114,18 +129,23 @@ Engine::Engine(const World& world, Model model) : world_(&world), model_(model) 
       if (world.neighbour(i, d) != no_cell) continue;
       const auto id = static_cast<std::int32_t>(seg_begin_[k].size());
       seg_begin_[k].push_back(static_cast<std::int32_t>(seg_cells_[k].size()));
+      // A slide stops at the first exit on its way (the particle is lost there).
+      std::int32_t stop = i;
       for (std::int32_t c = i; c != no_cell; c = world.neighbour(c, opposite(d))) {
         seg_cells_[k].push_back(c);
         seg_of_[k][static_cast<std::size_t>(c)] = id;
-        stop_[k][static_cast<std::size_t>(c)] = i;
+        if (world.is_exit(c)) stop = c;
+        stop_[k][static_cast<std::size_t>(c)] = stop;
       }
     }
     seg_begin_[k].push_back(static_cast<std::int32_t>(seg_cells_[k].size()));
   }
 }
 
-Bitset Engine::start(std::size_t* delivered) const {
+Bitset Engine::start(std::size_t* delivered, std::size_t* lost) const {
   Bitset b = world_->initial();
+  if (lost) *lost = 0;
+  drop_exits(*world_, b, lost);
   std::size_t absorbed = 0;
   if (model_.sticky) {
     const auto before = b.count();
@@ -136,19 +156,44 @@ Bitset Engine::start(std::size_t* delivered) const {
   return b;
 }
 
-std::size_t Engine::apply(Bitset& config, Direction d) const {
-  if (model_.large()) return apply_large(config, d);
+std::size_t Engine::apply(Bitset& config, Direction d, std::size_t* lost) const {
+  if (model_.large()) return apply_large(config, d, lost);
   if (model_.maximal())
     apply_small_maximal(config, d);
   else
     apply_small_discrete(config, d);
+  if (has_exits_) drop_exits(*world_, config, lost);
   return 0;
 }
 
-std::size_t Engine::apply(Bitset& config, const Plan& plan) const {
+std::size_t Engine::apply(Bitset& config, const Plan& plan, std::size_t* lost) const {
   std::size_t absorbed = 0;
-  for (auto d : plan) absorbed += apply(config, d);
+  for (auto d : plan) absorbed += apply(config, d, lost);
   return absorbed;
+}
+
+std::size_t Engine::apply_counted(Bitset& config, std::vector<std::uint32_t>& count, Direction d,
+                                  std::size_t* delivered) const {
+  std::size_t lost = 0;
+  if (model_.large()) {  // one particle per cell: counts stay 1
+    const std::size_t got = apply(config, d, &lost);
+    if (delivered) *delivered += got;
+    std::fill(count.begin(), count.end(), 0);
+    config.for_each([&](std::size_t i) { count[i] = 1; });
+    return lost;
+  }
+  // Small particles move independently: follow each occupied cell, adding up counts.
+  std::vector<std::uint32_t> next(count.size(), 0);
+  config.for_each([&](std::size_t i) {
+    const auto j = track(config, static_cast<std::int32_t>(i), d);
+    if (j == no_cell)
+      lost += count[i];
+    else
+      next[static_cast<std::size_t>(j)] += count[i];
+  });
+  apply(config, d);
+  count = std::move(next);
+  return lost;
 }
 
 void Engine::apply_small_discrete(Bitset& config, Direction d) const {
@@ -164,32 +209,40 @@ void Engine::apply_small_maximal(Bitset& config, Direction d) const {
   config = std::move(out);
 }
 
-std::size_t Engine::apply_large(Bitset& config, Direction d) const {
-  if (!model_.maximal()) return large_discrete_sparse(*world_, config, d, model_.sticky);
+std::size_t Engine::apply_large(Bitset& config, Direction d, std::size_t* lost) const {
+  if (!model_.maximal()) return large_discrete_sparse(*world_, config, d, model_.sticky, lost);
   const auto k = static_cast<std::size_t>(d);
   const auto& cells = seg_cells_[k];
   const auto& begin = seg_begin_[k];
   const bool sticky = model_.sticky;
   const Bitset& target = world_->target_mask();
+  const Bitset& exit = world_->exit_mask();
   std::size_t absorbed = 0;
   const std::size_t segments = begin.size() - 1;
   for (std::size_t s = 0; s < segments; ++s) {
     const auto* c = cells.data() + begin[s];
     const auto len = static_cast<std::size_t>(begin[s + 1] - begin[s]);
     if (len < 2) continue;  // a lone cell cannot move anything
-    // Maximal: pack at the far end; behind the frontmost target every particle is absorbed.
+    // Maximal: pack at the far end; behind the frontmost absorbing cell (sticky target or
+    // exit) every particle slides into the nearest one ahead of it.
     std::size_t dest = 0;
-    bool absorbing = false;
+    enum { None, Deliver, Lose } absorbing = None;
     for (std::size_t p = 0; p < len; ++p) {
       const auto cell = static_cast<std::size_t>(c[p]);
+      if (has_exits_ && exit.test(cell)) {
+        absorbing = Lose;
+        continue;
+      }
       if (sticky && target.test(cell)) {
-        absorbing = true;
+        absorbing = Deliver;
         continue;
       }
       if (!config.test(cell)) continue;
       config.reset(cell);
-      if (absorbing) {
+      if (absorbing == Deliver) {
         ++absorbed;
+      } else if (absorbing == Lose) {
+        if (lost) ++*lost;
       } else {
         config.set(static_cast<std::size_t>(c[dest++]));
       }
@@ -200,19 +253,24 @@ std::size_t Engine::apply_large(Bitset& config, Direction d) const {
 
 std::int32_t Engine::track(const Bitset& before, std::int32_t i, Direction d) const {
   if (!model_.large()) {
-    if (model_.maximal()) return slide(i, d);
-    const auto j = world_->neighbour(i, d);
-    return j == no_cell ? i : j;
+    std::int32_t j = model_.maximal() ? slide(i, d) : world_->neighbour(i, d);
+    if (j == no_cell) j = i;
+    return world_->is_exit(j) ? no_cell : j;
   }
   const auto k = static_cast<std::size_t>(d);
   const auto s = static_cast<std::size_t>(seg_of_[k][static_cast<std::size_t>(i)]);
   const auto* c = seg_cells_[k].data() + seg_begin_[k][s];
   const auto len = static_cast<std::size_t>(seg_begin_[k][s + 1] - seg_begin_[k][s]);
   const Bitset& target = world_->target_mask();
+  const Bitset& exit = world_->exit_mask();
+  auto absorbs = [&](std::int32_t cell) {
+    const auto u = static_cast<std::size_t>(cell);
+    return exit.test(u) || (model_.sticky && target.test(u));
+  };
   if (model_.maximal()) {
     std::size_t dest = 0;
     for (std::size_t p = 0; p < len; ++p) {
-      if (model_.sticky && target.test(static_cast<std::size_t>(c[p]))) return no_cell;  // i is behind it
+      if (absorbs(c[p])) return no_cell;  // i is behind it
       if (c[p] == i) return c[dest];
       if (before.test(static_cast<std::size_t>(c[p]))) ++dest;
     }
@@ -222,7 +280,7 @@ std::int32_t Engine::track(const Bitset& before, std::int32_t i, Direction d) co
   for (std::size_t p = 0; p < len; ++p) {
     if (c[p] == i) {
       if (!moving) return i;
-      return (model_.sticky && target.test(static_cast<std::size_t>(c[p - 1]))) ? no_cell : c[p - 1];
+      return absorbs(c[p - 1]) ? no_cell : c[p - 1];
     }
     if (!before.test(static_cast<std::size_t>(c[p]))) moving = true;
   }
@@ -232,7 +290,8 @@ std::int32_t Engine::track(const Bitset& before, std::int32_t i, Direction d) co
 bool Engine::collected(const Bitset& config) const {
   if (model_.sticky) return !config.any();
   const std::size_t count = config.count();
-  if (count <= 1) return true;
+  if (count == 0) return !has_exits_;  // all lost is no collection
+  if (count == 1) return true;
   if (!model_.large()) return false;
   // Large particles: one connected component of occupied cells.
   std::vector<std::int32_t> stack{static_cast<std::int32_t>(config.first())};

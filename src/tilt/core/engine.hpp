@@ -5,7 +5,7 @@
 // stop cell. Large particles, discrete: each run of particles along the command is resolved
 // once from the occupied cells (it moves iff the cell beyond its front is empty); maximal:
 // one pass over the obstacle-free segments, packing each at its far end. Sticky targets
-// absorb particles as they enter.
+// absorb (deliver) particles as they enter; exit cells absorb (lose) them in every model.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -30,30 +30,44 @@ class Engine {
   /// Whether target cells absorb particles.
   bool sticky() const { return model_.sticky; }
 
+  /// Whether the world has exit cells.
+  bool has_exits() const { return has_exits_; }
+
   /// The starting configuration: the world's particles, minus those a sticky target
-  /// delivers before the first move; `delivered` (optional) receives their number.
-  Bitset start(std::size_t* delivered = nullptr) const;
-  /// Applies one command in place; returns the number of particles absorbed by it.
-  std::size_t apply(Bitset& config, Direction d) const;
-  /// Applies a plan in place; returns the number of particles absorbed.
-  std::size_t apply(Bitset& config, const Plan& plan) const;
+  /// delivers and those an exit loses before the first move; `delivered` and `lost`
+  /// (optional) receive their numbers.
+  Bitset start(std::size_t* delivered = nullptr, std::size_t* lost = nullptr) const;
+  /// Applies one command in place; returns the number of particles delivered by it and
+  /// adds to `lost` (optional) the number of occupied cells lost through exits.
+  std::size_t apply(Bitset& config, Direction d, std::size_t* lost = nullptr) const;
+  /// Applies a plan in place; returns the number of particles delivered (`lost` as above).
+  std::size_t apply(Bitset& config, const Plan& plan, std::size_t* lost = nullptr) const;
+  /// Applies one command keeping, per grid cell, how many initial particles it holds
+  /// (`count`, indexed by grid cell; merged small particles add up). Returns the number of
+  /// initial particles lost through exits; `delivered` (optional) is added to.
+  std::size_t apply_counted(Bitset& config, std::vector<std::uint32_t>& count, Direction d,
+                            std::size_t* delivered = nullptr) const;
   /// Where the particle at cell `i` of `before` is after command d (large particles keep
-  /// their identity; small ones trivially). Returns no_cell when it is absorbed.
+  /// their identity; small ones trivially). Returns no_cell when it is absorbed (delivered
+  /// or lost).
   std::int32_t track(const Bitset& before, std::int32_t i, Direction d) const;
   /// SPEC.md's goal: small — at most one occupied cell; large — occupied cells connected;
-  /// sticky — no particle left (all delivered).
+  /// sticky — no particle left (all delivered). In a world with exits (not sticky) at
+  /// least one particle must remain. Losses are the caller's to count and bound.
   bool collected(const Bitset& config) const;
 
-  /// Cell where a lone particle at i stops when sliding in direction d (itself if blocked).
+  /// Cell where a lone particle at i stops when sliding in direction d (itself if
+  /// blocked; the first exit on its way when it would cross one — it is lost there).
   std::int32_t slide(std::int32_t i, Direction d) const { return stop_[static_cast<int>(d)][static_cast<std::size_t>(i)]; }
 
  private:
   void apply_small_discrete(Bitset& config, Direction d) const;
   void apply_small_maximal(Bitset& config, Direction d) const;
-  std::size_t apply_large(Bitset& config, Direction d) const;
+  std::size_t apply_large(Bitset& config, Direction d, std::size_t* lost) const;
 
   const World* world_;
   Model model_;
+  bool has_exits_ = false;
   std::array<std::int64_t, 6> shift_{};             // grid index change per direction
   std::array<Bitset, 6> movable_;                   // cells whose neighbour in d is free
   std::array<std::vector<std::int32_t>, 6> stop_;   // slide destination per cell

@@ -20,7 +20,14 @@ World::World(int width, int height, int layers, std::vector<CellKind> kinds,
 
 World::World(int width, int height, int layers, std::vector<CellKind> kinds)
     : World(width, height, layers, std::move(kinds), {}) {
-  particles_ = free_;
+  particles_ = default_particles();
+}
+
+std::vector<std::int32_t> World::default_particles() const {
+  std::vector<std::int32_t> cells;
+  for (auto i : free_)
+    if (!is_exit(i)) cells.push_back(i);
+  return cells;
 }
 
 void World::build() {
@@ -28,6 +35,8 @@ void World::build() {
   dense_.assign(n, no_cell);
   free_mask_ = Bitset(n);
   target_mask_ = Bitset(n);
+  exit_mask_ = Bitset(n);
+  sensitive_mask_ = Bitset(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (kinds_[i] == CellKind::Obstacle) continue;
     dense_[i] = static_cast<std::int32_t>(free_.size());
@@ -36,6 +45,12 @@ void World::build() {
     if (kinds_[i] == CellKind::Target) {
       targets_.push_back(static_cast<std::int32_t>(i));
       target_mask_.set(i);
+    } else if (kinds_[i] == CellKind::Exit) {
+      exits_.push_back(static_cast<std::int32_t>(i));
+      exit_mask_.set(i);
+    } else if (kinds_[i] == CellKind::Sensitive) {
+      sensitive_.push_back(static_cast<std::int32_t>(i));
+      sensitive_mask_.set(i);
     }
   }
   for (auto d : all_directions) {

@@ -26,8 +26,10 @@ struct Cell {
   }
 };
 
-/// What a grid cell is.
-enum class CellKind : std::uint8_t { Obstacle, Free, Target };
+/// What a grid cell is. Exit and Sensitive cells are free (SPEC.md "Exits, sensitive
+/// cells, losses"): a particle entering an exit is lost; no particle may rest on a
+/// sensitive cell unless the goal ignores them.
+enum class CellKind : std::uint8_t { Obstacle, Free, Target, Exit, Sensitive };
 
 /// Sentinel for "no cell" (obstacle or outside the grid).
 inline constexpr std::int32_t no_cell = -1;
@@ -43,7 +45,7 @@ class World {
   /// std::invalid_argument on inconsistent input (the io readers check first).
   World(int width, int height, int layers, std::vector<CellKind> kinds,
         std::vector<std::int32_t> particles);
-  /// Same, with every free cell holding a particle (the paper's setting).
+  /// Same, with every free cell except exits holding a particle (the paper's setting).
   World(int width, int height, int layers, std::vector<CellKind> kinds);
 
   int width() const { return width_; }
@@ -70,6 +72,10 @@ class World {
   bool is_free(std::int32_t i) const { return kinds_[static_cast<std::size_t>(i)] != CellKind::Obstacle; }
   /// Target cell?
   bool is_target(std::int32_t i) const { return kinds_[static_cast<std::size_t>(i)] == CellKind::Target; }
+  /// Exit cell?
+  bool is_exit(std::int32_t i) const { return kinds_[static_cast<std::size_t>(i)] == CellKind::Exit; }
+  /// Sensitive cell?
+  bool is_sensitive(std::int32_t i) const { return kinds_[static_cast<std::size_t>(i)] == CellKind::Sensitive; }
   /// Grid index of the free neighbour in direction d, or no_cell (obstacle/outside).
   std::int32_t neighbour(std::int32_t i, Direction d) const {
     return neighbour_[static_cast<std::size_t>(d)][static_cast<std::size_t>(i)];
@@ -83,6 +89,14 @@ class World {
   std::int32_t dense(std::int32_t i) const { return dense_[static_cast<std::size_t>(i)]; }
   /// Target cells, increasing grid index.
   const std::vector<std::int32_t>& targets() const { return targets_; }
+  /// Exit cells, increasing grid index.
+  const std::vector<std::int32_t>& exits() const { return exits_; }
+  /// Sensitive cells, increasing grid index.
+  const std::vector<std::int32_t>& sensitive_cells() const { return sensitive_; }
+  /// Bitset of exit cells.
+  const Bitset& exit_mask() const { return exit_mask_; }
+  /// Bitset of sensitive cells.
+  const Bitset& sensitive_mask() const { return sensitive_mask_; }
   /// Bitset of free cells.
   const Bitset& free_mask() const { return free_mask_; }
   /// Bitset of target cells.
@@ -90,6 +104,8 @@ class World {
 
   /// Initially occupied cells, increasing grid index.
   const std::vector<std::int32_t>& particles() const { return particles_; }
+  /// The particles of the paper's setting: every free cell except exits.
+  std::vector<std::int32_t> default_particles() const;
   /// The initial configuration as a bitset.
   Bitset initial() const;
   /// Replaces the initial particles (cells must be free).
@@ -110,9 +126,9 @@ class World {
 
   int width_, height_, layers_, dimensions_;
   std::vector<CellKind> kinds_;
-  std::vector<std::int32_t> free_, dense_, targets_, particles_;
+  std::vector<std::int32_t> free_, dense_, targets_, exits_, sensitive_, particles_;
   std::array<std::vector<std::int32_t>, 6> neighbour_;
-  Bitset free_mask_, target_mask_;
+  Bitset free_mask_, target_mask_, exit_mask_, sensitive_mask_;
   std::optional<std::int32_t> designated_;
   std::vector<std::pair<std::string, std::string>> metadata_;
 };

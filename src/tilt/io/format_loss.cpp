@@ -4,7 +4,23 @@ namespace tilt::io {
 
 std::vector<std::string> format_losses(const World& w, Format format) {
   std::vector<std::string> lost;
-  if (format == Format::Tilt || format == Format::Synchro) return lost;
+  auto cells = [](std::size_t n, const char* what) {
+    return std::to_string(n) + " " + what + " cell" + (n == 1 ? "" : "s");
+  };
+  // .tilt marks no particle on an exit or sensitive cell (one on an exit is lost anyway).
+  std::size_t unmarkable = 0;
+  for (auto p : w.particles()) unmarkable += (w.is_exit(p) || w.is_sensitive(p)) ? 1 : 0;
+  if (format == Format::Tilt) {
+    if (unmarkable && w.particles() != w.default_particles())
+      lost.push_back(std::to_string(unmarkable) + " particle" + (unmarkable == 1 ? "" : "s") +
+                     " on exit or sensitive cells (.tilt cannot mark them)");
+    return lost;
+  }
+  // No other format has exit or sensitive cells (the synchro automaton has no lost state;
+  // sensitive cells are only a goal constraint, which it never held).
+  if (!w.exits().empty()) lost.push_back("the " + cells(w.exits().size(), "exit"));
+  if (format == Format::Synchro) return lost;
+  if (!w.sensitive_cells().empty()) lost.push_back("the " + cells(w.sensitive_cells().size(), "sensitive"));
   // Several layers: the writers refuse such a world themselves, with their own message.
   if (w.dimensions() == 3 && w.layers() == 1) lost.push_back("the third dimension ('; dimensions 3')");
   // Map and image formats read back with every free cell full and no targets (PGM keeps

@@ -1,5 +1,6 @@
 // The native .tilt text format (SPEC.md "Native world format", docs/formats.md):
-// `#` obstacle, `.` free, `o` free with a particle, `T` target, `*` target with a particle;
+// `#` obstacle, `.` free, `o` free with a particle, `T` target, `*` target with a particle,
+// `E` exit, `X` sensitive (no particle can be marked on these two);
 // `;` comment lines (`; deliver X,Y[,Z]`, `; dimensions 3`, `; particles none`, other
 // `; key value` kept as metadata); ragged rows padded with obstacles; `---` between layers.
 #include <algorithm>
@@ -151,9 +152,11 @@ World parse_tilt(std::string_view text, const std::string& name) {
         case 'o': kinds[static_cast<std::size_t>(i)] = CellKind::Free; particles.push_back(i); break;
         case 'T': kinds[static_cast<std::size_t>(i)] = CellKind::Target; break;
         case '*': kinds[static_cast<std::size_t>(i)] = CellKind::Target; particles.push_back(i); break;
+        case 'E': kinds[static_cast<std::size_t>(i)] = CellKind::Exit; break;
+        case 'X': kinds[static_cast<std::size_t>(i)] = CellKind::Sensitive; break;
         default:
           throw InputError(name, row.number, static_cast<int>(x) + 1,
-                           "unknown character " + detail::show_char(c) + " (expected # . o T * or ; comment)");
+                           "unknown character " + detail::show_char(c) + " (expected # . o T * E X or ; comment)");
       }
       if (c != '#') ++free_cells;
     }
@@ -197,8 +200,8 @@ std::string format_tilt(const World& world) {
     if (world.dimensions() == 3) out += "," + std::to_string(c.z);
     out += "\n";
   }
-  // Marks are needed unless every free cell holds a particle (the file's default).
-  const bool mark = world.particles().size() != world.free_cells().size();
+  // Marks are needed unless every free cell except exits holds a particle (the default).
+  const bool mark = world.particles() != world.default_particles();
   const Bitset occupied = world.initial();
   for (int z = 0; z < world.layers(); ++z) {
     if (z > 0) out += "---\n";
@@ -210,6 +213,8 @@ std::string format_tilt(const World& world) {
           case CellKind::Obstacle: out += '#'; break;
           case CellKind::Free: out += p ? 'o' : '.'; break;
           case CellKind::Target: out += p ? '*' : 'T'; break;
+          case CellKind::Exit: out += 'E'; break;
+          case CellKind::Sensitive: out += 'X'; break;
         }
       }
       out += '\n';

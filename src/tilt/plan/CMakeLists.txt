@@ -7,6 +7,7 @@ add_library(tilt_plan
   exact/small_search.cpp exact/large_search.cpp
   anytime.cpp
   collect.cpp
+  repair.cpp
 )
 target_include_directories(tilt_plan PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_plan PUBLIC tilt_core tilt_analysis Threads::Threads)

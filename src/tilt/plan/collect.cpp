@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "checkers/plan_validator.hpp"
+#include "tilt/analysis/constrained_search.hpp"
 #include "tilt/analysis/pair_graph.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
@@ -58,10 +59,41 @@ struct Run {
   const Bitset start;
   const bool small;
   const bool sticky_ok;  // large particles, sticky targets present, discrete moves
+  const Goal goal;       // what the validator checks: the cell, losses, sensitive cells
+  const bool constrained;  // exits, or sensitive cells not ignored
+
+  static Goal goal_of(const CollectRequest& r) {
+    Goal g;
+    g.cell = r.cell;
+    g.allow_loss = r.allow_loss;
+    g.ignore_sensitive = r.ignore_sensitive;
+    return g;
+  }
 
   Run(const World& w, const Model& m, const CollectRequest& r, const Budget& b)
       : world(w), model(m), request(r), budget(b), engine(w, m), start(engine.start()), small(!m.large()),
-        sticky_ok(engine.sticky() && !m.maximal()) {}
+        sticky_ok(engine.sticky() && !m.maximal()), goal(goal_of(r)), constrained(analysis::constrained(w, goal)) {}
+
+  // Exits and sensitive cells: the constrained breadth-first search, optimal under them.
+  PlanResult constrained_search(const Limits& limits) const {
+    const Deadline clock(0);
+    const auto c = analysis::constrained_collect(engine, goal, limits);
+    PlanResult r;
+    r.algorithm = request.algorithm == Algorithm::Bfs ? "bfs" : "exact";
+    r.strategy = "constrained";
+    using S = analysis::ConstrainedResult::Status;
+    const Status s = c.status == S::Found ? Status::Found : c.status == S::Infeasible ? Status::Infeasible : Status::LimitReached;
+    if (c.status == S::Found) {
+      r.plan = c.plan;
+      r.has_plan = true;
+      r.optimal = true;
+    }
+    r.nodes_expanded = c.nodes;
+    r.peak_memory_mb = (c.memory_bytes + (1u << 20) - 1) >> 20;
+    r.conclude(s, c.stop_reason, c.explanation, clock.elapsed());
+    r.raise_lower_bound(c.lower_bound, "constrained_bfs");
+    return r;
+  }
 
   PlanResult exact(const Limits& limits, std::optional<Plan> incumbent) const {
     ExactOptions eo;
@@ -144,7 +176,7 @@ struct Run {
   // particles along that axis by at most one; a plan that merges every pair therefore holds
   // at least (max - min) commands of each axis over the particles' coordinates.
   void raise_cheap_bounds(Outcome& r) const {
-    if (!small || model.maximal()) return;
+    if (!small || model.maximal() || constrained) return;  // losses can stand in for merges
     std::int32_t lo[3] = {std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::max(),
                           std::numeric_limits<std::int32_t>::max()};
     std::int32_t hi[3] = {std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::min(),
@@ -166,6 +198,7 @@ struct Run {
 
   // The pair bound for planners that build no pair graph, when the table is small.
   void raise_pair_bound_if_cheap(PlanResult& r) const {
+    if (constrained) return;
     if (!small || request.cell || world.free_count() > pair_bound_cells || budget.expired()) return;
     if (r.lower_bound_method == "pair_merge_distance" || r.optimal) return;
     const Deadline clock(0);
@@ -191,6 +224,11 @@ void check_request(const Run& run) {
     }
   }
   if (q.cell && !run.small) throw InputError("--cell", 0, 0, "--cell applies to small particles");
+  if (q.allow_loss && run.world.exits().empty()) throw InputError("--allow-loss", 0, 0, "the world has no exit cells");
+  if (run.constrained && a != Algorithm::Auto && a != Algorithm::Exact && a != Algorithm::Bfs)
+    throw InputError("--algorithm", 0, 0, std::string(to_string(a)) +
+                                              " does not model exits or sensitive cells; use exact, bfs or auto (or --ignore-sensitive "
+                                              "in a world without exits)");
   if (a == Algorithm::CollectAb && !run.small)
     throw InputError("--algorithm", 0, 0, "collect_ab (Alg. 2) is defined for small particles");
   if (a == Algorithm::Sticky && !run.sticky_ok)
@@ -254,6 +292,11 @@ PlanResult run_small_greedy(const Run& run, std::string& note) {
 PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
   const auto& q = run.request;
   const Budget& budget = run.budget;
+  if (run.constrained) {
+    const Limits l = budget.stage();
+    note = "exits or sensitive cells: breadth-first search under the constraints";
+    return staged(run.constrained_search(l), budget, l);
+  }
   switch (q.algorithm) {
     case Algorithm::Bfs: {
       const Limits l = budget.stage();
@@ -391,11 +434,10 @@ CollectResult collect(const World& world, const Model& model, const CollectReque
   }
   if (r.status == Status::Found) r.stop_reason = StopReason::None;
   if (r.has_plan) {
-    Goal goal;
-    goal.cell = request.cell;
-    const auto v = checkers::validate(world, model, r.plan, goal);
+    const auto v = checkers::validate(world, model, r.plan, run.goal);
     if (!v.ok) throw std::runtime_error(r.algorithm + " returned a plan that fails validation (" + v.reason + "); please report");
     out.verified = true;
+    if (!world.exits().empty()) out.lost = v.lost;
   }
   if (!note.empty()) r.note = r.note.empty() ? note : note + "; " + r.note;
 
@@ -423,6 +465,7 @@ nlohmann::json to_json(const CollectResult& r, const World& world) {
   j["optimal"] = r.optimal;
   outcome_json(j, r);
   if (r.max_horizon) j["max_horizon"] = *r.max_horizon;
+  if (r.lost) j["lost"] = *r.lost;
   if (r.pairs) {
     j["pairs"] = *r.pairs;
     j["max_pair_commands"] = *r.max_pair_commands;

@@ -40,6 +40,10 @@ struct CollectRequest {
   std::optional<std::int32_t> cell;  ///< small particles: collect on this grid cell
   unsigned threads = 0;              ///< exact search threads (0: one per core)
   bool progress = true;              ///< draw a live line on a terminal (stderr)
+  /// Worlds with exits: initial particles a plan may lose (`any_loss`: all but one).
+  std::size_t allow_loss = 0;
+  /// Worlds with sensitive cells: allow particles to rest on them.
+  bool ignore_sensitive = false;
 };
 
 /// What `collect` returns: the planner's result with the request's context.
@@ -51,6 +55,7 @@ struct CollectResult : PlanResult {
   std::uint64_t particle_count = 0;    ///< particles at the start
   std::optional<std::int32_t> cell;    ///< the requested collection cell
   std::optional<bool> verified;        ///< the validator's answer; absent when no plan
+  std::optional<std::uint64_t> lost;   ///< worlds with exits: initial particles the plan loses
   std::optional<std::uint64_t> max_horizon;  ///< the horizon asked for, if any
   /// collect_ab: the calls and the largest one.
   std::optional<std::uint64_t> pairs;
@@ -65,7 +70,10 @@ inline constexpr double auto_exact_seconds = 60;
 /// Worlds up to this many free cells go to the exact solver under `auto`.
 inline constexpr std::int32_t auto_exact_cells = 120;
 
-/// Answers the collection question. Throws InputError for a request that does not fit the
+/// Answers the collection question. In a world with exits, or sensitive cells the request
+/// does not ignore, only auto, exact and bfs answer, by the constrained breadth-first search
+/// of analysis/constrained_search.hpp (optimal under the constraints); the other
+/// algorithms are refused with one line. Throws InputError for a request that does not fit the
 /// world or model (one line, naming the option), std::runtime_error if a plan fails the
 /// independent validator (a bug). Status Found (with a validated plan), Infeasible
 /// (proven), LimitReached (stop_reason says which; the best plan found, if any).

@@ -26,7 +26,8 @@ Rgb palette(std::size_t i);
 namespace world_colors {
 inline constexpr Rgb free_cell = rgb_hex(0xffffff), obstacle = rgb_hex(0x404040), target = rgb_hex(0x9ad19a),
                      small_particle = rgb_hex(0x1f4e9c), large_particle = rgb_hex(0xe08a00),
-                     large_edge = rgb_hex(0x8a4f00), designated = rgb_hex(0x000000);
+                     large_edge = rgb_hex(0x8a4f00), designated = rgb_hex(0x000000),
+                     exit = rgb_hex(0xf0c419), sensitive = rgb_hex(0xf4a3b4);
 }  // namespace world_colors
 
 /// The i-th highlight colour of world pictures, cycling after six. Chosen apart from the

@@ -22,7 +22,7 @@ namespace {
 using namespace world_colors;
 const Rgb free_c = free_cell, obstacle_c = obstacle, target_c = target, grid_c = rgb_hex(0xdcdcdc),
           small_c = small_particle, large_c = large_particle, large_edge_c = large_edge, designated_c = designated,
-          text_c = rgb_hex(0x202020);
+          text_c = rgb_hex(0x202020), exit_c = world_colors::exit, sensitive_c = sensitive;
 
 constexpr double margin = 8, panel_gap = 14, caption_h = 18, title_fs = 14, legend_row_h = 18;
 // Coordinates: column numbers under each grid, row numbers left of it, tick_fs units high.
@@ -61,6 +61,8 @@ std::vector<LegendItem> legend_items(const World& w, const Model& m, const Pictu
   std::vector<LegendItem> items;
   items.push_back({"obstacle", obstacle_c, 0});
   if (!w.targets().empty()) items.push_back({m.large() && m.sticky ? "sticky target" : "target", target_c, 0});
+  if (!w.exits().empty()) items.push_back({"exit (particles lost)", exit_c, 0});
+  if (!w.sensitive_cells().empty()) items.push_back({"sensitive cell (no rest)", sensitive_c, 0});
   if (o.particles) {
     if (m.large()) {
       items.push_back({"large particle", large_c, 1});
@@ -313,6 +315,10 @@ void draw_panel(cairo_t* cr, const World& w, const Model& m, const PictureOption
     }
     set_color(cr, target_c);
     fill_runs(cr, w, z, ox, oy, cs, [&](std::int32_t i) { return w.is_target(i); });
+    set_color(cr, exit_c);
+    fill_runs(cr, w, z, ox, oy, cs, [&](std::int32_t i) { return w.is_exit(i); });
+    set_color(cr, sensitive_c);
+    fill_runs(cr, w, z, ox, oy, cs, [&](std::int32_t i) { return w.is_sensitive(i); });
     set_color(cr, obstacle_c);
     fill_runs(cr, w, z, ox, oy, cs, [&](std::int32_t i) { return !w.is_free(i); });
     // Highlights.
@@ -374,7 +380,7 @@ void draw_legend(cairo_t* cr, const std::vector<LegendItem>& items, double width
       cairo_rectangle(cr, x + 2, cy - 5, 10, 10);
       cairo_stroke(cr);
     } else {
-      set_color(cr, it.color, it.color == obstacle_c || it.color == target_c ? 1.0 : highlight_alpha);
+      set_color(cr, it.color, it.color == obstacle_c || it.color == target_c || it.color == exit_c || it.color == sensitive_c ? 1.0 : highlight_alpha);
       cairo_rectangle(cr, x + 1, cy - 6, 12, 12);
       cairo_fill_preserve(cr);
       set_color(cr, rgb_hex(0x808080));

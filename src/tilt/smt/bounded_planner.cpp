@@ -26,6 +26,7 @@
 #include <stdexcept>
 
 #include "tilt/core/engine.hpp"
+#include "tilt/core/input_error.hpp"
 #include "tilt/smt/cnf_builder.hpp"
 #include "tilt/smt/encoding.hpp"
 
@@ -138,6 +139,9 @@ std::string_view to_string(SmtStatus s) {
 }
 
 SmtAnswer solve_bounded(const World& world, const SmtOptions& o) {
+  // The encodings know no lost particles and no sensitive cells yet: refuse, never guess.
+  if (!world.exits().empty() || !world.sensitive_cells().empty())
+    throw InputError("the SMT encodings do not model exit or sensitive cells yet; use collect or analyze");
   const double t_begin = now_seconds();
   SmtAnswer ans;
   std::optional<std::int32_t> designated = o.designated ? o.designated : world.designated();
