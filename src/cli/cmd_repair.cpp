@@ -1,12 +1,15 @@
-// `tiltlab repair WORLD [--max-walls K] [-o FILE]`: the fewest free cells to turn into
-// obstacles (virtual walls) so that the collection goal becomes achievable
-// (tilt/plan/repair.hpp). Prints the cells, writes the repaired world with -o, and a plan
-// for it that the independent validator replayed. Exit 10 found, 20 proven impossible with
-// at most K walls, 30 unknown (a limit stopped it).
+// `tiltlab repair WORLD [--max-walls K] [-o FILE] [--json]`: the fewest extra obstacle
+// cells (virtual walls) that make the world's particles collectable (plan::repair, SPEC.md
+// "Virtual walls"). Prints the cells, writes the repaired world with -o, and a collecting
+// plan for it that the independent validator has replayed. Exit 10 found, 20 proven
+// impossible with at most K walls, 30 unknown.
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "tilt/core/input_error.hpp"
+#include "tilt/core/outcome_json.hpp"
+#include "tilt/io/format_loss.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/plan/repair.hpp"
 
@@ -16,56 +19,56 @@ namespace {
 struct RepairOptions {
   std::string path;
   std::string out;
-  std::size_t max_walls = 2;
-  std::uint64_t max_sets = 100'000;
   WorldOptions world;
   ModelOptions model;
-  GoalOptions goal;
   Limits limits;
+  plan::RepairRequest request;
   bool json = false;
 };
 
-int run_repair(const RepairOptions& o) {
+int repair_command(const RepairOptions& o) {
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
-  plan::RepairRequest q;
-  q.max_walls = o.max_walls;
-  q.max_sets = o.max_sets;
-  q.goal.allow_loss = o.goal.loss();
-  q.goal.ignore_sensitive = o.goal.ignore_sensitive;
-  const auto r = plan::repair(w, model, q, command_budget(o.limits));
-  using S = plan::RepairResult::Status;
-  const int code = r.status == S::Found ? exit_yes : r.status == S::Impossible ? exit_no : exit_unknown;
-  if (r.repaired && !o.out.empty()) io::write_world(*r.repaired, o.out);
+  std::optional<io::Format> format;
+  if (!o.out.empty()) {
+    format = io::format_from_extension(o.out);
+    if (!format) format = io::Format::Tilt;
+  }
+  const auto r = plan::repair(w, model, o.request, command_budget(o.limits));
+  if (format && r.repaired) {
+    const auto lost = io::format_losses(*r.repaired, *format);
+    if (!lost.empty()) {
+      std::string what;
+      for (const auto& l : lost) what += (what.empty() ? "" : "; ") + l;
+      throw InputError(o.out, 0, 0, std::string(io::to_string(*format)) + " cannot hold " + what + " (write a .tilt file)");
+    }
+    io::write_world(*r.repaired, o.out, format);
+  }
+  const int code = r.answer == analysis::Verdict::Collectable      ? exit_yes
+                   : r.answer == analysis::Verdict::NotCollectable ? exit_no
+                                                                   : exit_unknown;
   nlohmann::json j;
   j["world"] = o.path;
-  model_json(j, model, model.large() && model.sticky && !w.targets().empty());
-  j["particle_count"] = w.particles().size();
-  j["answer"] = r.status == S::Found ? "yes" : r.status == S::Impossible ? "no" : "unknown";
-  nlohmann::json walls = nlohmann::json::array();
-  for (auto c : r.walls) walls.push_back(cell_json(w, c));
-  j["walls"] = walls;
-  j["max_walls"] = o.max_walls;
-  j["minimal"] = r.status == S::Found && r.minimal;
-  j["candidates"] = r.candidates;
-  j["sets_checked"] = r.sets_checked;
-  j["explanation"] = r.explanation;
-  plan_json(j, r.status == S::Found ? std::optional<Plan>(r.plan) : std::nullopt,
-            r.status == S::Found ? std::optional<bool>(true) : std::nullopt);
+  j.update(plan::to_json(r, w));
+  j["output"] = r.repaired && !o.out.empty() ? nlohmann::json(o.out) : nlohmann::json(nullptr);
+  if (o.model.conflict(w)) j["note"] = o.model.conflict_note(w);
   if (o.json) {
     print_json(j);
-  } else {
-    std::cout << "answer: " << j["answer"].get<std::string>() << "\n" << "explanation: " << r.explanation << "\n";
-    std::cout << "walls:";
-    for (auto c : r.walls) {
-      const Cell p = w.cell(c);
-      std::cout << " " << p.x << "," << p.y;
-      if (w.dimensions() == 3) std::cout << "," << p.z;
-    }
-    std::cout << "\n";
-    if (r.status == S::Found) std::cout << "plan: " << to_string(r.plan) << " (" << r.plan.size() << ")\nverified: true\n";
-    std::cout << "sets_checked: " << r.sets_checked << "\n";
+    return code;
   }
+  std::cout << "answer: " << j["answer"].get<std::string>() << "\n";
+  if (r.answer == analysis::Verdict::Collectable) {
+    std::cout << "walls (" << r.walls.size() << "):";
+    for (auto c : r.walls) {
+      const Cell cell = w.cell(c);
+      std::cout << " " << cell.x << "," << cell.y;
+      if (w.dimensions() == 3) std::cout << "," << cell.z;
+    }
+    std::cout << (r.walls.empty() ? " none: the world is collectable as it is" : "") << "\n";
+  }
+  print_text(j, {"explanation", "minimal", "none_below", "method", "original_reason", "candidates", "sets_decided", "sets_unknown",
+                 "plan", "length", "verified", "stop_reason", "output"});
+  if (!j["note"].get<std::string>().empty()) std::cout << "note: " << j["note"].get<std::string>() << "\n";
   return code;
 }
 
@@ -73,18 +76,26 @@ int run_repair(const RepairOptions& o) {
 
 void add_repair(CLI::App& app, Runner& run) {
   auto o = std::make_shared<RepairOptions>();
-  auto* cmd = app.add_subcommand("repair", "Fewest virtual walls (new obstacle cells) that make the world collectable");
+  auto* cmd = app.add_subcommand(
+      "repair", "The fewest extra obstacle cells (virtual walls) that make the world collectable (exit 10 found, "
+                "20 impossible with at most K walls, 30 unknown)");
   cmd->add_option("WORLD", o->path, "World file (.tilt, .map, .pbm, .pgm, .png)")->required();
-  cmd->add_option("--max-walls", o->max_walls, "Largest number of walls tried")->check(CLI::Range(0, 64))->capture_default_str();
-  cmd->add_option("--max-sets", o->max_sets, "Wall sets decided at most (beyond: unknown)")->check(CLI::Range(1, 100000000))
+  cmd->add_option("--max-walls", o->request.max_walls, "The most walls to try (0-64)")
+      ->capture_default_str()
+      ->check(CLI::Range(0u, 64u));
+  cmd->add_option("--seed", o->request.seed, "Seed of the random sets tried where there are too many to try all")
       ->capture_default_str();
-  cmd->add_option("-o,--out", o->out, "Write the repaired world (.tilt) to this file");
+  cmd->add_option("-o,--output", o->out, "Write the repaired world to FILE (format by extension, .tilt by default)");
   add_model_options(cmd, o->model);
-  add_goal_options(cmd, o->goal);
-  add_limit_options(cmd, o->limits);
-  cmd->add_flag("--json", o->json, "Print one JSON object");
+  add_limit_options(cmd, o->limits, 0);
   add_world_options(cmd, o->world);
-  cmd->callback([o, &run] { run = [o] { return run_repair(*o); }; });
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->footer(
+      "Walls are chosen among the free cells that are not targets and hold no particle at the start. Sets of k\n"
+      "cells, k = 0, 1, ..., are each decided by the analysis (as `tiltlab analyze`); the first that makes the\n"
+      "world collectable is the minimum, `minimal: true` when every smaller set was decided not collectable.\n"
+      "Sizes with more than 200,000 sets get random sets instead (not proven minimal). docs/cli.md, docs/json.md.");
+  cmd->callback([o, &run] { run = [o] { return repair_command(*o); }; });
 }
 
 }  // namespace tilt::cli

@@ -9,3 +9,4 @@ target_link_libraries(test_plan_anytime_long PRIVATE tilt_test_support GTest::gt
 target_compile_definitions(test_plan_anytime_long PRIVATE TILT_ANYTIME_LONG=1)
 gtest_discover_tests(test_plan_anytime_long TEST_FILTER "ThoroughSharedWorlds.*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 7200)
 tilt_add_test(test_plan_exits SOURCES exits_test.cpp LIBS tilt_plan tilt_analysis tilt_checkers tilt_io)
+tilt_add_test(test_plan_repair SOURCES repair_test.cpp LIBS tilt_plan tilt_checkers tilt_analysis tilt_io)

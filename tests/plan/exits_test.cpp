@@ -18,7 +18,6 @@
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/plan/collect.hpp"
-#include "tilt/plan/repair.hpp"
 
 namespace tilt {
 namespace {
@@ -228,77 +227,6 @@ TEST(ExitsValidator, ChecksLossesAndSensitiveRests) {
   v = checkers::validate(y, Model{MoveKind::Maximal}, parse_plan("r", 2), none);
   EXPECT_TRUE(v.ok) << v.reason;
   EXPECT_FALSE(v.sensitive_step);
-}
-
-// repair: the fewest walls, against the brute force above run on every wall set of at most
-// two cells (built here), on tiny worlds — with exits, sensitive cells, or neither (the
-// paper's impossible maximal-move worlds, where a wall can stop a slide).
-TEST(Repair, FewestWallsMatchBruteForce) {
-  std::mt19937_64 rng(41);
-  test::RandomWorldOptions o;
-  o.max_width = 5;
-  o.max_height = 4;
-  o.connected = true;
-  int compared = 0, needing_walls = 0, impossible = 0;
-  for (int i = 0; i < 24000; ++i) {
-    o.obstacle_density = std::uniform_real_distribution<double>(0.0, 0.3)(rng);
-    o.particle_density = std::uniform_real_distribution<double>(0.1, 0.3)(rng);
-    o.exit_density = i % 3 == 0 ? 0.0 : 0.1;
-    o.sensitive_density = i % 3 == 2 ? 0.1 : 0.0;
-    const World w = test::random_world(rng, o);
-    if (w.particles().size() < 2) continue;
-    const Model m{i % 4 ? MoveKind::Maximal : MoveKind::Discrete, i % 5 == 0 ? ParticleSize::Large : ParticleSize::Small, true};
-    std::vector<std::int32_t> cand;
-    for (std::int32_t c = 0; c < w.grid_size(); ++c)
-      if ((w.kind(c) == CellKind::Free || w.kind(c) == CellKind::Sensitive) &&
-          !std::count(w.particles().begin(), w.particles().end(), c))
-        cand.push_back(c);
-    auto walled = [&](std::vector<std::int32_t> walls) {
-      std::vector<CellKind> k(static_cast<std::size_t>(w.grid_size()));
-      for (std::int32_t c = 0; c < w.grid_size(); ++c) k[static_cast<std::size_t>(c)] = w.kind(c);
-      for (auto c : walls) k[static_cast<std::size_t>(c)] = CellKind::Obstacle;
-      return World(w.width(), w.height(), 1, k, w.particles());
-    };
-    // The brute force's minimum over sets of 0, 1, 2 walls (-1: none works).
-    int best = -1;
-    bool too_big = false;
-    auto works = [&](const std::vector<std::int32_t>& walls) {
-      const Brute b = brute_force(walled(walls), m, 0, false, false, 50'000);
-      too_big = too_big || b.status == Brute::TooBig;
-      return b.status == Brute::Found;
-    };
-    if (works({})) best = 0;
-    for (std::size_t a = 0; best < 0 && a < cand.size(); ++a)
-      if (works({cand[a]})) best = 1;
-    for (std::size_t a = 0; best < 0 && a < cand.size(); ++a)
-      for (std::size_t b = a + 1; best < 0 && b < cand.size(); ++b)
-        if (works({cand[a], cand[b]})) best = 2;
-    if (too_big) continue;
-    plan::RepairRequest q;
-    q.max_walls = 2;
-    Limits limits;
-    limits.max_nodes = 2'000'000;
-    const auto r = plan::repair(w, m, q, Budget(limits));
-    const std::string where = "world " + std::to_string(i) + " " + model_line(m);
-    ++compared;
-    if (best < 0) {
-      ++impossible;
-      EXPECT_EQ(r.status, plan::RepairResult::Status::Impossible) << where;
-      continue;
-    }
-    if (best > 0) ++needing_walls;
-    ASSERT_EQ(r.status, plan::RepairResult::Status::Found) << where;
-    EXPECT_EQ(r.walls.size(), static_cast<std::size_t>(best)) << where;
-    EXPECT_TRUE(r.minimal) << where;
-    for (auto c : r.walls) EXPECT_TRUE(std::count(cand.begin(), cand.end(), c)) << where;
-    ASSERT_TRUE(r.repaired) << where;
-    const World again = walled(r.walls);
-    EXPECT_TRUE(checkers::validate(again, m, r.plan, Goal{}).ok) << where;
-  }
-  std::cout << "repair compared on " << compared << " worlds: " << needing_walls << " need 1-2 walls, " << impossible
-            << " impossible with 2\n";
-  EXPECT_GE(compared, 200);
-  EXPECT_GE(needing_walls, 20);
 }
 
 // instances/exits/: the expected answers of its README (derived by hand there).

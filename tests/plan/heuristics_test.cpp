@@ -6,15 +6,19 @@
 // (CollectAB <= n^3 commands per pair, Theorem 3 <= m n^3, Theorem 4 <= m D).
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <random>
 #include <string>
 
 #include "checkers/plan_validator.hpp"
 #include "support/test_support.hpp"
 #include "tilt/analysis/pair_graph.hpp"
+#include "tilt/core/components.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/progress.hpp"
 #include "tilt/generate/families.hpp"
+#include "tilt/plan/anytime.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
 #include "tilt/plan/collect_ab.hpp"
@@ -53,7 +57,7 @@ TEST(CollectAb, AllStrategiesCollectAndKeepTheoremBounds) {
     const World w = test::random_world(rng, o);
     const Engine e(w, small_discrete);
     const auto n = static_cast<std::uint64_t>(w.width()) * static_cast<std::uint64_t>(w.height());
-    const bool one = plan::in_one_component(plan::free_components(w), e.start());
+    const bool one = in_one_component(w, free_components(w), e.start());
     for (auto s : plan::all_pair_strategies) {
       SCOPED_TRACE("seed " + std::to_string(seed) + " strategy " + std::string(plan::to_string(s)));
       const auto r = plan::collect_ab(e, e.start(), s, seed, Limits{});
@@ -489,4 +493,29 @@ TEST(Sticky, RejectsOtherModels) {
 }
 
 }  // namespace
+
+// Greedy and the thorough planner say why they stopped (plan::collect no longer infers it).
+TEST(Heuristics, SearchesSayWhyTheyStopped) {
+  const World w = generate::filled_square(9);
+  const Engine e(w, small_discrete);
+  const auto pg = analysis::build_pair_graph(w, MoveKind::Discrete, Limits{});
+  ASSERT_TRUE(pg);
+  Limits nodes;
+  nodes.max_nodes = 1;
+  const auto n = plan::greedy_collect(e, e.start(), *pg, nodes, plan::GreedyOptions{});
+  EXPECT_EQ(n.status, plan::Status::LimitReached);
+  EXPECT_EQ(n.stop_reason, StopReason::Nodes);
+  Limits horizon;
+  horizon.max_horizon = 1;
+  EXPECT_EQ(plan::greedy_collect(e, e.start(), *pg, horizon, plan::GreedyOptions{}).stop_reason, StopReason::Horizon);
+  const std::atomic<bool> stop{true};
+  const Budget b(Limits{}, &stop);
+  const Budget::Scope scope(b);
+  EXPECT_EQ(plan::greedy_collect(e, e.start(), *pg, Limits{}, plan::GreedyOptions{}).stop_reason, StopReason::Stopped);
+  plan::ThoroughOptions to;
+  to.stop = &stop;
+  const auto t = plan::thorough_collect(e, e.start(), Limits{}, to);
+  if (!t.has_plan) EXPECT_EQ(t.stop_reason, StopReason::Stopped);
+}
+
 }  // namespace tilt

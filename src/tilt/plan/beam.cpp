@@ -256,7 +256,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     std::vector<std::size_t> best(static_cast<std::size_t>(world.grid_size()), 0), count(best.size());
     for (auto d : world.directions()) {
       std::fill(count.begin(), count.end(), 0);
-      for (auto q : world.free_cells()) ++count[static_cast<std::size_t>(small_step(engine, q, d))];
+      for (auto q : world.free_cells()) ++count[static_cast<std::size_t>(engine.lone_move(q, d))];
       for (auto c : world.free_cells())
         best[static_cast<std::size_t>(c)] = std::max(best[static_cast<std::size_t>(c)], count[static_cast<std::size_t>(c)]);
     }
@@ -509,7 +509,16 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     }
     if (r.plan.size() < before || report.stopped_by_limit) r.note += (r.note.empty() ? "" : "; ") + what;
   }
-  r.conclude(r.has_plan ? (limited ? Status::LimitReached : Status::Found) : r.status, "", clock.elapsed());
+  if (r.has_plan && limited) {
+    // A plan stopped by a limit says which itself (the wide beam's reason, else the clock).
+    const bool stopped = clock.stopped() || (options.stop && options.stop->load(std::memory_order_relaxed));
+    const StopReason why = stopped ? StopReason::Stopped
+                           : r.stop_reason != StopReason::None && r.stop_reason != StopReason::DiedOut ? r.stop_reason
+                                                                                                        : StopReason::Time;
+    r.conclude(Status::LimitReached, why, "", clock.elapsed());
+  } else {
+    r.conclude(r.has_plan ? Status::Found : r.status, "", clock.elapsed());
+  }
   return r;
 }
 
