@@ -17,8 +17,26 @@ Simulation simulate(const World& w, const Model& model, const Plan& plan, CrossC
   s.particle_count = w.particles().size();
   const Engine engine(w, model);
   s.sticky = engine.sticky();
-  Bitset config = engine.start(&s.delivered);
-  s.delivered += engine.apply(config, plan);
+  Bitset config = engine.start(&s.delivered, &s.lost);
+  // Losses are counted by initial particle (merged small particles keep their count), and
+  // the first command after which a particle rests on a sensitive cell is remembered.
+  s.has_sensitive = !w.sensitive_cells().empty();
+  std::vector<std::uint32_t> count;
+  if (engine.has_exits()) {
+    count.assign(static_cast<std::size_t>(w.grid_size()), 0);
+    config.for_each([&](std::size_t i) { count[i] = 1; });
+  }
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    if (engine.has_exits())
+      s.lost += engine.apply_counted(config, count, plan[k], &s.delivered);
+    else
+      s.delivered += engine.apply(config, plan[k]);
+    if (s.has_sensitive && !s.sensitive_step) {
+      Bitset on = config;
+      on &= w.sensitive_mask();
+      if (on.any()) s.sensitive_step = k + 1;
+    }
+  }
   s.collected = engine.collected(config);
   config.for_each([&](std::size_t i) { s.final_cells.push_back(static_cast<std::int32_t>(i)); });
   // The reference simulator's cost: every unit step visits every particle, and with large
@@ -28,8 +46,12 @@ Simulation simulate(const World& w, const Model& model, const Plan& plan, CrossC
   const double cost = (model.large() ? m * m : m) * static_cast<double>(std::max<std::size_t>(plan.size(), 1)) * span;
   s.cross_checked = check == CrossCheck::Always || (check == CrossCheck::Auto && cost <= auto_cross_check_steps);
   if (s.cross_checked) {
-    const auto v = validate(w, model, plan, Goal{});
-    bool same = v.final.size() == s.final_cells.size() && v.delivered == s.delivered && v.ok == s.collected;
+    Goal raw;  // the goal without loss or sensitive-cell constraints: compared with `collected`
+    raw.allow_loss = any_loss;
+    raw.ignore_sensitive = true;
+    const auto v = validate(w, model, plan, raw);
+    bool same = v.final.size() == s.final_cells.size() && v.delivered == s.delivered && v.ok == s.collected &&
+                v.lost == s.lost && v.sensitive_step == s.sensitive_step;
     for (std::size_t k = 0; same && k < s.final_cells.size(); ++k) same = v.final[k] == w.cell(s.final_cells[k]);
     if (!same) throw std::runtime_error("the fast engine and the reference simulator disagree on this plan (please report)");
   }
@@ -37,6 +59,7 @@ Simulation simulate(const World& w, const Model& model, const Plan& plan, CrossC
   if (w.designated() && !w.targets().empty()) {
     Goal deliver;
     deliver.kind = GoalKind::Deliver;
+    deliver.ignore_sensitive = true;  // reported apart, as sensitive_rest_step
     s.designated_delivered = validate(w, model, plan, deliver).ok;
   }
   return s;
@@ -53,6 +76,9 @@ nlohmann::json to_json(const Simulation& s, const World& w) {
   j["final"] = std::move(fin);
   j["unique"] = s.final_cells.size();
   j["delivered"] = s.delivered;
+  j["lost"] = s.lost;
+  if (s.has_sensitive)
+    j["sensitive_rest_step"] = s.sensitive_step ? nlohmann::json(*s.sensitive_step) : nlohmann::json(nullptr);
   j["collected"] = s.collected;
   j["cross_checked"] = s.cross_checked;
   j["designated_delivered"] = s.designated_delivered ? nlohmann::json(*s.designated_delivered) : nlohmann::json(nullptr);

@@ -32,6 +32,9 @@ struct Simulation {
   std::size_t particle_count = 0;           ///< particles at the start
   std::vector<std::int32_t> final_cells;    ///< occupied grid indices after the plan, ascending (z, y, x order)
   std::size_t delivered = 0;                ///< particles absorbed by sticky targets
+  std::size_t lost = 0;                     ///< initial particles lost through exits (merged ones by their count)
+  bool has_sensitive = false;               ///< the world has sensitive cells
+  std::optional<std::size_t> sensitive_step;  ///< first command (1-based) leaving a particle on one
   bool collected = false;                   ///< the collection goal holds
   bool cross_checked = false;               ///< the reference simulator replayed it and agreed
   std::optional<bool> designated_delivered; ///< the `; deliver` particle is on a target (worlds with both)

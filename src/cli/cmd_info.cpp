@@ -25,7 +25,7 @@ struct InfoOptions {
 // Text output prints these first, in this order.
 const std::vector<std::string> display_order = {
     "world",      "dimensions",    "width",          "height",         "layers",     "free_cells",
-    "obstacle_cells", "components", "holes", "largest_component", "particles", "targets",    "diameter",
+    "obstacle_cells", "components", "holes", "largest_component", "particles", "targets", "exits", "sensitive_cells", "diameter",
     "diameter_exact", "diameter_upper", "stop_reason", "designated", "metadata"};
 
 std::string text_value(const nlohmann::json& v) {

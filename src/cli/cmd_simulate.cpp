@@ -1,12 +1,15 @@
 // `tiltlab simulate WORLD --moves SEQ`: applies the commands with the fast engine and, when
 // affordable (or asked with --check), replays them with the independent reference
-// simulator of checkers/ and refuses to answer (exit 2) if the two disagree.
+// simulator of checkers/ and refuses to answer (exit 2) if the two disagree. It reports the
+// particles lost through exits and, in a world with sensitive cells, the first command
+// that leaves a particle resting on one.
 #include <iostream>
 
 #include "checkers/simulation.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/slip.hpp"
 #include "tilt/render/plan_file.hpp"
 
 namespace tilt::cli {
@@ -21,6 +24,9 @@ struct SimulateOptions {
   bool json = false;
   bool check = false;
   bool no_check = false;
+  std::optional<double> slip;
+  std::uint64_t trials = 1000;
+  std::uint64_t seed = 1;
 };
 
 int simulate(const SimulateOptions& o) {
@@ -32,9 +38,21 @@ int simulate(const SimulateOptions& o) {
                                     o.no_check ? checkers::CrossCheck::Never
                                     : o.check  ? checkers::CrossCheck::Always
                                                : checkers::CrossCheck::Auto);
+  // Slip: the plan's collection probability when each particle may fail to move.
+  std::optional<SlipStats> slip;
+  if (o.slip) slip = slip_trials(w, model, plan, *o.slip, o.trials, o.seed);
   if (o.json) {
     nlohmann::json j = checkers::to_json(s, w);
     j["world"] = o.path;
+    if (slip)
+      j["slip"] = {{"p", *o.slip},
+                   {"trials", slip->trials},
+                   {"seed", o.seed},
+                   {"collected", slip->collected},
+                   {"probability", slip->probability},
+                   {"interval", {slip->low, slip->high}},
+                   {"mean_lost", slip->mean_lost},
+                   {"mean_unique", slip->mean_unique}};
     if (o.model.conflict(w)) j["note"] = o.model.conflict_note(w);
     print_json(j);
   } else {
@@ -43,10 +61,17 @@ int simulate(const SimulateOptions& o) {
               << (s.sticky ? " sticky" : "") << "\n"
               << "unique: " << s.final_cells.size() << "\n"
               << "delivered: " << s.delivered << "\n"
-              << "collected: " << (s.collected ? "true" : "false") << "\n"
+              << "lost: " << s.lost << "\n";
+    if (s.has_sensitive)
+      std::cout << "sensitive_rest_step: " << (s.sensitive_step ? std::to_string(*s.sensitive_step) : "none") << "\n";
+    std::cout << "collected: " << (s.collected ? "true" : "false") << "\n"
               << "cross_checked: " << (s.cross_checked ? "true" : "false") << "\n";
     if (s.designated_delivered) std::cout << "designated_delivered: " << (*s.designated_delivered ? "true" : "false") << "\n";
     if (o.model.conflict(w)) std::cout << "note: " << o.model.conflict_note(w) << "\n";
+    if (slip)
+      std::cout << "slip: p " << *o.slip << ", " << slip->trials << " trials (seed " << o.seed << "): collected "
+                << slip->collected << " (probability " << slip->probability << ", 95% interval " << slip->low << " to "
+                << slip->high << "), mean lost " << slip->mean_lost << ", mean unique " << slip->mean_unique << "\n";
     std::cout
               << "final:";
     const auto& cells = s.final_cells;
@@ -75,6 +100,11 @@ void add_simulate(CLI::App& app, Runner& run) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   auto* check = cmd->add_flag("--check", o->check, "Always replay with the reference simulator (slow on big worlds)");
   cmd->add_flag("--no-check", o->no_check, "Never replay with the reference simulator")->excludes(check);
+  cmd->add_option("--slip", o->slip, "Also estimate the collection probability when each particle fails to move "
+                                     "with probability P at every command (maximal: stops after each unit step)")
+      ->check(real_in(0.0, 1.0));
+  cmd->add_option("--trials", o->trials, "Slip: number of random trials")->check(integer_in(1, 100000000))->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Slip: seed of the trials (the answer is deterministic for a seed)")->capture_default_str();
   add_world_options(cmd, o->world);
   cmd->callback([o, &run] { run = [o] { return simulate(*o); }; });
 }

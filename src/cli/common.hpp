@@ -41,6 +41,15 @@ struct ModelOptions {
 /// Adds --model, --particles, --no-sticky.
 void add_model_options(CLI::App* cmd, ModelOptions& o);
 
+/// --allow-loss K|all and --ignore-sensitive (SPEC.md "Exits, sensitive cells, losses").
+struct GoalOptions {
+  std::string allow_loss;
+  bool ignore_sensitive = false;
+  /// The goal's loss allowance (any_loss for "all"); throws InputError when malformed.
+  std::size_t loss() const;
+};
+/// Adds --allow-loss and --ignore-sensitive.
+void add_goal_options(CLI::App* cmd, GoalOptions& o);
 /// The one rule for every numeric option (issue 24): an integer is plain decimal digits, a
 /// real a finite decimal (no nan, inf or hex), and either lies in [lo, hi] (reals: above lo
 /// when `above_lo`). A bad value is refused with one short line naming the option and the

@@ -24,6 +24,8 @@ nlohmann::json info_json(const World& w, std::int64_t max_bfs_visits) {
   j["particles"] = w.particles().size();  // kept for scripts: the count, as `particle_count`
   j["particle_count"] = w.particles().size();
   j["targets"] = w.targets().size();
+  j["exits"] = w.exits().size();
+  j["sensitive_cells"] = w.sensitive_cells().size();
   j["diameter"] = s.diameter;
   j["diameter_exact"] = s.diameter_exact;
   j["diameter_upper"] = s.diameter_upper;

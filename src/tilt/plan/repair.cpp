@@ -47,7 +47,7 @@ std::vector<std::int32_t> candidates_by_witness(const World& w, const analysis::
   const Bitset occupied = w.initial();
   std::vector<std::int32_t> out;
   for (auto c : w.free_cells())
-    if (w.kind(c) == CellKind::Free && !occupied.test(static_cast<std::size_t>(c))) out.push_back(c);
+    if ((w.kind(c) == CellKind::Free || w.is_sensitive(c)) && !occupied.test(static_cast<std::size_t>(c))) out.push_back(c);
   std::stable_sort(out.begin(), out.end(), [&](std::int32_t x, std::int32_t y) {
     return dist[static_cast<std::size_t>(x)] < dist[static_cast<std::size_t>(y)];
   });
