@@ -14,4 +14,6 @@ export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 cd build-tsan
 # The threaded tests by name: every exact-search test (threads, batches, table builds,
 # limits), the front door (stop flag from another thread), the runner (fork per run).
-ctest --output-on-failure -j "$jobs" -LE long -R '^(ExactSearch|CollectFrontDoor|AnalyzeFrontDoor|Thorough|Bench[A-Za-z]*|CliBench)\.'
+# BenchRunner.CrashesAreRows... is left out: its child raises SIGSEGV on purpose, which
+# ThreadSanitizer catches and turns into an exit status instead of a death by signal.
+ctest --output-on-failure -j "$jobs" -LE long -E 'CrashesAreRowsAndRetry' -R '^(ExactSearch|CollectFrontDoor|AnalyzeFrontDoor|Thorough|Bench[A-Za-z]*|CliBench)\.'
