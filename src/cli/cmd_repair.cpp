@@ -21,20 +21,25 @@ struct RepairOptions {
   std::string out;
   WorldOptions world;
   ModelOptions model;
+  GoalOptions goal;
   Limits limits;
   plan::RepairRequest request;
   bool json = false;
 };
 
 int repair_command(const RepairOptions& o) {
+  const Budget budget = command_budget(o.limits);  // from the start: loading counts against --max-seconds
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
+  plan::RepairRequest request = o.request;
+  request.allow_loss = o.goal.loss();
+  request.ignore_sensitive = o.goal.ignore_sensitive;
   std::optional<io::Format> format;
   if (!o.out.empty()) {
     format = io::format_from_extension(o.out);
     if (!format) format = io::Format::Tilt;
   }
-  const auto r = plan::repair(w, model, o.request, command_budget(o.limits));
+  const auto r = plan::repair(w, model, request, budget);
   if (format && r.repaired) {
     const auto lost = io::format_losses(*r.repaired, *format);
     if (!lost.empty()) {
@@ -87,11 +92,13 @@ void add_repair(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("-o,--output", o->out, "Write the repaired world to FILE (format by extension, .tilt by default)");
   add_model_options(cmd, o->model);
+  add_goal_options(cmd, o->goal);
   add_limit_options(cmd, o->limits, 0);
   add_world_options(cmd, o->world);
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->footer(
-      "Walls are chosen among the free cells that are not targets and hold no particle at the start. Sets of k\n"
+      "Walls are chosen among the free cells that are not exits or targets and hold no particle at the start. With\n"
+      "exits the goal loses no particle (or at most --allow-loss K); sensitive cells may become walls. Sets of k\n"
       "cells, k = 0, 1, ..., are each decided by the analysis (as `tiltlab analyze`); the first that makes the\n"
       "world collectable is the minimum, `minimal: true` when every smaller set was decided not collectable.\n"
       "Sizes with more than 200,000 sets get random sets instead (not proven minimal). docs/cli.md, docs/json.md.");

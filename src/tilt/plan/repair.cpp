@@ -94,7 +94,7 @@ std::string explanation(const RepairResult& r) {
         return "The particles lie in different free-space components (or one has no target to reach); walls only "
                "remove free cells, so no number of them helps.";
       if (r.candidates == 0)
-        return "No free cell is free of particles and targets, so there is no place for a wall.";
+        return "No free cell is free of particles, targets and exits, so there is no place for a wall.";
       if (r.none_below == all)
         return "No set of the " + std::to_string(r.candidates) + " candidate cells makes the world collectable (every one was analysed).";
       return "No set of at most " + walls_word(r.max_walls) + " among the " + std::to_string(r.candidates) +
@@ -126,7 +126,10 @@ RepairResult repair(const World& world, const Model& model, const RepairRequest&
   r.model = model;
   r.sticky = model.sticky && model.large() && !world.targets().empty();
   r.max_walls = request.max_walls;
-  const auto decide = [&](const World& w) { return analysis::decide(w, model, budget); };
+  Goal goal;
+  goal.allow_loss = request.allow_loss;
+  goal.ignore_sensitive = request.ignore_sensitive;
+  const auto decide = [&](const World& w) { return analysis::decide(w, model, budget, goal); };
 
   const auto first = decide(world);
   r.original_reason = first.analysis.reason;
@@ -144,6 +147,8 @@ RepairResult repair(const World& world, const Model& model, const RepairRequest&
     }
     CollectRequest quiet;
     quiet.progress = false;
+    quiet.allow_loss = request.allow_loss;
+    quiet.ignore_sensitive = request.ignore_sensitive;
     r.plan = collect(*r.repaired, model, quiet, budget);
     if (r.plan->has_plan) r.add_upper_bound(r.plan->plan.size(), "collect");
     r.nodes_expanded += r.plan->nodes_expanded;

@@ -36,6 +36,10 @@ struct RepairRequest {
   /// exhaustively; larger ones by random sets.
   std::uint64_t max_exhaustive_sets = 200'000;
   std::uint64_t seed = 1;  ///< the random sets' seed
+  /// Worlds with exits: initial particles a plan may lose (`any_loss`: all but one); worlds
+  /// with sensitive cells: whether particles may rest on them (the goal of `collect`).
+  std::size_t allow_loss = 0;
+  bool ignore_sensitive = false;
 };
 
 /// What `repair` found.
