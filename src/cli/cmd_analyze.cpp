@@ -40,9 +40,7 @@ int analyze_command(const AnalyzeOptions& o) {
   goal.ignore_sensitive = o.goal.ignore_sensitive;
   const analysis::Decision d = analysis::decide(w, model, budget, goal);
   const analysis::Analysis& a = d.analysis;
-  const int code = a.verdict == analysis::Verdict::Collectable      ? exit_yes
-                   : a.verdict == analysis::Verdict::NotCollectable ? exit_no
-                                                                    : exit_unknown;
+  const int code = exit_for(a.verdict);
   nlohmann::json j;
   j["world"] = o.path;
   j.update(analysis::to_json(d, w));

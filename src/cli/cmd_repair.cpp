@@ -49,9 +49,7 @@ int repair_command(const RepairOptions& o) {
     }
     io::write_world(*r.repaired, o.out, format);
   }
-  const int code = r.answer == analysis::Verdict::Collectable      ? exit_yes
-                   : r.answer == analysis::Verdict::NotCollectable ? exit_no
-                                                                   : exit_unknown;
+  const int code = exit_for(r.answer);
   nlohmann::json j;
   j["world"] = o.path;
   j.update(plan::to_json(r, w));

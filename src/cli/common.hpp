@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "tilt/analysis/verdict.hpp"
 #include "tilt/core/limit_ranges.hpp"
 #include "tilt/core/limits.hpp"
 #include "tilt/core/outcome_json.hpp"
@@ -22,6 +23,10 @@ inline constexpr int exit_internal = 2;
 inline constexpr int exit_yes = 10;
 inline constexpr int exit_no = 20;
 inline constexpr int exit_unknown = 30;
+/// The decision commands' exit status for a verdict: 10 yes, 20 no, 30 unknown.
+inline int exit_for(analysis::Verdict v) {
+  return v == analysis::Verdict::Collectable ? exit_yes : v == analysis::Verdict::NotCollectable ? exit_no : exit_unknown;
+}
 
 /// --model and --particles (and --no-sticky) as given on the command line; empty when not
 /// given, so that a world's `; model` line (SPEC.md) supplies the default.
