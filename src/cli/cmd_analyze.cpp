@@ -32,7 +32,11 @@ std::string cell_words(const World& w, std::int32_t i) {
 }
 
 int analyze_command(const AnalyzeOptions& o) {
-  const Budget budget = command_budget(o.limits);  // from the start: loading counts against --max-seconds
+  // From the start: reading the world counts against the limits (memory: the default when none is given).
+  Limits limits = o.limits;
+  if (!limits.max_memory_mb) limits.max_memory_mb = default_memory_mb;
+  const Budget budget = command_budget(limits);
+  const Budget::Scope scope(budget);
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
   Goal goal;
@@ -84,7 +88,7 @@ void add_analyze(CLI::App& app, Runner& run) {
       "Decide whether the particles can be collected; give the reason and a witness (exit 10 yes, 20 no, 30 unknown)");
   cmd->add_option("WORLD", o->path, "World file (.tilt, .map, .pbm, .pgm, .png)")->required();
   add_model_options(cmd, o->model);
-  add_limit_options(cmd, o->limits, analysis::default_memory_mb);
+  add_limit_options(cmd, o->limits, default_memory_mb);
   add_world_options(cmd, o->world);
   add_goal_options(cmd, o->goal);
   cmd->add_flag("--json", o->json, "Print one JSON object");

@@ -65,7 +65,8 @@ struct CollectCliOptions {
 int run_collect(const CollectCliOptions& o) {
   Limits limits = o.limits;
   limits.max_horizon = o.max_horizon;
-  const Budget budget = command_budget(limits);  // from the start: loading counts against --max-seconds
+  const Budget budget = command_budget(limits);  // from the start: reading the world counts against the limits
+  const Budget::Scope scope(budget);
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
   plan::CollectRequest q;

@@ -28,7 +28,8 @@ struct RepairOptions {
 };
 
 int repair_command(const RepairOptions& o) {
-  const Budget budget = command_budget(o.limits);  // from the start: loading counts against --max-seconds
+  const Budget budget = command_budget(o.limits);  // from the start: reading the world counts against the limits
+  const Budget::Scope scope(budget);
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
   plan::RepairRequest request = o.request;

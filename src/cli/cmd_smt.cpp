@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/limit_ranges.hpp"
 #include "tilt/smt/question.hpp"
 
 namespace tilt::cli {
@@ -31,6 +32,10 @@ struct SmtCliOptions {
 };
 
 int run_smt(const SmtCliOptions& o) {
+  // From the start: reading the world counts against the limits.
+  const Budget budget =
+      command_budget(Limits{0, o.max_memory_mb ? o.max_memory_mb : default_memory_mb, o.max_seconds, 0});
+  const Budget::Scope scope(budget);
   const World w = load_world(o.path, o.world);
   const Model model = o.model.model(w);
   smt::SmtRequest q;
@@ -48,7 +53,7 @@ int run_smt(const SmtCliOptions& o) {
   q.max_horizon = o.max_horizon;
   q.prune_repeats = !o.no_prune;
   q.want_smt2 = !o.smt2_out.empty();
-  const smt::SmtResult r = smt::solve(w, model, q, command_budget(Limits{0, o.max_memory_mb, o.max_seconds, 0}), o.path);
+  const smt::SmtResult r = smt::solve(w, model, q, budget, o.path);
   const smt::SmtAnswer& a = r.answer;
   if (!o.smt2_out.empty()) write_text_file(o.smt2_out, "--smt2-out", a.smt2);
   if (o.json) {
@@ -101,7 +106,7 @@ void add_smt(CLI::App& app, Runner& run) {
       ->check(real_in(0, max_seconds_option))
       ->capture_default_str();
   cmd->add_option("--max-memory-mb", o->max_memory_mb,
-                  "Memory limit in MiB for the encoding and Z3 together (0 = no limit); answers unknown")
+                  "Memory limit in MiB for the world, the encoding and Z3 together (0 or not given = " + std::to_string(default_memory_mb) + "); answers unknown")
       ->check(integer_in(0, max_memory_mb_option))
       ->capture_default_str();
   add_model_options(cmd, o->model);

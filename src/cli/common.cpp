@@ -204,9 +204,8 @@ void check_applies(const WorldOptions& o, const std::string& format) {
   if (o.swamp_water_given && format != "map") refuse("--swamp-water", ".map files");
 }
 
-}  // namespace
-
-World load_world(const std::string& path, const WorldOptions& o) {
+// The world as the options ask (WKT, or the readers with the image and map options).
+World read_world_as_asked(const std::string& path, const WorldOptions& o) {
   const bool wkt = o.input_format == "wkt" || (path.size() > 4 && path.compare(path.size() - 4, 4, ".wkt") == 0);
   if (wkt) {
     check_applies(o, "wkt");
@@ -253,6 +252,15 @@ World load_world(const std::string& path, const WorldOptions& o) {
   const std::string bytes = io::read_input(path);
   check_applies(o, std::string(io::to_string(io::detect_format(bytes, path, r.format))));
   return io::parse_world(bytes, path, r);
+}
+}  // namespace
+
+World load_world(const std::string& path, const WorldOptions& o) {
+  try {
+    return read_world_as_asked(path, o);
+  } catch (const LimitReached& e) {  // the readers do not know the file's name
+    throw LimitReached(e.reason, path + ": " + e.what());
+  }
 }
 
 std::int32_t parse_cell(const World& w, const std::string& text, const std::string& what) {

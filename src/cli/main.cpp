@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/limits.hpp"
 #include "tilt/io/file_io.hpp"
 
 int main(int argc, char** argv) {
@@ -62,6 +63,9 @@ int main(int argc, char** argv) {
   } catch (const tilt::InputError& e) {
     std::cerr << e.located() << "\n";
     return tilt::cli::exit_bad_input;
+  } catch (const tilt::LimitReached& e) {  // a limit reached where no partial answer exists (reading the world)
+    std::cerr << "tiltlab: limit reached (" << tilt::to_string(e.reason) << "): " << e.what() << "\n";
+    return tilt::cli::exit_unknown;
   } catch (const std::bad_alloc&) {
     std::cerr << "tiltlab: out of memory (lower the limits, e.g. --max-memory-mb)\n";
     return tilt::cli::exit_internal;

@@ -3,6 +3,7 @@
 // with its best answer or "limit reached". The process timeout given to run_program is the
 // bound under test (a generous multiple of the limit, for loaded machines); it is a limit,
 // not a speed target. The big open squares are written by the test, not committed.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,15 @@ void expect_collect_ends(const ProgramResult& r) {
   }
 }
 
+// A limit reached while the world was being read: no answer to print, one line, exit 30.
+void expect_limit_reached_while_reading(const ProgramResult& r, const std::string& reason) {
+  expect_stopped_by_itself(r);
+  EXPECT_EQ(r.exit_code, 30) << r.out << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("tiltlab: limit reached (" + reason + "): ", 0), 0u) << r.err;
+}
+
 // The 203,603-cell leaf with 15 s: returned after 38.9 s before (issue 24).
 TEST(CommandBudget, CollectOnTheBigLeafEndsWithinItsTime) {
   const auto leaf = shared_path("worlds/leaf/leafBWbig.png");
@@ -57,19 +67,35 @@ TEST(CommandBudget, CollectOnBostonDoesNotSitInAPairGraphBuild) {
   }
 }
 
-// analyze on a 4000 x 4000 open square with 2 s and 64 MiB: the world's own tables take
-// about 470 MiB, so the answer is unknown for the memory limit, at once (before: 6.5 GB).
+// analyze on a 4000 x 4000 open square with 2 s and 64 MiB: the world alone would take
+// about 340 MiB, so the reader refuses it before building it — one line, exit 30 (before:
+// 6.5 GB at 30 s; then unknown only after the 607 MB world had been read).
 TEST(CommandBudget, AnalyzeRefusesAWorldLargerThanItsMemoryLimit) {
   const auto square = open_square(4000);
   const auto r = tiltlab({"analyze", square, "--max-seconds", "2", "--max-memory-mb", "64", "--json"}, 2 + 30);
   std::filesystem::remove(square);
-  expect_stopped_by_itself(r);
-  ASSERT_EQ(r.exit_code, 30) << r.out << r.err;
-  const auto j = json_of(r);
-  EXPECT_EQ(j["verdict"], "unknown");
-  EXPECT_EQ(j["reason"], "limit_reached");
-  EXPECT_EQ(j["stop_reason"], "memory");
-  EXPECT_GT(j["peak_memory_mb"].get<double>(), 64);
+  expect_limit_reached_while_reading(r, "memory");
+}
+
+// collect with 2 s and 64 MiB on an 8000 x 8000 open square (issue 24: 6.4 GB at 30 s): the
+// reader weighs the world against the memory limit before building it.
+TEST(CommandBudget, CollectRefusesAWorldLargerThanItsMemoryLimitBeforeBuildingIt) {
+  const auto square = open_square(8000);
+  const auto r = tiltlab({"collect", square, "--algorithm", "greedy", "--max-seconds", "2", "--max-memory-mb", "64", "--json"}, 2 + 30);
+  expect_limit_reached_while_reading(r, "memory");
+  // smt's memory limit covers the world too (it counted only the encoding and Z3 before).
+  const auto big = tiltlab({"smt", square, "--max-seconds", "2", "--max-memory-mb", "100", "--json"}, 2 + 30);
+  std::filesystem::remove(square);
+  expect_limit_reached_while_reading(big, "memory");
+}
+
+// The deadline covers reading: a world that takes longer to read than the time limit is
+// not read to its end (the readers poll the question's deadline every 256 rows).
+TEST(CommandBudget, ReadingAWorldStopsAtTheDeadline) {
+  const auto square = open_square(8000);
+  const auto r = tiltlab({"collect", square, "--algorithm", "greedy", "--max-seconds", "0.001", "--json"}, 30);
+  std::filesystem::remove(square);
+  expect_limit_reached_while_reading(r, "time");
 }
 
 // info's own limits: --max-bfs-visits bounds every search of the diameter (1000 did not

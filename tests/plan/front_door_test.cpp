@@ -174,7 +174,7 @@ TEST(AnalyzeFrontDoor, VerdictAgreesWithTheBfs) {
       const auto truth = plan::paper_bfs(engine, engine.start(), Limits{200000, 0, 0, 0});
       if (truth.status == plan::Status::LimitReached) continue;
       const auto d = analysis::decide(w, model, Budget(Limits{0, 0, 20, 0}));
-      EXPECT_EQ(d.limits.max_memory_mb, analysis::default_memory_mb);
+      EXPECT_EQ(d.limits.max_memory_mb, default_memory_mb);
       if (d.analysis.verdict == analysis::Verdict::Unknown) continue;
       ++compared;
       EXPECT_EQ(d.analysis.verdict == analysis::Verdict::Collectable, truth.status == plan::Status::Found) << round;

@@ -22,15 +22,6 @@ const char* answer_word(Verdict v) {
 
 namespace {
 
-// What the world's own tables hold (World: cell kinds, dense index and neighbour tables per
-// grid cell, two bitsets, the free-cell, particle and target lists): spent before any
-// criterion runs.
-std::uint64_t world_bytes(const World& w) {
-  const auto grid = static_cast<std::uint64_t>(w.grid_size());
-  const auto lists = static_cast<std::uint64_t>(w.free_count()) + w.particles().size() + w.targets().size();
-  return grid * (1 + 4 + 8 * static_cast<std::uint64_t>(w.dimensions())) + grid / 4 + 4 * lists;
-}
-
 std::string cell_words(const World& w, std::int32_t i) {
   const Cell c = w.cell(i);
   std::string s = "(" + std::to_string(c.x) + "," + std::to_string(c.y);
@@ -90,7 +81,7 @@ Decision decide(const World& world, const Model& model, const Budget& budget, co
   d.model = model;
   d.sticky = model.sticky && model.large() && !world.targets().empty();
   // The memory limit covers the whole question, the world included.
-  if (const std::uint64_t need = world_bytes(world); need > (d.limits.max_memory_mb << 20)) {
+  if (const std::uint64_t need = world.memory_bytes(); need > (d.limits.max_memory_mb << 20)) {
     Analysis& a = d.analysis;
     a.verdict = Verdict::Unknown;
     a.reason = Reason::LimitReached;

@@ -10,14 +10,11 @@
 
 #include "tilt/analysis/verdict.hpp"
 #include "tilt/core/goal.hpp"
+#include "tilt/core/limit_ranges.hpp"
 #include "tilt/core/limits.hpp"
 #include "tilt/core/outcome.hpp"
 
 namespace tilt::analysis {
-
-/// The memory limit of an analysis whose budget sets none (the pair graph and the search
-/// stop by themselves below it instead of being killed by the system).
-inline constexpr std::uint64_t default_memory_mb = 2048;
 
 /// An analysis with how it was obtained.
 struct Decision : Outcome {
@@ -32,7 +29,7 @@ struct Decision : Outcome {
 const char* answer_word(Verdict v);
 
 /// Decides whether the world's particles can be collected under `model` within `budget`
-/// (a budget without a memory limit gets default_memory_mb). The memory limit covers the
+/// (a budget without a memory limit gets tilt::default_memory_mb). The memory limit covers the
 /// world too: a world whose own tables exceed it is not analysed (unknown, stop_reason
 /// memory). `goal` carries the loss allowance and whether sensitive cells are ignored: in a
 /// world with exits or sensitive cells (constrained_search.hpp) the answer is "collectable

@@ -88,7 +88,16 @@ BfsOutcome backward_bfs(std::vector<T>& dist, const std::vector<Preimages>& pre,
   constexpr T unreached = std::numeric_limits<T>::max();
   std::vector<PairItem> frontier, next;
   bool next_overflow = false;  // next level too large to list: find it by scanning the table
-  std::uint64_t work = 0;
+  // The deadline is checked by work done, not by pairs expanded: under maximal moves a
+  // pair's preimages can hold a whole row each, so 65,536 pairs were billions of visits
+  // (analyze --max-seconds 20 on a 150 x 150 room ended after 32 s).
+  constexpr std::uint64_t work_between_checks = std::uint64_t{1} << 22;
+  std::uint64_t work = 0, next_check = work_between_checks;
+  auto out_of_time = [&] {
+    if (work < next_check) return false;
+    next_check = work + work_between_checks;
+    return deadline.expired();
+  };
   auto visit = [&](std::uint32_t a, std::uint32_t b, T level) {
     T& slot = dist[tri(a, b)];
     if (slot != unreached) return;
@@ -109,6 +118,8 @@ BfsOutcome backward_bfs(std::vector<T>& dist, const std::vector<Preimages>& pre,
       const auto b0 = p.begin[c], b1 = p.begin[c + 1];
       for (auto x = b0; x < b1; ++x)
         for (auto y = x + 1; y < b1; ++y) visit(p.cells[x], p.cells[y], 1);
+      work += std::uint64_t{b1 - b0} * (b1 - b0) / 2;
+      if (out_of_time()) return BfsOutcome::Limit;
     }
     if (deadline.expired()) return BfsOutcome::Limit;
   }
@@ -136,7 +147,8 @@ BfsOutcome backward_bfs(std::vector<T>& dist, const std::vector<Preimages>& pre,
     if (!scan) {
       for (std::size_t k = 0; k < frontier.size(); ++k) {
         expand(frontier[k].a, frontier[k].b);
-        if ((k & 0xFFFF) == 0 && deadline.expired()) return BfsOutcome::Limit;
+        ++work;
+        if (out_of_time()) return BfsOutcome::Limit;
       }
     } else {
       const T cur = static_cast<T>(level);
@@ -144,10 +156,10 @@ BfsOutcome backward_bfs(std::vector<T>& dist, const std::vector<Preimages>& pre,
       for (std::uint32_t j = 1; j < n; ++j) {
         for (std::uint32_t i = 0; i < j; ++i, ++idx)
           if (dist[idx] == cur) expand(i, j);
-        if ((j & 0xFF) == 0 && deadline.expired()) return BfsOutcome::Limit;
+        work += j;
+        if (out_of_time()) return BfsOutcome::Limit;
       }
     }
-    (void)work;
     ++level;
   }
   return BfsOutcome::Done;

@@ -121,6 +121,12 @@ std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direct
   return c;
 }
 
+std::uint64_t engine_bytes(const World& world) {
+  const auto grid = static_cast<std::uint64_t>(world.grid_size());
+  const auto free = static_cast<std::uint64_t>(world.free_count());
+  return 2 * static_cast<std::uint64_t>(world.dimensions()) * (grid / 8 + 8 * grid + 8 * free);
+}
+
 Engine::Engine(const World& world, Model model) : world_(&world), model_(model), has_exits_(!world.exits().empty()) {
   if (!model_.large() || world.targets().empty()) model_.sticky = false;
   const auto n = static_cast<std::size_t>(world.grid_size());

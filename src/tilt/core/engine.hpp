@@ -22,6 +22,10 @@ namespace tilt {
 /// of a lone particle's move.
 std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direction d);
 
+/// The bytes an Engine's tables take for `world` (per direction: a movable mask, stop and
+/// segment tables per grid cell, the segments' cells), known before it is built.
+std::uint64_t engine_bytes(const World& world);
+
 /// Applies commands under one motion model in one world. Cheap to copy-free share; immutable.
 class Engine {
  public:

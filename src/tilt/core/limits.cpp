@@ -26,6 +26,14 @@ Ambient& ambient() {
 }
 }  // namespace detail
 
+void check_budget_in_scope(std::string_view doing) {
+  const auto& a = detail::ambient();
+  if (a.stop && a.stop->load(std::memory_order_relaxed))
+    throw LimitReached(StopReason::Stopped, "stopped while " + std::string(doing));
+  if (a.until != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= a.until)
+    throw LimitReached(StopReason::Time, "the time limit was reached while " + std::string(doing));
+}
+
 namespace {
 // Deadlines beyond a century are "none": they also keep the arithmetic below finite.
 constexpr double forever_seconds = 3.0e9;
@@ -66,6 +74,8 @@ Budget::Scope::Scope(const Budget& b) : saved_(detail::ambient()) {
   auto& a = detail::ambient();
   a.until = std::min(a.until, b.until_);
   if (b.stop_) a.stop = b.stop_;
+  const std::uint64_t mb = b.limits_.max_memory_mb;
+  if (mb && (!a.max_memory_mb || mb < a.max_memory_mb)) a.max_memory_mb = mb;
 }
 
 Budget::Scope::~Scope() { detail::ambient() = saved_; }

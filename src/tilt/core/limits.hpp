@@ -13,6 +13,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace tilt {
@@ -45,10 +47,23 @@ namespace detail {
 struct Ambient {
   std::chrono::steady_clock::time_point until = std::chrono::steady_clock::time_point::max();
   const std::atomic<bool>* stop = nullptr;
+  std::uint64_t max_memory_mb = 0;  ///< the question's memory limit (0 = none): readers weigh worlds against it
 };
 /// This thread's ambient budget (no deadline, no flag outside any scope).
 Ambient& ambient();
 }  // namespace detail
+
+/// A limit reached where no partial answer exists (e.g. while a world is being read):
+/// thrown, caught by the front door, which answers "limit reached" with `reason`.
+struct LimitReached : std::runtime_error {
+  LimitReached(StopReason why, const std::string& what) : std::runtime_error(what), reason(why) {}
+  StopReason reason;
+};
+
+/// Throws LimitReached (time, or stopped) when the budget in scope on this thread has
+/// ended: for work that has no partial answer to return, such as reading a world. `doing`
+/// names the work in the message ("reading w.tilt").
+void check_budget_in_scope(std::string_view doing);
 
 /// Wall-clock deadline derived from Limits::max_seconds (and from the budget in scope).
 class Deadline {
@@ -105,8 +120,9 @@ class Budget {
   /// "a limit" stopped it: the stop flag, else the deadline, else `otherwise`.
   StopReason reason_for(StopReason otherwise) const;
 
-  /// Installs the budget's deadline and stop flag on this thread while it lives (the
-  /// previous ones come back after; scopes nest, the earlier deadline wins).
+  /// Installs the budget's deadline, stop flag and memory limit on this thread while it
+  /// lives (the previous ones come back after; scopes nest, the earlier deadline and the
+  /// smaller memory limit win).
   class Scope {
    public:
     explicit Scope(const Budget& b);

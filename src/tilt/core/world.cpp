@@ -5,6 +5,16 @@
 
 namespace tilt {
 
+std::uint64_t world_bytes(std::uint64_t grid_cells, int dimensions, std::uint64_t list_entries) {
+  return grid_cells * (1 + 4 + 8 * static_cast<std::uint64_t>(dimensions)) + grid_cells / 2 + 4 * list_entries;
+}
+
+std::uint64_t World::memory_bytes() const {
+  const auto lists = static_cast<std::uint64_t>(free_count()) + particles().size() + targets().size();
+  return world_bytes(static_cast<std::uint64_t>(grid_size()), dimensions(), lists);
+}
+
+
 World::World(int width, int height, int layers, std::vector<CellKind> kinds,
              std::vector<std::int32_t> particles)
     : width_(width), height_(height), layers_(layers), dimensions_(layers > 1 ? 3 : 2), kinds_(std::move(kinds)) {

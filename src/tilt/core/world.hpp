@@ -38,6 +38,12 @@ inline constexpr std::int32_t no_cell = -1;
 inline constexpr std::int64_t max_grid_cells = std::int64_t{1} << 26;
 
 /// An immutable grid world with precomputed neighbour tables.
+/// The bytes a World's own tables take (cell kinds, dense index and neighbour tables per
+/// grid cell, four bitsets, and `list_entries` cells in the free/particle/target lists):
+/// what a question spends before any search runs, and what readers weigh against the
+/// memory limit before they build one.
+std::uint64_t world_bytes(std::uint64_t grid_cells, int dimensions, std::uint64_t list_entries = 0);
+
 class World {
  public:
   /// `kinds` is indexed by grid index (x fastest, then y, then z); `particles` are grid
@@ -58,6 +64,8 @@ class World {
   /// The commands available: u d l r, plus f b in 3D.
   std::span<const Direction> directions() const;
 
+  /// world_bytes of this world.
+  std::uint64_t memory_bytes() const;
   /// Number of grid cells W*H*L.
   std::int32_t grid_size() const { return static_cast<std::int32_t>(kinds_.size()); }
   /// Grid index of (x, y, z), or no_cell when outside the grid.

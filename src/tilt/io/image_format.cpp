@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/limits.hpp"
 #include "tilt/io/parse_util.hpp"
 #include "tilt/io/world_io.hpp"
 
@@ -80,6 +81,7 @@ World grey_to_world(const Grey& image, const std::string& name, const ReadOption
   std::vector<CellKind> kinds(static_cast<std::size_t>(w * h), CellKind::Obstacle);
   std::int64_t free_cells = 0;
   for (std::int64_t y = 0; y < h; ++y) {
+    if ((y & 255) == 0) check_budget_in_scope("reading the world");  // the question's deadline covers reading
     for (std::int64_t x = 0; x < w; ++x) {
       double value;
       if (w == g.width && h == g.height) {
@@ -234,6 +236,7 @@ World parse_pnm(std::string_view b, const std::string& name, const ReadOptions& 
     g.v.resize(pixels);
     const auto* d = reinterpret_cast<const unsigned char*>(b.data() + start);
     for (std::int64_t y = 0; y < h; ++y) {
+      if ((y & 255) == 0) check_budget_in_scope("reading the world");
       const unsigned char* row = d + static_cast<std::size_t>(y) * row_bytes;
       for (std::int64_t x = 0; x < w; ++x) {
         std::uint16_t v;
@@ -291,6 +294,7 @@ World parse_png(std::string_view bytes, const std::string& name, const ReadOptio
       throw InputError(name, 1, 1, std::string("bad PNG image: ") + image.png.message);
     g.v.assign(buffer.begin(), buffer.end());
   }
+  check_budget_in_scope("reading the world");
   return grey_to_world(g, name, o);
 }
 

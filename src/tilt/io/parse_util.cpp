@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "tilt/core/limits.hpp"
 #include "tilt/core/world.hpp"
 
 namespace tilt::io::detail {
@@ -17,6 +18,8 @@ bool LineCursor::next(Line& line) {
     l.remove_suffix(1);
   }
   line = {l, ++number_};
+  // A world's text can take seconds to walk: the question's deadline covers it.
+  if ((number_ & 255) == 0) check_budget_in_scope("reading the world");
   return true;
 }
 
@@ -69,6 +72,16 @@ void check_grid_size(std::int64_t w, std::int64_t h, std::int64_t l, const std::
                      "world too large: " + std::to_string(w) + " x " + std::to_string(h) +
                          (l > 1 ? " x " + std::to_string(l) : std::string()) + " cells (limit " +
                          std::to_string(max_grid_cells) + " grid cells)");
+  // The question's memory limit covers the world: refuse before building what would not fit.
+  if (const std::uint64_t mb = tilt::detail::ambient().max_memory_mb) {
+    const std::uint64_t need = world_bytes(static_cast<std::uint64_t>(w * h * l), l > 1 ? 3 : 2);
+    if (need > (mb << 20))
+      throw LimitReached(StopReason::Memory, "the world (" + std::to_string(w) + " x " + std::to_string(h) +
+                                                 (l > 1 ? " x " + std::to_string(l) : std::string()) + " cells) would take " +
+                                                 std::to_string((need + (1 << 20) - 1) >> 20) +
+                                                 " MiB, more than the memory limit of " + std::to_string(mb) +
+                                                 " MiB, which covers the world too");
+  }
 }
 
 std::string count_of(std::int64_t n, std::string_view noun) {

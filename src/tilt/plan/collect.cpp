@@ -417,6 +417,28 @@ std::string algorithm_names() {
 
 CollectResult collect(const World& world, const Model& model, const CollectRequest& request, const Budget& budget) {
   const Budget::Scope scope(budget);
+  // The memory limit covers the world and its engine too: no search fits beside them when
+  // they alone exceed it. A deadline already passed (reading took it all) leaves no time to
+  // build them.
+  const std::uint64_t mb = budget.limits().max_memory_mb, need = world.memory_bytes() + engine_bytes(world);
+  if ((mb && need > (mb << 20)) || budget.expired()) {
+    CollectResult out;
+    out.algorithm = std::string(to_string(request.algorithm));
+    out.status = Status::LimitReached;
+    out.stop_reason = budget.expired() ? budget.reason_for(StopReason::Time) : StopReason::Memory;
+    if (out.stop_reason == StopReason::Memory) {
+      out.peak_memory_mb = (need + (1 << 20) - 1) >> 20;
+      out.remark("the world and its motion tables take " + std::to_string(out.peak_memory_mb) +
+                 " MiB, more than the memory limit of " + std::to_string(mb) + " MiB, which covers them too");
+    } else {
+      out.remark("no time was left after reading the world");
+    }
+    out.requested = request.algorithm;
+    out.model = model;
+    out.free_cells = world.free_count();
+    out.particle_count = world.particles().size();
+    return out;
+  }
   const Run run(world, model, request, budget);
   check_request(run);
   if (request.cell && !world.is_free(*request.cell)) throw InputError("--cell", 0, 0, "the cell is an obstacle");

@@ -4,6 +4,7 @@
 #include "checkers/plan_validator.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/limit_ranges.hpp"
 #include "tilt/core/outcome_json.hpp"
 
 namespace tilt::smt {
@@ -76,7 +77,7 @@ SmtResult solve(World w, const Model& model, const SmtRequest& q, const Budget& 
   so.designated = w.designated();
   so.max_horizon = q.max_horizon;
   so.max_seconds = budget.has_deadline() ? std::max(budget.seconds_left(), 1e-3) : 0;
-  so.max_memory_mb = budget.limits().max_memory_mb;
+  so.max_memory_mb = budget.limits().max_memory_mb ? budget.limits().max_memory_mb : default_memory_mb;
   so.prune_repeats = q.prune_repeats;
   so.want_smt2 = q.want_smt2;
   SmtResult r;

@@ -40,7 +40,7 @@ struct SmtResult {
 
 /// Checks the request against `world` (InputError naming --cell, --particle, --target-config
 /// or `world_name`, as the program says it), solves horizons 0..max_horizon under `budget`
-/// (time: the budget's deadline; memory: its max_memory_mb) and validates a plan found
+/// (time: the budget's deadline; memory: its max_memory_mb, default_memory_mb when it sets none) and validates a plan found
 /// (std::runtime_error if the validator rejects it: a bug).
 SmtResult solve(World world, const Model& model, const SmtRequest& request, const Budget& budget,
                 const std::string& world_name);
