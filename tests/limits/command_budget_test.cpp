@@ -54,16 +54,25 @@ TEST(CommandBudget, CollectOnTheBigLeafEndsWithinItsTime) {
   expect_collect_ends(tiltlab({"collect", leaf->string(), "--max-seconds", "15", "--json"}, 15 + 15));
 }
 
-// Boston_0_256 with 5 s, by the default policy and by the pair-graph greedy (whose pair
-// graph build sat past 35 s before).
-TEST(CommandBudget, CollectOnBostonDoesNotSitInAPairGraphBuild) {
+// Boston_0_256 (47,768 cells in 28 components), by the default policy and by the pair-graph
+// greedy: the pair graph build sat past 35 s with --max-seconds 5, and without a limit the
+// answer came after 169 s and 2.2 GB. The components decide it before any search
+// (issue 22): infeasible, exit 20, with and without a time limit.
+TEST(CommandBudget, CollectOnBostonAnswersFromTheComponents) {
   const auto boston = shared_path("worlds/movingai/Boston_0_256.map");
   if (!boston) GTEST_SKIP() << "../shared/worlds/movingai/Boston_0_256.map absent";
-  for (const std::vector<std::string>& how : {std::vector<std::string>{}, {"--algorithm", "greedy", "--strategy", "eppstein"}}) {
-    std::vector<std::string> args{"collect", boston->string(), "--max-seconds", "5", "--json"};
+  for (const std::vector<std::string>& how : {std::vector<std::string>{"--max-seconds", "5"},
+                                              {"--algorithm", "greedy", "--strategy", "eppstein"}}) {
+    std::vector<std::string> args{"collect", boston->string(), "--json"};
     args.insert(args.end(), how.begin(), how.end());
-    SCOPED_TRACE(how.empty() ? "auto" : "eppstein");
-    expect_collect_ends(tiltlab(args, 5 + 15));
+    SCOPED_TRACE(how.front());
+    const auto r = tiltlab(args, 30);
+    expect_stopped_by_itself(r);
+    ASSERT_EQ(r.exit_code, 20) << r.out << r.err;
+    const auto j = json_of(r);
+    EXPECT_EQ(j["status"], "infeasible");
+    EXPECT_EQ(j["algorithm"], "components");
+    EXPECT_EQ(j["nodes_expanded"], 0);
   }
 }
 

@@ -73,6 +73,41 @@ TEST(CollectFrontDoor, EveryAlgorithmAgreesWithTheBfsOptimum) {
   EXPECT_GT(decided, 20);
 }
 
+// The theory before any search: when the particles (or, with sticky targets, a particle and
+// every target) lie in different free-space components, collect answers infeasible at once
+// ("components", no node expanded) — and the paper BFS agrees every time; it never fires on
+// a world the BFS collects. All four models, sticky targets included.
+TEST(CollectFrontDoor, SeparatedParticlesAreInfeasibleWithoutASearch) {
+  std::mt19937_64 rng(20261224);
+  test::RandomWorldOptions ro;
+  ro.max_width = 5;
+  ro.max_height = 4;
+  ro.obstacle_density = 0.4;
+  ro.particle_density = 0.4;
+  int fired = 0, checked = 0;
+  for (int round = 0; round < 300; ++round) {
+    ro.target_density = round % 3 == 0 ? 0.15 : 0.0;
+    const World w = test::random_world(rng, ro);
+    for (const MoveKind move : {MoveKind::Discrete, MoveKind::Maximal})
+      for (const ParticleSize size : {ParticleSize::Small, ParticleSize::Large}) {
+        const Model model{move, size, size == ParticleSize::Large && !w.targets().empty()};
+        const Engine engine(w, model);
+        const auto truth = plan::paper_bfs(engine, engine.start(), Limits{200000, 0, 0, 0});
+        if (truth.status == plan::Status::LimitReached) continue;
+        ++checked;
+        const auto r = plan::collect(w, model, quiet(plan::Algorithm::Auto), Budget(Limits{0, 0, 20, 0}));
+        SCOPED_TRACE("round " + std::to_string(round) + " " + model_line(model) + "\n" + io::format_tilt(w));
+        if (r.algorithm != "components") continue;
+        ++fired;
+        EXPECT_EQ(r.status, plan::Status::Infeasible);
+        EXPECT_EQ(r.nodes_expanded, 0u);
+        EXPECT_EQ(truth.status, plan::Status::Infeasible);
+      }
+  }
+  EXPECT_GT(checked, 600);
+  EXPECT_GT(fired, 50);
+}
+
 // A stop flag raised from another thread stops a long exact search quickly, with the best
 // plan known and stop_reason "stopped".
 TEST(CollectFrontDoor, TheStopFlagStopsALongSearch) {

@@ -6,11 +6,13 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "checkers/plan_validator.hpp"
 #include "tilt/analysis/constrained_search.hpp"
 #include "tilt/analysis/pair_graph.hpp"
+#include "tilt/core/components.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/outcome_json.hpp"
@@ -290,9 +292,50 @@ PlanResult run_small_greedy(const Run& run, std::string& note) {
   return r;
 }
 
+std::string cell_text(const World& w, std::int32_t i) {
+  const Cell c = w.cell(i);
+  return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + (w.dimensions() == 3 ? "," + std::to_string(c.z) : "") + ")";
+}
+
+// The theory before any search, in linear time however large the world (analyze's
+// `disconnected` and `no_target`): particles in two components of the free space never
+// meet, a particle never reaches a cell of another component, and a sticky target's
+// particles need a target in their own component. Why the goal is out of reach, if it is.
+std::optional<std::string> separated(const Run& run) {
+  const World& w = run.world;
+  const auto& particles = w.particles();
+  if (run.constrained || particles.empty()) return std::nullopt;
+  const Components comp = free_components(w);
+  if (comp.count() == 1) return std::nullopt;
+  if (run.engine.sticky()) {
+    std::vector<bool> has_target(static_cast<std::size_t>(comp.count()), false);
+    for (auto t : w.targets()) has_target[static_cast<std::size_t>(comp.of(w, t))] = true;
+    for (auto p : particles)
+      if (!has_target[static_cast<std::size_t>(comp.of(w, p))])
+        return "the particle at " + cell_text(w, p) + " lies in a free-space component without a target cell";
+    return std::nullopt;
+  }
+  const std::int32_t first = particles.front();
+  if (run.request.cell && comp.of(w, *run.request.cell) != comp.of(w, first))
+    return "the particle at " + cell_text(w, first) + " and the cell " + cell_text(w, *run.request.cell) +
+           " lie in different components of the free space";
+  for (auto p : particles)
+    if (comp.of(w, p) != comp.of(w, first))
+      return "the particles at " + cell_text(w, first) + " and " + cell_text(w, p) +
+             " lie in different components of the free space (" + std::to_string(comp.count()) +
+             " components), so they can never meet";
+  return std::nullopt;
+}
+
 PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
   const auto& q = run.request;
   const Budget& budget = run.budget;
+  if (const auto why = separated(run)) {
+    PlanResult r;
+    r.algorithm = "components";
+    r.conclude(Status::Infeasible, *why, 0);
+    return r;
+  }
   if (run.constrained) {
     const Limits l = budget.stage();
     note = "exits or sensitive cells: breadth-first search under the constraints";
