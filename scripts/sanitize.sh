@@ -14,8 +14,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-fast}
 jobs=${2:-$(nproc)}
+# The Python package is left out: an ASan-built extension cannot load into the system's
+# uninstrumented python3 (the runtime must come first); its suite runs in the normal build.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTILT_SANITIZE=ON \
-  -DTILT_BUILD_BENCH=OFF >/dev/null
+  -DTILT_BUILD_BENCH=OFF -DTILT_PYTHON=OFF >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 read -r -a fast_targets <<<"${FAST_TARGETS:-test_core test_io test_bounds test_reductions test_analysis test_plan}"
