@@ -2,7 +2,6 @@
 #include "tilt/geometry/world_info.hpp"
 
 #include "tilt/core/outcome_json.hpp"
-#include "tilt/geometry/free_space.hpp"
 #include "tilt/io/world_summary.hpp"
 
 namespace tilt::geometry {
@@ -18,9 +17,9 @@ nlohmann::json info_json(const World& w, std::int64_t max_bfs_visits) {
   j["obstacle_cells"] = static_cast<std::int64_t>(w.grid_size()) - w.free_count();
   j["components"] = s.components;
   j["largest_component"] = s.largest_component;
-  // Holes of the free space (CGAL polygons with holes); none for 3D worlds.
-  const auto geo = free_space_geometry(w);
-  j["holes"] = geo ? nlohmann::json(geo->holes) : nlohmann::json(nullptr);
+  // Holes of the free space by the summary's linear count (the CGAL polygons give the same
+  // number, tests/geometry, but cost far more on big worlds); none for 3D worlds.
+  j["holes"] = s.holes >= 0 ? nlohmann::json(s.holes) : nlohmann::json(nullptr);
   j["particles"] = w.particles().size();  // kept for scripts: the count, as `particle_count`
   j["particle_count"] = w.particles().size();
   j["targets"] = w.targets().size();
