@@ -92,7 +92,7 @@ int run_collect(const CollectCliOptions& o) {
     print_json(j);
   } else {
     print_text(j, {"algorithm", "strategy", "status", "stop_reason", "plan", "length", "optimal", "lower_bound",
-                   "lower_bound_method", "upper_bounds", "nodes_expanded", "peak_memory_mb", "seconds", "verified", "lost", "note"});
+                   "lower_bound_method", "ratio_to_lower_bound", "upper_bounds", "nodes_expanded", "peak_memory_mb", "seconds", "verified", "lost", "note"});
   }
   return code;
 }

@@ -530,6 +530,11 @@ nlohmann::json to_json(const CollectResult& r, const World& world) {
   plan_json(j, r.has_plan ? std::optional<Plan>(r.plan) : std::nullopt, r.verified);
   j["optimal"] = r.optimal;
   outcome_json(j, r);
+  // Quality at a glance: how far the plan can be from the optimum, at most.
+  j["ratio_to_lower_bound"] = r.has_plan && r.lower_bound > 0
+                                  ? nlohmann::json(std::round(1e4 * static_cast<double>(r.plan.size()) /
+                                                              static_cast<double>(r.lower_bound)) / 1e4)
+                                  : nlohmann::json(nullptr);
   if (r.max_horizon) j["max_horizon"] = *r.max_horizon;
   if (r.lost) j["lost"] = *r.lost;
   if (r.pairs) {
