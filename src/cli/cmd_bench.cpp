@@ -95,19 +95,6 @@ void add_sweep_options(CLI::App* cmd, SweepOptions& o) {
   add_limit_options(cmd, o.limits);
 }
 
-std::pair<unsigned, unsigned> parse_shard(const std::string& s) {
-  const auto slash = s.find('/');
-  auto number = [&](const std::string& t) -> unsigned {
-    if (t.empty() || t.size() > 6 || t.find_first_not_of("0123456789") != std::string::npos)
-      throw InputError("--shard", 0, 0, "expected K/N (1 <= K <= N), got '" + s + "'");
-    return static_cast<unsigned>(std::stoul(t));
-  };
-  if (slash == std::string::npos) throw InputError("--shard", 0, 0, "expected K/N (1 <= K <= N), got '" + s + "'");
-  const unsigned k = number(s.substr(0, slash)), n = number(s.substr(slash + 1));
-  if (k == 0 || n == 0 || k > n) throw InputError("--shard", 0, 0, "expected K/N (1 <= K <= N), got '" + s + "'");
-  return {k, n};
-}
-
 int run_sweep(const BenchCliOptions& o) {
   if (o.quiet) set_progress_quiet(true);
   const experiments::Sweep sweep(o.sweep.settings());

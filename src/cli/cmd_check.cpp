@@ -65,8 +65,16 @@ struct BoundsOptions {
   bool quick = false, json = false, progress = false;
   std::string csv, plot;
   double max_seconds = 0;
-  unsigned jobs = 1;
+  UnitCliOptions units;
 };
+
+// What decides the units of a `check bounds` sweep and their runs (a units file's "sweep").
+nlohmann::json bounds_settings(const checkers::SweepOptions& s) {
+  return {{"command", "check bounds"}, {"families", s.families}, {"checkers", s.checkers},
+          {"min_size", s.min_size ? nlohmann::json(*s.min_size) : nlohmann::json()},
+          {"max_size", s.max_size ? nlohmann::json(*s.max_size) : nlohmann::json()},
+          {"seeds", s.seeds}, {"quick", s.quick}, {"max_seconds", s.limits.max_seconds}};
+}
 
 int run_bounds(const BoundsOptions& o) {
   checkers::SweepOptions s;
@@ -84,12 +92,10 @@ int run_bounds(const BoundsOptions& o) {
       // one write per line: with --jobs, children report at once
       std::cerr << ("check bounds: " + c + " " + f + " size " + std::to_string(size) + "\n");
     };
-  std::vector<checkers::CheckerReport> reports;
-  try {
-    reports = checkers::run_bounds(s, experiments::sweep_map(o.jobs, "check bounds: unit"));
-  } catch (const experiments::RankServed&) {
-    return exit_ok;  // an MPI rank other than 0: rank 0 prints
-  }
+  const auto found = run_units(
+      [&] { return checkers::run_bounds(s, experiments::unit_map(o.units.options(), "check bounds", bounds_settings(s))); });
+  if (!found) return exit_ok;
+  const std::vector<checkers::CheckerReport>& reports = *found;
   bool holds = true;
   for (const auto& r : reports) holds = holds && r.holds;
 
@@ -158,9 +164,16 @@ struct WorstCliOptions {
   double exponent = 3;
   std::string save, csv, plot;
   bool json = false;
-  unsigned jobs = 1;
+  UnitCliOptions units;
   Limits limits;
 };
+
+// What decides the units of a `check worst` sweep and their results (a units file's "sweep").
+nlohmann::json worst_settings(const WorstCliOptions& o, int lo, int hi) {
+  return {{"command", "check worst"}, {"objective", o.objective}, {"strategy", o.strategy}, {"min_side", lo},
+          {"max_side", hi}, {"iterations", o.iterations}, {"seed", o.seed}, {"exponent", o.exponent},
+          {"max_nodes", o.limits.max_nodes}, {"max_seconds", o.limits.max_seconds}};
+}
 
 int run_worst(const WorstCliOptions& o) {
   const auto objective = checkers::parse_worst_objective(o.objective);
@@ -175,13 +188,9 @@ int run_worst(const WorstCliOptions& o) {
   w.iterations = o.iterations;
   w.seed = o.seed;
   w.limits = o.limits;
-  const auto found = [&] {
-    try {
-      return std::optional(checkers::run_worst(w, lo, hi, experiments::sweep_map(o.jobs, "check worst: size")));
-    } catch (const experiments::RankServed&) {
-      return std::optional<checkers::WorstSweep>();  // an MPI rank other than 0: rank 0 prints
-    }
-  }();
+  const auto found = run_units([&] {
+    return checkers::run_worst(w, lo, hi, experiments::unit_map(o.units.options(), "check worst", worst_settings(o, lo, hi)));
+  });
   if (!found) return exit_ok;
   const checkers::WorstSweep& sweep = *found;
   if (!o.save.empty()) std::filesystem::create_directories(o.save);
@@ -280,8 +289,7 @@ void add_check(CLI::App& app, Runner& run) {
   bounds->add_option("--plot", b->plot, "Log-log growth plots: FILE.svg|png (one per checker, FILE_<checker>.svg)");
   bounds->add_option("--max-seconds", b->max_seconds, "Time limit per planner run (0 = none; stopped runs are skipped)")
       ->check(real_in(0, max_seconds_option));
-  bounds->add_option("--jobs", b->jobs, "Units (a family at one size, all its checkers) at once, each in its own process")
-      ->check(integer_in(1, 1024))->capture_default_str();
+  add_unit_options(bounds, b->units, "Units (a family at one size, all its checkers) at once, each in its own process");
   bounds->add_flag("--progress", b->progress, "Report progress on stderr");
   bounds->add_flag("--json", b->json, "Print one JSON object");
   bounds->callback([b, &run] { run = [b] { return run_bounds(*b); }; });
@@ -306,8 +314,7 @@ void add_check(CLI::App& app, Runner& run) {
   worst->add_option("--max-nodes", w->limits.max_nodes, "Per evaluation: node limit (exact objective)")
       ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()));
   worst->add_option("--max-seconds", w->limits.max_seconds, "Per evaluation: time limit")->check(real_in(0, max_seconds_option));
-  worst->add_option("--jobs", w->jobs, "Sizes searched at once, each in its own process (the same answer for a seed)")
-      ->check(integer_in(1, 1024))->capture_default_str();
+  add_unit_options(worst, w->units, "Units (box sides) searched at once, each in its own process (the same answer for a seed)");
   worst->add_flag("--json", w->json, "Print one JSON object");
   worst->callback([w, &run] { run = [w] { return run_worst(*w); }; });
 }

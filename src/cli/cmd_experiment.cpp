@@ -33,6 +33,7 @@ struct ExperimentOptions {
   bool no_png = false;
   double seconds_per_run = 0;  // 0: the mode's default
   std::uint64_t seed = 1;
+  UnitCliOptions units;
 };
 
 // --shared, else $TILT_SHARED_DIR, ../shared or the build's shared folder when it has worlds/.
@@ -57,14 +58,18 @@ int experiment(const ExperimentOptions& o) {
   q.png = !o.no_png;
   q.seconds_per_run = o.seconds_per_run;
   q.seed = o.seed;
-  const auto r = experiments::run_paper(q, command_budget({}));
+  const auto r = run_units([&] {
+    return experiments::run_paper(q, command_budget({}),
+                                  experiments::unit_map(o.units.options(), "experiment paper", experiments::paper_settings(q)));
+  });
+  if (!r) return exit_ok;
   if (o.json) {
-    print_json(r.to_json(q));
+    print_json(r->to_json(q));
   } else {
     std::ostringstream secs;
-    secs << std::fixed << std::setprecision(1) << r.seconds;
-    std::cout << "wrote tables and figures to " << r.out << " (" << r.runs << " planner runs, " << secs.str()
-              << " s); see " << r.summary << "\n";
+    secs << std::fixed << std::setprecision(1) << r->seconds;
+    std::cout << "wrote tables and figures to " << r->out << " (" << r->runs << " planner runs, " << secs.str()
+              << " s); see " << r->summary << "\n";
   }
   return exit_ok;
 }
@@ -81,6 +86,7 @@ void add_experiment(CLI::App& app, Runner& run) {
   cmd->add_option("--max-seconds", o->seconds_per_run, "Time limit per planner run (default 300, --quick 10)")
       ->check(real_in(0, max_seconds_option));
   cmd->add_option("--seed", o->seed, "Seed of the random pair rule")->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
+  add_unit_options(cmd, o->units, "Units (one map's runs, or one pair rule on one leaf) at once, each in its own process");
   cmd->add_flag("--no-png", o->no_png, "Write SVG figures only");
   cmd->add_flag("--quiet", o->quiet, "No progress line on stderr");
   cmd->add_flag("--json", o->json, "Print one JSON object with the headline numbers");

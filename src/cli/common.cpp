@@ -345,4 +345,40 @@ void write_text_file(const std::string& path, const std::string& option, const s
   io::write_output(path, text);
 }
 
+std::pair<unsigned, unsigned> parse_shard(const std::string& s) {
+  const auto slash = s.find('/');
+  auto number = [&](const std::string& t) -> unsigned {
+    if (t.empty() || t.size() > 6 || t.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError("--shard", 0, 0, "expected K/N (1 <= K <= N), got '" + s + "'");
+    return static_cast<unsigned>(std::stoul(t));
+  };
+  if (slash == std::string::npos) throw InputError("--shard", 0, 0, "expected K/N (1 <= K <= N), got '" + s + "'");
+  const unsigned k = number(s.substr(0, slash)), n = number(s.substr(slash + 1));
+  if (k == 0 || n == 0 || k > n) throw InputError("--shard", 0, 0, "expected K/N (1 <= K <= N), got '" + s + "'");
+  return {k, n};
+}
+
+experiments::UnitOptions UnitCliOptions::options() const {
+  experiments::UnitOptions u;
+  u.jobs = jobs;
+  if (!shard.empty()) std::tie(u.shard, u.shards) = parse_shard(shard);
+  u.units_out = units_out;
+  u.merge = merge;
+  return u;
+}
+
+void add_unit_options(CLI::App* cmd, UnitCliOptions& o, const std::string& jobs_help) {
+  cmd->add_option("--jobs", o.jobs, jobs_help)->check(integer_in(1, 1024))->capture_default_str();
+  cmd->add_option("--shard", o.shard,
+                  "Job arrays: run only the K-th of N shares of the units (K/N) into --units-out, then stop; "
+                  "join the shards with --merge");
+  cmd->add_option("--units-out", o.units_out,
+                  "Write each unit's result as a JSON line to FILE.jsonl and stop (no tables); a rerun skips "
+                  "the units already there");
+  cmd->add_option("--merge", o.merge,
+                  "Run nothing: take every unit from these --units-out files (the same options as the shards) "
+                  "and write the outputs of one serial run")
+      ->expected(1, -1);
+}
+
 }  // namespace tilt::cli

@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <atomic>
 #include <initializer_list>
+#include <iostream>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "tilt/analysis/verdict.hpp"
@@ -14,6 +16,7 @@
 #include "tilt/core/model.hpp"
 #include "tilt/core/model_choice.hpp"
 #include "tilt/core/world.hpp"
+#include "tilt/experiments/unit_sweep.hpp"
 
 namespace tilt::cli {
 
@@ -111,6 +114,36 @@ void print_text(const nlohmann::json& j, std::initializer_list<const char*> keys
 Budget command_budget(const Limits& limits);
 /// Writes `text` to `path` (`-` = stdout); throws InputError naming `option` when it cannot.
 void write_text_file(const std::string& path, const std::string& option, const std::string& text);
+/// "K/N" (1 <= K <= N) of --shard; throws InputError naming --shard.
+std::pair<unsigned, unsigned> parse_shard(const std::string& text);
+
+/// --jobs, --shard K/N, --units-out FILE and --merge FILE... of the sweeps made of units
+/// (check bounds, check worst, experiment paper; docs/bench.md "Other sweeps").
+struct UnitCliOptions {
+  unsigned jobs = 1;
+  std::string shard;  ///< empty: no shard
+  std::string units_out;
+  std::vector<std::string> merge;
+  /// The options for experiments::unit_map; throws InputError for a bad --shard.
+  experiments::UnitOptions options() const;
+};
+/// Adds the four options; `jobs_help` says what runs at once.
+void add_unit_options(CLI::App* cmd, UnitCliOptions& o, const std::string& jobs_help);
+/// sweep() — a call that runs its units through an experiments::unit_map — or nothing when
+/// this process has no outputs to write: an MPI rank other than 0 (rank 0 writes), or a
+/// shard that wrote its units to --units-out (its summary line goes to stderr).
+template <class Sweep>
+auto run_units(Sweep&& sweep) -> std::optional<decltype(sweep())> {
+  try {
+    return sweep();
+  } catch (const experiments::RankServed&) {
+    return std::nullopt;
+  } catch (const experiments::ShardWritten& shard) {
+    std::cerr << shard.message << "\n";
+    return std::nullopt;
+  }
+}
+
 /// Raised by the first Ctrl-C (SIGINT); a second one ends the process.
 const std::atomic<bool>& interrupt_flag();
 /// Installs the SIGINT handler that raises interrupt_flag().

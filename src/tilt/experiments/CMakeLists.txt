@@ -6,6 +6,7 @@ add_library(tilt_experiments
   bench_inputs.cpp
   bench_rows.cpp
   child_pool.cpp
+  unit_sweep.cpp
   bench.cpp
   bench_report.cpp
   bench_collect.cpp

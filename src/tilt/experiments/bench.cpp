@@ -353,54 +353,6 @@ std::string sbatch_script(const std::vector<std::string>& args, const SbatchOpti
   return s;
 }
 
-std::function<std::vector<std::string>(std::size_t, const std::function<std::string(std::size_t)>&)> sweep_map(
-    unsigned jobs, const std::string& what) {
-  if (launched_by_mpi()) {
-    if (!mpi_built())
-      throw InputError("mpirun", 0, 0, "this tiltlab was built without MPI (install libopenmpi-dev and rebuild), "
-                                       "so every rank would run the whole sweep");
-    return [what](std::size_t n, const std::function<std::string(std::size_t)>& work) {
-      const auto mpi = detail::mpi_start();
-      if (mpi->rank != 0) {
-        // "<task> ok\n<output>" or "<task> <failure>": rank 0 learns which task each text answers.
-        detail::mpi_serve([&](std::size_t task) {
-          std::string text;
-          run_in_children({task}, 1, {}, work, [&](const ChildOutcome& c) {
-            text = std::to_string(task) + (c.ok ? " ok\n" + c.output : " " + c.failure);
-          });
-          return text;
-        });
-        detail::mpi_finish();
-        throw RankServed{};
-      }
-      std::vector<std::size_t> todo(n);
-      for (std::size_t i = 0; i < n; ++i) todo[i] = i;
-      std::vector<std::string> out(n);
-      std::vector<bool> got(n, false);
-      std::string failed;
-      detail::mpi_dispatch(todo, [&](const std::string& text) {
-        const auto space = text.find(' ');
-        const std::size_t task = std::stoul(text.substr(0, space));
-        if (text.compare(space + 1, 3, "ok\n") == 0) {
-          out.at(task) = text.substr(space + 4);
-          got.at(task) = true;
-        } else if (failed.empty()) {
-          failed = what + " " + std::to_string(task + 1) + " of " + std::to_string(n) + ": " + text.substr(space + 1);
-        }
-      });
-      detail::mpi_finish();
-      if (!failed.empty()) throw std::runtime_error(failed);
-      for (std::size_t i = 0; i < n; ++i)
-        if (!got[i]) throw std::runtime_error(what + " " + std::to_string(i + 1) + " of " + std::to_string(n) + ": no answer from its rank");
-      return out;
-    };
-  }
-  if (jobs <= 1) return {};
-  return [jobs, what](std::size_t n, const std::function<std::string(std::size_t)>& work) {
-    return map_in_children(n, jobs, work, what);
-  };
-}
-
 bool launched_by_mpi() {
   for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"}) {
     const char* v = std::getenv(var);

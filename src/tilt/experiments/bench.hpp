@@ -120,18 +120,6 @@ bool launched_by_mpi();
 /// Whether this tiltlab was built with MPI.
 bool mpi_built();
 
-/// Thrown on an MPI rank other than 0 by a sweep_map once rank 0 has no more tasks for it:
-/// the rank has done its share and ends quietly (exit 0, nothing printed).
-struct RankServed {};
-/// How the other sweeps (`check bounds`, `check worst`) spread their independent tasks — a
-/// checkers::TaskMap: under mpirun with more than one rank, rank 0 hands the tasks out one
-/// at a time to the ranks that ask (mpi_dispatch / mpi_serve, each task in a child as in
-/// bench) and gets back the outputs in task order; otherwise `jobs` children at once
-/// (map_in_children), or an empty map (in this process) for jobs 1. `what` names a task
-/// in errors ("check bounds: unit"). InputError under mpirun without MPI built in.
-std::function<std::vector<std::string>(std::size_t, const std::function<std::string(std::size_t)>&)> sweep_map(
-    unsigned jobs, const std::string& what);
-
 /// The tiltlab version (the `tiltlab_version` column).
 std::string tiltlab_version();
 

@@ -221,21 +221,28 @@ std::vector<json> read_rows(const std::string& path) {
   return rows;
 }
 
-RowWriter::RowWriter(std::string path) : path_(std::move(path)), format_(row_format(path_)) {
+std::string drop_cut_line(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  auto size = fs::exists(path_, ec) ? fs::file_size(path_, ec) : 0;
-  if (size > 0) {
-    // Drop a last line cut off by a killed run, so the next row starts on a line of its own.
-    std::ifstream in(path_, std::ios::binary);
-    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto keep = all.rfind('\n') == std::string::npos ? 0 : all.rfind('\n') + 1;
-    if (keep < all.size()) fs::resize_file(path_, keep, ec);
-    if (format_ == RowFormat::Csv && keep > 0 && all.substr(0, all.find('\n')) != csv_header() &&
-        all.substr(0, all.find('\n')) != csv_header() + "\r")
-      throw InputError(path_, 1, 1, "this file has other columns than this tiltlab's bench rows; choose a new --out");
-    size = keep;
+  const auto size = fs::exists(path, ec) ? fs::file_size(path, ec) : 0;
+  if (size == 0) return {};
+  std::ifstream in(path, std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto keep = all.rfind('\n') == std::string::npos ? 0 : all.rfind('\n') + 1;
+  if (keep < all.size()) {
+    fs::resize_file(path, keep, ec);
+    all.resize(keep);
   }
+  return all;
+}
+
+RowWriter::RowWriter(std::string path) : path_(std::move(path)), format_(row_format(path_)) {
+  // Drop a last line cut off by a killed run, so the next row starts on a line of its own.
+  const std::string all = drop_cut_line(path_);
+  const auto size = all.size();
+  if (format_ == RowFormat::Csv && size > 0 && all.substr(0, all.find('\n')) != csv_header() &&
+      all.substr(0, all.find('\n')) != csv_header() + "\r")
+    throw InputError(path_, 1, 1, "this file has other columns than this tiltlab's bench rows; choose a new --out");
   file_ = std::fopen(path_.c_str(), "ab");
   if (!file_) throw InputError(path_, 0, 0, "cannot write this file");
   if (size == 0 && format_ == RowFormat::Csv) {

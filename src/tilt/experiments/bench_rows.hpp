@@ -44,6 +44,10 @@ std::string json_line(const nlohmann::json& row);
 /// (cut off by a crash) is ignored.
 std::vector<nlohmann::json> read_rows(const std::string& path);
 
+/// Cuts off a last line without newline (a line cut off by a killed run) so that the next
+/// line appended starts on a line of its own; returns the file's text that is kept.
+std::string drop_cut_line(const std::string& path);
+
 /// Appends rows to a file, each flushed to the operating system at once, so a killed sweep
 /// keeps every finished row. Writes the CSV header when the file is new or empty.
 class RowWriter {

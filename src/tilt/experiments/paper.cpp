@@ -111,14 +111,15 @@ struct Context {
   fs::path out;
   std::optional<fs::path> shared;
   Progress* progress;
-  std::uint64_t nodes_total = 0, runs = 0;
+  std::uint64_t nodes_total = 0, measured = 0;  // for the progress line of the runs made in this process
+  std::uint64_t runs = 0;                       // planner runs in the joined results
   std::ostringstream summary;  // the summary page (Markdown)
   nlohmann::json json;
   double run_seconds() const { return opt->seconds_per_run > 0 ? opt->seconds_per_run : (opt->quick ? 10.0 : 300.0); }
   void tick(const std::string& note) {
     ProgressState s;
     s.nodes = nodes_total;
-    s.depth = runs;
+    s.depth = measured;
     s.note = note;
     progress->update(s);
     progress->draw();
@@ -153,28 +154,27 @@ struct NamedWorld {
   bool stand_in = false;
 };
 
-std::vector<std::pair<PaperMap, NamedWorld>> becker_worlds(Context& cx) {
-  std::vector<std::pair<PaperMap, NamedWorld>> out;
-  for (const auto& pm : paper_maps) {
-    char name[32];
-    std::snprintf(name, sizeof name, "becker_map%02d", pm.map);
-    if (cx.shared) {
-      fs::path p = *cx.shared / "worlds" / "becker" / (std::string(name) + ".map");
-      if (fs::exists(p)) {
-        out.push_back({pm, {name, io::read_world(p.string()), false}});
-        continue;
-      }
-    }
-    // Stand-in: a seeded random polyomino with the map's number of free cells.
-    out.push_back({pm, {std::string(name) + "_standin", generate::random_polyomino(pm.free_cells, 1000 + pm.map), true}});
+NamedWorld becker_world(const Context& cx, const PaperMap& pm) {
+  char name[32];
+  std::snprintf(name, sizeof name, "becker_map%02d", pm.map);
+  if (cx.shared) {
+    fs::path p = *cx.shared / "worlds" / "becker" / (std::string(name) + ".map");
+    if (fs::exists(p)) return {name, io::read_world(p.string()), false};
   }
+  // Stand-in: a seeded random polyomino with the map's number of free cells.
+  return {std::string(name) + "_standin", generate::random_polyomino(pm.free_cells, 1000 + pm.map), true};
+}
+
+std::vector<std::pair<PaperMap, NamedWorld>> becker_worlds(const Context& cx) {
+  std::vector<std::pair<PaperMap, NamedWorld>> out;
+  for (const auto& pm : paper_maps) out.push_back({pm, becker_world(cx, pm)});
   return out;
 }
 
 // The leaf (8,493 free cells) or a centred window of it covering `fraction` of each side
 // (largest component kept: cropping keeps the one-pixel veins that resampling would cut),
 // or the vascular stand-in of a comparable size when ../shared is absent.
-NamedWorld leaf_world(Context& cx, double fraction) {
+NamedWorld leaf_world(const Context& cx, double fraction) {
   if (cx.shared) {
     fs::path map = *cx.shared / "worlds" / "leaf" / "leafBW_8493.map";
     if (fs::exists(map)) {
@@ -196,11 +196,139 @@ NamedWorld leaf_world(Context& cx, double fraction) {
 }
 
 
+// ---------------------------------------------------------------- the measurements
+// Apart from the tables: a unit is one map's runs (experiments 1 and 2) or one pair rule on
+// one leaf (experiments 3 and 4). Units run in this process, in children, on MPI ranks or in
+// the shards of a job array (unit_sweep.hpp); their results travel as JSON, and the tables
+// and figures are built from the joined results in one place, so every way gives the same
+// files (the seconds aside).
+struct Unit {
+  bool map = false;         // one of the paper's maps, else a leaf
+  std::size_t index = 0;    // into paper_maps
+  double fraction = 1;      // of the leaf's sides
+  plan::PairStrategy strategy = plan::PairStrategy::ConnectToFirst;
+  bool curve = false;       // experiment 3: unique positions after each command (and the plan of connect to first)
+};
+
+std::uint64_t alg1_node_limit(const PaperRequest& o) { return o.quick ? 150000 : 3000000; }
+double leaf_fraction(const PaperRequest& o) { return o.quick ? 0.3 : 1.0; }
+std::vector<double> leaf_scales(const PaperRequest& o) {
+  return o.quick ? std::vector<double>{0.15, 0.2, 0.3} : std::vector<double>{0.25, 0.4, 0.55, 0.75, 1.0};
+}
+
+// In the order the experiments join them: the maps, the pair rules on the leaf, the leaf sizes.
+std::vector<Unit> paper_units(const PaperRequest& o) {
+  std::vector<Unit> units;
+  for (std::size_t k = 0; k < paper_maps.size(); ++k) units.push_back({true, k, 1, {}, false});
+  for (auto s : plan::all_pair_strategies) units.push_back({false, 0, leaf_fraction(o), s, true});
+  for (double sc : leaf_scales(o))
+    for (auto s : plan::all_pair_strategies) units.push_back({false, 0, sc, s, false});
+  return units;
+}
+
+// A planner run as the tables need it.
+struct Measured {
+  plan::PlanResult result;  // the plan only when kept (see measured_json)
+  Checked checked;
+  std::size_t pair_calls = 0;         // CollectAB calls of Alg. 2
+  std::vector<std::size_t> unique;    // unique positions after each prefix (experiment 3)
+};
+
+nlohmann::json measured_json(const Measured& m, bool keep_plan) {
+  const auto& r = m.result;
+  return {{"status", plan::to_string(r.status)},     {"has_plan", r.has_plan},
+          {"optimal", r.optimal},                    {"algorithm", r.algorithm},
+          {"plan", keep_plan && r.has_plan ? nlohmann::json(to_string(r.plan)) : nlohmann::json()},
+          {"lower_bound", r.lower_bound},            {"nodes_expanded", r.nodes_expanded},
+          {"nodes_generated", r.nodes_generated},    {"seconds", r.seconds},
+          {"verified", m.checked.verified},          {"length", m.checked.length},
+          {"pair_calls", m.pair_calls},              {"unique", m.unique}};
+}
+
+Measured measured_from_json(const nlohmann::json& j) {
+  Measured m;
+  auto& r = m.result;
+  const auto status = j.at("status").get<std::string>();
+  bool known = false;
+  for (auto st : {plan::Status::Found, plan::Status::Infeasible, plan::Status::LimitReached})
+    if (status == plan::to_string(st)) r.status = st, known = true;
+  if (!known) throw std::invalid_argument("unknown status '" + status + "'");
+  j.at("has_plan").get_to(r.has_plan);
+  j.at("optimal").get_to(r.optimal);
+  j.at("algorithm").get_to(r.algorithm);
+  if (!j.at("plan").is_null()) r.plan = parse_plan(j.at("plan").get<std::string>(), 3);
+  j.at("lower_bound").get_to(r.lower_bound);
+  j.at("nodes_expanded").get_to(r.nodes_expanded);
+  j.at("nodes_generated").get_to(r.nodes_generated);
+  j.at("seconds").get_to(r.seconds);
+  m.checked.has_plan = r.has_plan;
+  j.at("verified").get_to(m.checked.verified);
+  j.at("length").get_to(m.checked.length);
+  j.at("pair_calls").get_to(m.pair_calls);
+  j.at("unique").get_to(m.unique);
+  return m;
+}
+
+Measured measure(Context& cx, const World& w, plan::PlanResult r) {
+  cx.nodes_total += r.nodes_expanded;
+  ++cx.measured;
+  Measured m;
+  m.checked = check_plan(w, r);
+  m.result = std::move(r);
+  return m;
+}
+
+// One map: Alg. 1, the exact solver and the five pair rules of Alg. 2.
+nlohmann::json measure_map(Context& cx, const PaperMap& pm) {
+  const NamedWorld nw = becker_world(cx, pm);
+  const World& w = nw.world;
+  const Engine e(w, Model{});
+  const Bitset start = e.start();
+  cx.tick(nw.name + " Alg. 1");
+  Limits bl;
+  bl.max_nodes = alg1_node_limit(*cx.opt);
+  bl.max_seconds = cx.run_seconds();
+  nlohmann::json j;
+  j["bfs"] = measured_json(measure(cx, w, plan::paper_bfs(e, start, bl)), true);
+  cx.tick(nw.name + " exact");
+  Limits el;
+  el.max_seconds = cx.run_seconds();
+  el.max_memory_mb = 2048;
+  j["exact"] = measured_json(measure(cx, w, plan::exact_search(e, start, el)), true);
+  j["greedy"] = nlohmann::json::array();
+  for (auto s : plan::all_pair_strategies) {
+    cx.tick(nw.name + " " + std::string(plan::to_string(s)));
+    Limits gl;
+    gl.max_seconds = cx.run_seconds();
+    j["greedy"].push_back(measured_json(measure(cx, w, plan::collect_ab(e, start, s, cx.opt->seed, gl)), false));
+  }
+  return j;
+}
+
+// One pair rule on one leaf; with the curve of unique positions for experiment 3.
+nlohmann::json measure_leaf(Context& cx, const Unit& u) {
+  const NamedWorld leaf = leaf_world(cx, u.fraction);
+  const World& w = leaf.world;
+  cx.tick(leaf.name + " " + std::string(plan::to_string(u.strategy)));
+  const Engine e(w, Model{});
+  Limits l;
+  l.max_seconds = cx.run_seconds();
+  auto r = plan::collect_ab(e, e.start(), u.strategy, cx.opt->seed, l);
+  const std::size_t calls = r.pairs.size();
+  Measured m = measure(cx, w, std::move(r));
+  m.pair_calls = calls;
+  if (u.curve) m.unique = render::unique_counts(e, m.result.plan);
+  return measured_json(m, u.curve && u.strategy == plan::PairStrategy::ConnectToFirst);
+}
+
+std::string run_unit(Context& cx, const Unit& u) {
+  return (u.map ? measure_map(cx, paper_maps[u.index]) : measure_leaf(cx, u)).dump();
+}
+
 // ---------------------------------------------------------------- experiment 1 + 2
-void optimal_vs_greedy(Context& cx) {
+void optimal_vs_greedy(Context& cx, const std::vector<nlohmann::json>& results) {
   const auto maps = becker_worlds(cx);
-  const bool quick = cx.opt->quick;
-  const std::uint64_t bfs_node_limit = quick ? 150000 : 3000000;
+  const std::uint64_t bfs_node_limit = alg1_node_limit(*cx.opt);
   Table t;
   t.header = {"map", "free cells", "paper optimal", "tiltlab optimal", "proof", "Alg. 1 BFS length", "closest",
               "furthest", "connect to first", "random", "first to last", "best greedy / optimal",
@@ -227,23 +355,11 @@ void optimal_vs_greedy(Context& cx) {
     const World& w = nw.world;
     any_standin |= nw.stand_in;
     const Engine e(w, Model{});
-    const Bitset start = e.start();
-    cx.tick(nw.name + " Alg. 1");
-    Limits bl;
-    bl.max_nodes = bfs_node_limit;
-    bl.max_seconds = cx.run_seconds();
-    const auto bfs = plan::paper_bfs(e, start, bl);
-    cx.nodes_total += bfs.nodes_expanded;
-    ++cx.runs;
-    const Checked bfs_c = check_plan(w, bfs);
-    cx.tick(nw.name + " exact");
-    Limits el;
-    el.max_seconds = cx.run_seconds();
-    el.max_memory_mb = 2048;
-    const auto ex = plan::exact_search(e, start, el);
-    cx.nodes_total += ex.nodes_expanded;
-    ++cx.runs;
-    const Checked ex_c = check_plan(w, ex);
+    const auto& runs = results.at(oi);
+    const Measured bfs_m = measured_from_json(runs.at("bfs")), ex_m = measured_from_json(runs.at("exact"));
+    const plan::PlanResult &bfs = bfs_m.result, &ex = ex_m.result;
+    const Checked &bfs_c = bfs_m.checked, &ex_c = ex_m.checked;
+    cx.runs += 2;
     std::optional<std::size_t> optimum;
     std::string proof;
     if (bfs.status == plan::Status::Found && bfs.optimal) {
@@ -258,6 +374,7 @@ void optimal_vs_greedy(Context& cx) {
     }
     const plan::PlanResult& best = (ex.status == plan::Status::Found && ex.optimal) ? ex : bfs;
     if (optimum) {
+      (void)check_plan(w, best);  // again here: the units may come from files (--merge)
       plans.rows.push_back({nw.name, best.algorithm, std::to_string(best.plan.size()), to_string(best.plan)});
       if (pm.map == 7 && !nw.stand_in) {  // the paper's Fig. "CollectionSolution1": map 07, 27 cells, 17 moves
         render::PictureOptions po;
@@ -276,12 +393,10 @@ void optimal_vs_greedy(Context& cx) {
     std::vector<double> lens;
     std::size_t si = 0;
     for (auto s : plan::all_pair_strategies) {
-      cx.tick(nw.name + " " + std::string(plan::to_string(s)));
-      Limits gl;
-      gl.max_seconds = cx.run_seconds();
-      const auto g = plan::collect_ab(e, start, s, cx.opt->seed, gl);
+      const Measured gm = measured_from_json(runs.at("greedy").at(si));
+      const plan::PlanResult& g = gm.result;
+      const Checked& gc = gm.checked;
       ++cx.runs;
-      const Checked gc = check_plan(w, g);
       if (g.status == plan::Status::Found) {
         row.push_back(std::to_string(gc.length));
         lens.push_back(static_cast<double>(gc.length));
@@ -406,29 +521,8 @@ void optimal_vs_greedy(Context& cx) {
 }
 
 // ---------------------------------------------------------------- experiment 3
-struct StrategyRun {
-  plan::PairStrategy strategy;
-  plan::CollectAbResult result;
-  Checked checked;
-  std::vector<std::size_t> unique;  // after each prefix
-};
-
-StrategyRun run_strategy(Context& cx, const World& w, plan::PairStrategy s, const std::string& label) {
-  cx.tick(label + " " + std::string(plan::to_string(s)));
-  const Engine e(w, Model{});
-  Limits l;
-  l.max_seconds = cx.run_seconds();
-  StrategyRun r{s, plan::collect_ab(e, e.start(), s, cx.opt->seed, l), {}, {}};
-  ++cx.runs;
-  cx.nodes_total += r.result.nodes_expanded;
-  r.checked = check_plan(w, r.result);
-  r.unique = render::unique_counts(e, r.result.plan);
-  return r;
-}
-
-void leaf_strategies(Context& cx) {
-  const double fraction = cx.opt->quick ? 0.3 : 1.0;
-  NamedWorld leaf = leaf_world(cx, fraction);
+void leaf_strategies(Context& cx, const std::vector<nlohmann::json>& results) {
+  NamedWorld leaf = leaf_world(cx, leaf_fraction(*cx.opt));
   const World& w = leaf.world;
   Table t;
   t.header = {"pair rule", "commands", "status", "CollectAB calls", "seconds", "verified", "paper"};
@@ -442,9 +536,11 @@ void leaf_strategies(Context& cx) {
   nlohmann::json j;
   j["world"] = leaf.name;
   j["free_cells"] = w.free_count();
-  std::optional<StrategyRun> best_first;
+  std::optional<Measured> best_first;
+  std::size_t si = 0;
   for (auto s : plan::all_pair_strategies) {
-    StrategyRun r = run_strategy(cx, w, s, leaf.name);
+    Measured r = measured_from_json(results.at(si++));
+    ++cx.runs;
     std::string paper;
     if (s == plan::PairStrategy::ConnectToFirst && !leaf.stand_in && w.free_count() == paper_leaf_free)
       paper = std::to_string(paper_leaf_connect_first);
@@ -453,7 +549,7 @@ void leaf_strategies(Context& cx) {
     else if (s == plan::PairStrategy::Furthest)
       paper = "poor";
     t.rows.push_back({std::string(plan::to_string(s)), r.result.has_plan ? std::to_string(r.checked.length) : "",
-                      plan::to_string(r.result.status), std::to_string(r.result.pairs.size()),
+                      plan::to_string(r.result.status), std::to_string(r.pair_calls),
                       fmt_double(r.result.seconds, 1), r.checked.verified ? "yes" : "no", paper});
     // Curve: x = commands (1-based so that log x can show step 0 as 1), y = unique positions.
     std::vector<double> xs, ys;
@@ -493,8 +589,9 @@ void leaf_strategies(Context& cx) {
 }
 
 // ---------------------------------------------------------------- experiment 4
-void leaf_sizes(Context& cx) {
-  std::vector<double> scales = cx.opt->quick ? std::vector<double>{0.15, 0.2, 0.3} : std::vector<double>{0.25, 0.4, 0.55, 0.75, 1.0};
+void leaf_sizes(Context& cx, const std::vector<nlohmann::json>& results) {
+  const std::vector<double> scales = leaf_scales(*cx.opt);
+  std::size_t ui = 0;
   Table t;
   t.header = {"world", "free cells"};
   for (auto s : plan::all_pair_strategies) t.header.push_back(std::string(plan::to_string(s)));
@@ -513,7 +610,8 @@ void leaf_sizes(Context& cx) {
     jr["world"] = leaf.name;
     jr["free_cells"] = w.free_count();
     for (auto s : plan::all_pair_strategies) {
-      StrategyRun r = run_strategy(cx, w, s, leaf.name);
+      Measured r = measured_from_json(results.at(ui++));
+      ++cx.runs;
       if (r.result.status == plan::Status::Found) {
         row.push_back(std::to_string(r.checked.length));
         ys[s].push_back(static_cast<double>(r.checked.length));
@@ -548,7 +646,7 @@ void leaf_sizes(Context& cx) {
 
 }  // namespace
 
-PaperResult run_paper(const PaperRequest& o, const Budget& budget) {
+PaperResult run_paper(const PaperRequest& o, const Budget& budget, const UnitMap& map) {
   const Budget::Scope scope(budget);
   Context cx;
   cx.opt = &o;
@@ -571,10 +669,30 @@ PaperResult run_paper(const PaperRequest& o, const Budget& budget) {
              << (cx.shared ? "`" + cx.shared->string() + "`" : std::string("generated stand-ins (no ../shared found)"))
              << ". Every plan below was replayed by the independent validator (checkers/) before its length was "
                 "reported.\n\n";
-  optimal_vs_greedy(cx);
-  leaf_strategies(cx);
-  leaf_sizes(cx);
+  // The measurements (through `map` when given), then the tables and figures from them.
+  const auto units = paper_units(o);
+  const auto work = [&](std::size_t i) { return run_unit(cx, units.at(i)); };
+  std::vector<std::string> texts;
+  if (map) {
+    texts = map(units.size(), work);
+  } else {
+    for (std::size_t i = 0; i < units.size(); ++i) texts.push_back(work(i));
+  }
   progress.finish();
+  std::vector<nlohmann::json> results;
+  for (const auto& t : texts) results.push_back(nlohmann::json::parse(t));
+  const auto part = [&](std::size_t from, std::size_t to) {
+    return std::vector<nlohmann::json>(results.begin() + static_cast<std::ptrdiff_t>(from),
+                                       results.begin() + static_cast<std::ptrdiff_t>(to));
+  };
+  const std::size_t maps_end = paper_maps.size(), leaf_end = maps_end + std::size(plan::all_pair_strategies);
+  try {
+    optimal_vs_greedy(cx, part(0, maps_end));
+    leaf_strategies(cx, part(maps_end, leaf_end));
+    leaf_sizes(cx, part(leaf_end, results.size()));
+  } catch (const nlohmann::json::exception& e) {  // a units file (--merge) written by another tiltlab
+    throw InputError("--merge", 0, 0, std::string("a unit's result cannot be read: ") + e.what());
+  }
   PaperResult r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cx.summary << "_Total: " << cx.runs << " planner runs in " << fmt_double(r.seconds, 1) << " s._\n";
@@ -584,6 +702,14 @@ PaperResult run_paper(const PaperRequest& o, const Budget& budget) {
   r.runs = cx.runs;
   r.numbers = std::move(cx.json);
   return r;
+}
+
+nlohmann::json paper_settings(const PaperRequest& o) {
+  return {{"command", "experiment paper"},
+          {"shared", o.shared ? nlohmann::json(*o.shared) : nlohmann::json()},
+          {"quick", o.quick},
+          {"max_seconds", o.seconds_per_run},
+          {"seed", o.seed}};
 }
 
 nlohmann::json PaperResult::to_json(const PaperRequest& request) const {

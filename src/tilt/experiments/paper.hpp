@@ -11,12 +11,15 @@
 //   4. the greedy rules on leaves of several sizes (paper: connect to first best at every size).
 // Every plan is replayed by the independent validator before its length is reported.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "tilt/core/limits.hpp"
+#include "tilt/experiments/unit_sweep.hpp"
 
 namespace tilt::experiments {
 
@@ -42,8 +45,15 @@ struct PaperResult {
 };
 
 /// Runs the experiments under `budget` (its stop flag and deadline reach every search;
-/// the per-run limit is the request's). Throws InputError when the folder cannot be
-/// written, std::runtime_error when a plan fails validation or two exact solvers disagree.
-PaperResult run_paper(const PaperRequest& request, const Budget& budget);
+/// the per-run limit is the request's). The measurements are units — one map's runs
+/// (Alg. 1, the exact solver, the five pair rules) or one pair rule on one leaf — run
+/// through `map`; the tables and figures are built from their results, the same whichever
+/// way they ran (the seconds aside); an empty map runs them one after another here. Throws InputError when the folder cannot be written,
+/// std::runtime_error when a plan fails validation or two exact solvers disagree.
+PaperResult run_paper(const PaperRequest& request, const Budget& budget, const UnitMap& map = {});
+
+/// The options that decide the units and their results (shared, quick, the per-run limit,
+/// the seed): the identity of a units file's lines (unit_sweep.hpp).
+nlohmann::json paper_settings(const PaperRequest& request);
 
 }  // namespace tilt::experiments
