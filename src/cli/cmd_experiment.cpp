@@ -52,7 +52,7 @@ int experiment(const ExperimentOptions& o) {
   if (o.name != "paper") throw InputError("NAME", 0, 0, "unknown experiment '" + o.name + "' (known: paper)");
   set_progress_quiet(o.quiet || progress_quiet());
   experiments::PaperRequest q;
-  q.out = o.out;
+  q.out = o.units.units_out.empty() ? o.out : "";  // a shard writes only its units file
   q.shared = find_shared(o);
   q.quick = o.quick;
   q.png = !o.no_png;

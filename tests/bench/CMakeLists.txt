@@ -1,5 +1,6 @@
-# The sweep runner (src/tilt/experiments): rows, inputs, child processes.
+# The sweep runner (src/tilt/experiments): rows, inputs, child processes, the units of the other sweeps.
 tilt_add_test(test_bench SOURCES bench_rows_test.cpp bench_inputs_test.cpp child_pool_test.cpp bench_runner_test.cpp
+  unit_sweep_test.cpp
   LIBS tilt_experiments tilt_io tilt_generate nlohmann_json::nlohmann_json)
 # The fake sweep as a program, for the test that runs it under mpirun.
 add_executable(bench_fake_sweep fake_sweep.cpp)

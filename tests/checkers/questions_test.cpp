@@ -32,14 +32,7 @@ namespace {
 // A 3 x 2 room: particles at (2,1) and (2,2), targets at (1,2) and (2,2).
 World room(const std::string& header = "") { return io::parse_tilt(header + "#####\n#.o.#\n#T*.#\n#####\n", "room"); }
 
-std::string input_error_file(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.file();
-  }
-  return "(no InputError)";
-}
+using test::input_error_file;
 
 TEST(SmtQuestion, FindsTheBfsOptimumOnRandomWorlds) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {

@@ -1,5 +1,7 @@
 #include "support/test_support.hpp"
 
+#include "tilt/core/input_error.hpp"
+
 #include <algorithm>
 #include <vector>
 
@@ -77,6 +79,15 @@ std::optional<std::filesystem::path> shared_path(const std::string& relative) {
   std::filesystem::path p = std::filesystem::path(TILT_SHARED_DIR) / relative;
   if (std::filesystem::exists(p)) return p;
   return std::nullopt;
+}
+
+std::string input_error_file(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.file();
+  }
+  return "(no InputError)";
 }
 
 }  // namespace tilt::test

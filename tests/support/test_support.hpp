@@ -2,6 +2,7 @@
 // Shared helpers for the test suites: seeded random worlds and the shared-data folder.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -28,5 +29,7 @@ World random_world(std::mt19937_64& rng, const RandomWorldOptions& options);
 Plan random_plan(std::mt19937_64& rng, const World& world, std::size_t length);
 /// ../shared (TILT_SHARED_DIR) sub-path, or nothing when it does not exist.
 std::optional<std::filesystem::path> shared_path(const std::string& relative);
+/// The file() of the InputError that f() throws, or "(no InputError)".
+std::string input_error_file(const std::function<void()>& f);
 
 }  // namespace tilt::test

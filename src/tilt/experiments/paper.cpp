@@ -656,9 +656,11 @@ PaperResult run_paper(const PaperRequest& o, const Budget& budget, const UnitMap
       throw InputError("--shared", 0, 0, "'" + *o.shared + "' has no worlds/ folder");
     cx.shared = fs::path(*o.shared);
   }
-  std::error_code ec;
-  fs::create_directories(cx.out, ec);
-  if (ec || !fs::is_directory(cx.out)) throw InputError(o.out, 0, 0, "cannot create the output folder");
+  if (!o.out.empty()) {  // before hours of measuring
+    std::error_code ec;
+    fs::create_directories(cx.out, ec);
+    if (ec || !fs::is_directory(cx.out)) throw InputError(o.out, 0, 0, "cannot create the output folder");
+  }
   Progress progress("experiment");
   cx.progress = &progress;
   const auto t0 = std::chrono::steady_clock::now();
@@ -679,6 +681,7 @@ PaperResult run_paper(const PaperRequest& o, const Budget& budget, const UnitMap
     for (std::size_t i = 0; i < units.size(); ++i) texts.push_back(work(i));
   }
   progress.finish();
+  if (o.out.empty()) throw InputError("--out", 0, 0, "no output folder given");
   std::vector<nlohmann::json> results;
   for (const auto& t : texts) results.push_back(nlohmann::json::parse(t));
   const auto part = [&](std::size_t from, std::size_t to) {

@@ -25,7 +25,9 @@ namespace tilt::experiments {
 
 /// What to run and where to write it.
 struct PaperRequest {
-  std::string out = "experiment-paper";  ///< folder for the tables, figures and summary.md
+  /// Folder for the tables, figures and summary.md. Empty only for a shard's map (which
+  /// keeps the results in its units file); InputError once the units are measured otherwise.
+  std::string out = "experiment-paper";
   std::optional<std::string> shared;     ///< folder with worlds/ (none: generated stand-ins)
   bool quick = false;                    ///< small versions of every experiment (seconds)
   bool png = true;                       ///< PNG figures beside the SVG ones
