@@ -373,7 +373,7 @@ void add_unit_options(CLI::App* cmd, UnitCliOptions& o, const std::string& jobs_
                   "Job arrays: run only the K-th of N shares of the units (K/N) into --units-out, then stop; "
                   "join the shards with --merge");
   cmd->add_option("--units-out", o.units_out,
-                  "Write each unit's result as a JSON line to FILE.jsonl and stop (no tables); a rerun skips "
+                  "Write each unit's result as a JSON line to FILE.jsonl and stop (no other output); a rerun skips "
                   "the units already there");
   cmd->add_option("--merge", o.merge,
                   "Run nothing: take every unit from these --units-out files (the same options as the shards) "
