@@ -1,9 +1,11 @@
 // The units of check bounds, check worst and experiment paper (unit_sweep.hpp) with a
 // stand-in unit: three shards merged give what the units give in one process; a rerun skips
-// what its file holds; a line cut off by a kill is run again; a merge refuses missing units
-// and the units of another sweep; bad combinations of options are one InputError each.
+// what its file holds; a line cut off by a kill is run again, and so is a unit that crashed;
+// a merge refuses missing units and the units of another sweep; bad combinations of options
+// are one InputError each.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -126,6 +128,37 @@ TEST_F(UnitSweep, AMergeRefusesMissingUnitsAndOtherSweeps) {
   const json other = {{"command", "test"}, {"seed", 9}};
   EXPECT_EQ(shard(1, 2, one, 1, other).done, 5u);
   EXPECT_EQ(merge({one, two}).size(), units);
+}
+
+TEST_F(UnitSweep, AUnitThatCrashesIsNamedAndARerunRunsOnlyIt) {
+  const auto file = path("c.jsonl");
+  UnitOptions o;
+  o.jobs = 2;
+  o.units_out = file;
+  const auto crash_at_5 = [](std::size_t i) {
+    if (i == 5) std::abort();
+    return unit_result(i);
+  };
+  try {
+    (void)unit_map(o, "test", settings)(units, crash_at_5);
+    ADD_FAILURE() << "a crashed unit went unnoticed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("test: unit 6 of 10: killed by signal 6", 0), 0u) << e.what();
+  }
+  // The other nine are in the file; the rerun runs unit 6 only (here, in this process).
+  o.jobs = 1;
+  try {
+    (void)unit_map(o, "test", settings)(units, [this](std::size_t i) {
+      ++ran_;
+      return unit_result(i);
+    });
+  } catch (const ShardWritten& w) {
+    EXPECT_EQ(w.skipped, units - 1);
+    EXPECT_EQ(w.done, 1u);
+  }
+  EXPECT_EQ(ran_, 1u);
+  const auto joined = merge({file});
+  for (std::size_t i = 0; i < units; ++i) EXPECT_EQ(joined[i], unit_result(i)) << i;
 }
 
 TEST_F(UnitSweep, BadCombinationsAreOneInputErrorEach) {
