@@ -51,8 +51,9 @@ class UnitWriter {
   UnitWriter(const UnitWriter&) = delete;
   UnitWriter& operator=(const UnitWriter&) = delete;
   void write(std::size_t unit, const std::string& text) {
-    json line{{"sweep", settings_}, {"unit", unit}, {"units", n_}, {"result", json::parse(text)}};
-    const std::string s = line.dump() + "\n";
+    // The key first, the result last (a person reads the lines with head and cut).
+    const std::string s = "{\"sweep\":" + settings_.dump() + ",\"unit\":" + std::to_string(unit) + ",\"units\":" +
+                          std::to_string(n_) + ",\"result\":" + json::parse(text).dump() + "}\n";
     if (std::fwrite(s.data(), 1, s.size(), file_) != s.size() || std::fflush(file_) != 0)
       throw InputError(path_, 0, 0, "cannot write this file (disk full?)");
   }
