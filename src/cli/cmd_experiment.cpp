@@ -58,9 +58,10 @@ int experiment(const ExperimentOptions& o) {
   q.png = !o.no_png;
   q.seconds_per_run = o.seconds_per_run;
   q.seed = o.seed;
+  auto units = o.units.options();
+  units.progress = true;  // units done/total while they run in children or on ranks (not with --quiet)
   const auto r = run_units([&] {
-    return experiments::run_paper(q, command_budget({}),
-                                  experiments::unit_map(o.units.options(), "experiment paper", experiments::paper_settings(q)));
+    return experiments::run_paper(q, command_budget({}), experiments::unit_map(units, "experiment paper", experiments::paper_settings(q)));
   });
   if (!r) return exit_ok;
   if (o.json) {

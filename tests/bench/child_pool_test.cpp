@@ -67,22 +67,3 @@ TEST(ChildPool, FailuresStayInTheirRun) {
   EXPECT_FALSE(out.at(4).ok);
   EXPECT_EQ(out.at(4).failure, "out of memory");
 }
-
-TEST(ChildPool, MapKeepsTaskOrderAndNamesAFailedTask) {
-  const auto work = [](std::size_t i) {
-    ::usleep(static_cast<useconds_t>((5 - i) * 20000));  // later tasks end first
-    return std::to_string(i * i);
-  };
-  const auto out = map_in_children(6, 3, work, "unit");
-  EXPECT_EQ(out, (std::vector<std::string>{"0", "1", "4", "9", "16", "25"}));
-  EXPECT_EQ(map_in_children(0, 2, work, "unit"), std::vector<std::string>{});
-  try {
-    (void)map_in_children(4, 2, [](std::size_t i) -> std::string {
-      if (i == 2) throw std::runtime_error("no");
-      return "ok";
-    }, "unit");
-    FAIL() << "a failed child must be reported";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "unit 3 of 4: internal error (see stderr)");
-  }
-}

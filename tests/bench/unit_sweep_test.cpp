@@ -4,6 +4,7 @@
 // a merge refuses missing units and the units of another sweep; bad combinations of options
 // are one InputError each.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -159,6 +160,27 @@ TEST_F(UnitSweep, AUnitThatCrashesIsNamedAndARerunRunsOnlyIt) {
   EXPECT_EQ(ran_, 1u);
   const auto joined = merge({file});
   for (std::size_t i = 0; i < units; ++i) EXPECT_EQ(joined[i], unit_result(i)) << i;
+}
+
+TEST(UnitMap, ChildrenKeepTheUnitOrderAndNameAFailedUnit) {
+  UnitOptions three;
+  three.jobs = 3;
+  const auto map = unit_map(three, "test", settings);
+  const auto work = [](std::size_t i) {
+    ::usleep(static_cast<useconds_t>((5 - i) * 20000));  // later units end first
+    return json(i * i).dump();
+  };
+  EXPECT_EQ(map(6, work), (std::vector<std::string>{"0", "1", "4", "9", "16", "25"}));
+  EXPECT_EQ(map(0, work), std::vector<std::string>{});
+  try {
+    (void)map(4, [](std::size_t i) -> std::string {
+      if (i == 2) throw std::runtime_error("no");
+      return "1";
+    });
+    FAIL() << "a failed child must be reported";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "test: unit 3 of 4: internal error (see stderr)");
+  }
 }
 
 TEST_F(UnitSweep, BadCombinationsAreOneInputErrorEach) {

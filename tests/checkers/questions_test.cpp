@@ -20,6 +20,7 @@
 #include "tilt/core/model_choice.hpp"
 #include "tilt/experiments/child_pool.hpp"
 #include "tilt/experiments/paper.hpp"
+#include "tilt/experiments/unit_sweep.hpp"
 #include "tilt/generate/polyomino.hpp"
 #include "tilt/geometry/world_info.hpp"
 #include "tilt/io/world_io.hpp"
@@ -181,7 +182,9 @@ TEST(CheckQuestions, WorstSweepsEverySide) {
 
 // Two child processes at once, as `--jobs 2` does.
 const checkers::TaskMap two_children = [](std::size_t n, const std::function<std::string(std::size_t)>& work) {
-  return experiments::map_in_children(n, 2, work, "unit");
+  experiments::UnitOptions o;
+  o.jobs = 2;
+  return experiments::unit_map(o, "test", {})(n, work);
 };
 
 // Every field of a run, doubles to the last bit.

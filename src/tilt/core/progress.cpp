@@ -63,6 +63,7 @@ Progress::Progress(std::string label, Mode mode, std::FILE* out, double interval
       enabled_(mode == Mode::Always || (mode == Mode::Lines && !progress_quiet() && out != nullptr) ||
                (mode == Mode::Auto && !progress_quiet() && out != nullptr && ::isatty(::fileno(out)))),
       lines_(mode == Mode::Lines),
+      always_(mode == Mode::Always),
       start_(std::chrono::steady_clock::now()),
       last_(start_),
       interval_(interval_seconds) {}
@@ -90,7 +91,7 @@ void Progress::update(std::uint64_t nodes, std::uint64_t depth, std::optional<st
 }
 
 void Progress::draw() {
-  if (!enabled_) return;
+  if (!enabled_ || (!always_ && progress_quiet())) return;  // quiet since: a sweep's child process
   last_ = std::chrono::steady_clock::now();
   double secs = std::chrono::duration<double>(last_ - start_).count();
   if (lines_) std::fprintf(out_, "%s\n", format_progress(label_, state_, secs).c_str());

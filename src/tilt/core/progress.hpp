@@ -12,7 +12,8 @@
 
 namespace tilt {
 
-/// Silences every Progress in this process (the CLI's --quiet).
+/// Silences every Progress in this process (the CLI's --quiet), also those made before (the
+/// child processes of a sweep inherit their parent's; Mode::Always excepted).
 void set_progress_quiet(bool quiet);
 /// Whether --quiet is in force.
 bool progress_quiet();
@@ -69,6 +70,7 @@ class Progress {
   std::FILE* out_;
   bool enabled_;
   bool lines_;
+  bool always_;
   bool drawn_ = false;
   std::uint32_t calls_ = 0;
   std::chrono::steady_clock::time_point start_, last_;

@@ -131,18 +131,4 @@ void run_in_children(const std::vector<std::size_t>& tasks, unsigned jobs, const
   }
 }
 
-std::vector<std::string> map_in_children(std::size_t n, unsigned jobs, const std::function<std::string(std::size_t)>& work,
-                                         const std::string& what) {
-  std::vector<std::size_t> tasks(n);
-  for (std::size_t i = 0; i < n; ++i) tasks[i] = i;
-  std::vector<std::string> out(n);
-  std::string failed;
-  run_in_children(tasks, jobs, {}, work, [&](const ChildOutcome& c) {
-    if (c.ok) out[c.task] = c.output;
-    else if (failed.empty()) failed = what + " " + std::to_string(c.task + 1) + " of " + std::to_string(n) + ": " + c.failure;
-  });
-  if (!failed.empty()) throw std::runtime_error(failed);
-  return out;
-}
-
 }  // namespace tilt::experiments

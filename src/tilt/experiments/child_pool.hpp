@@ -3,7 +3,7 @@
 // task's text result back). A child has its own address space, so a run's memory limit
 // (RLIMIT_AS) and a crash or a kill touch only that run; the parent stays small and
 // single-threaded. Used by `tiltlab bench` for --jobs and by each MPI rank, and by the
-// other sweeps (check bounds, check worst) through map_in_children.
+// other sweeps (check bounds, check worst, experiment paper) through unit_map (unit_sweep.hpp).
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -33,12 +33,5 @@ struct ChildOutcome {
 void run_in_children(const std::vector<std::size_t>& tasks, unsigned jobs, const ChildLimits& limits,
                      const std::function<std::string(std::size_t)>& work,
                      const std::function<void(const ChildOutcome&)>& done);
-
-/// run_in_children over tasks 0..n-1 with the outputs in task order: the form that
-/// `check bounds --jobs`, `check worst --jobs` and `experiment paper --jobs` use
-/// (checkers::TaskMap). Throws std::runtime_error naming `what` and the first task whose
-/// child failed (a crash, a kill, an exception in work).
-std::vector<std::string> map_in_children(std::size_t n, unsigned jobs, const std::function<std::string(std::size_t)>& work,
-                                         const std::string& what);
 
 }  // namespace tilt::experiments

@@ -2,12 +2,17 @@
 // shards (unit_sweep.hpp).
 #include "tilt/experiments/unit_sweep.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/progress.hpp"
 #include "tilt/experiments/bench.hpp"
 #include "tilt/experiments/bench_mpi.hpp"
 #include "tilt/experiments/bench_rows.hpp"
@@ -122,10 +127,7 @@ UnitMap unit_map(const UnitOptions& o, const std::string& what, const json& sett
                                      "so every rank would run the whole sweep");
   if (!o.merge.empty())
     return [o, settings](std::size_t n, const Work&) { return merged(o.merge, settings, n); };
-  if (o.units_out.empty() && !mpi) {
-    if (o.jobs <= 1) return {};
-    return [jobs = o.jobs, what](std::size_t n, const Work& work) { return map_in_children(n, jobs, work, what + ": unit"); };
-  }
+  if (o.units_out.empty() && !mpi && o.jobs <= 1) return {};
   return [o, what, settings, mpi](std::size_t n, const Work& work) {
     if (mpi && detail::mpi_start()->rank != 0) serve(work);
     std::vector<std::string> out(n);
@@ -135,6 +137,23 @@ UnitMap unit_map(const UnitOptions& o, const std::string& what, const json& sett
     std::vector<std::size_t> todo;
     std::size_t skipped = 0;
     bool dispatched = false;
+    // Units done/total when they run elsewhere (children, ranks): in this process the units'
+    // own progress line shows.
+    std::unique_ptr<Progress> progress;
+    ProgressState state;
+    auto last_draw = std::chrono::steady_clock::now();  // the first update draws itself
+    const auto ended = [&](bool ok) {
+      if (!progress) return;
+      ++state.nodes;
+      if (!ok) ++state.failed;
+      progress->update(state);
+      const auto now = std::chrono::steady_clock::now();
+      const double interval = progress->enabled() && ::isatty(2) ? 0.2 : 10.0;
+      if (std::chrono::duration<double>(now - last_draw).count() >= interval || state.nodes == state.total) {
+        progress->draw();
+        last_draw = now;
+      }
+    };
     const auto record = [&](std::size_t i, const std::string& text) {
       try {
         if (writer) writer->write(i, text);
@@ -143,6 +162,11 @@ UnitMap unit_map(const UnitOptions& o, const std::string& what, const json& sett
       } catch (const std::exception& e) {
         if (failed.empty()) failed = unit_name(what, i, n) + ": " + e.what();
       }
+      ended(true);
+    };
+    const auto fail = [&](std::size_t i, const std::string& why) {
+      if (failed.empty()) failed = unit_name(what, i, n) + ": " + why;
+      ended(false);
     };
     try {
       if (o.units_out.empty()) {
@@ -157,18 +181,23 @@ UnitMap unit_map(const UnitOptions& o, const std::string& what, const json& sett
         }
         writer.emplace(o.units_out, settings, n);
       }
+      if (o.progress && (mpi || o.jobs > 1) && !progress_quiet()) {
+        progress = std::make_unique<Progress>(what, Progress::Mode::Auto);
+        if (!progress->enabled()) progress = std::make_unique<Progress>(what, Progress::Mode::Lines, stderr, 10.0);
+        state.total = todo.size();
+      }
       if (mpi) {
         dispatched = true;
         detail::mpi_dispatch(todo, [&](const std::string& text) {
           const auto space = text.find(' ');
           const std::size_t task = std::stoul(text.substr(0, space));
           if (text.compare(space + 1, 3, "ok\n") == 0) record(task, text.substr(space + 4));
-          else if (failed.empty()) failed = unit_name(what, task, n) + ": " + text.substr(space + 1);
+          else fail(task, text.substr(space + 1));
         });
       } else if (o.jobs > 1) {
         run_in_children(todo, o.jobs, {}, work, [&](const ChildOutcome& c) {
           if (c.ok) record(c.task, c.output);
-          else if (failed.empty()) failed = unit_name(what, c.task, n) + ": " + c.failure;
+          else fail(c.task, c.failure);
         });
       } else {
         for (const auto i : todo) record(i, work(i));
@@ -186,6 +215,7 @@ UnitMap unit_map(const UnitOptions& o, const std::string& what, const json& sett
       throw;
     }
     if (mpi) detail::mpi_finish();
+    if (progress) progress->finish();
     if (!failed.empty()) throw std::runtime_error(failed);
     for (const auto i : todo)
       if (!got[i]) throw std::runtime_error(unit_name(what, i, n) + ": no answer from its rank");

@@ -20,6 +20,7 @@ struct UnitOptions {
   unsigned shard = 0, shards = 0;   ///< --shard K/N: only units i with i % N == K - 1 (0/0: all)
   std::string units_out;            ///< --units-out FILE.jsonl: write the units there and stop
   std::vector<std::string> merge;   ///< --merge FILE...: take every unit from these files, run none
+  bool progress = false;            ///< units done/total on stderr while they run in children or on ranks
 };
 
 /// Thrown on an MPI rank other than 0 by a unit map once rank 0 has no more units for it:
