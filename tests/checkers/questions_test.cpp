@@ -20,6 +20,7 @@
 #include "tilt/core/model_choice.hpp"
 #include "tilt/experiments/child_pool.hpp"
 #include "tilt/experiments/paper.hpp"
+#include "tilt/experiments/unit_sweep.hpp"
 #include "tilt/generate/polyomino.hpp"
 #include "tilt/geometry/world_info.hpp"
 #include "tilt/io/world_io.hpp"
@@ -32,14 +33,7 @@ namespace {
 // A 3 x 2 room: particles at (2,1) and (2,2), targets at (1,2) and (2,2).
 World room(const std::string& header = "") { return io::parse_tilt(header + "#####\n#.o.#\n#T*.#\n#####\n", "room"); }
 
-std::string input_error_file(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.file();
-  }
-  return "(no InputError)";
-}
+using test::input_error_file;
 
 TEST(SmtQuestion, FindsTheBfsOptimumOnRandomWorlds) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
@@ -188,7 +182,9 @@ TEST(CheckQuestions, WorstSweepsEverySide) {
 
 // Two child processes at once, as `--jobs 2` does.
 const checkers::TaskMap two_children = [](std::size_t n, const std::function<std::string(std::size_t)>& work) {
-  return experiments::map_in_children(n, 2, work, "unit");
+  experiments::UnitOptions o;
+  o.jobs = 2;
+  return experiments::unit_map(o, "test", {})(n, work);
 };
 
 // Every field of a run, doubles to the last bit.
