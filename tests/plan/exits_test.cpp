@@ -163,7 +163,8 @@ TEST(ExitsAgreement, AnalyzeAndExactCollectMatchBruteForce) {
 }
 
 TEST(ExitsFrontDoor, RefusesWhatItCannotHonour) {
-  // A bottle with an exit: greedy and its kin do not model exits.
+  // A bottle with an exit: sticky and scale do not model exits; greedy, beam and
+  // collect_ab take only commands the goal allows.
   const World w = [] {
     std::vector<CellKind> k(4, CellKind::Free);
     k[3] = CellKind::Exit;
@@ -171,16 +172,30 @@ TEST(ExitsFrontDoor, RefusesWhatItCannotHonour) {
   }();
   plan::CollectRequest q;
   q.progress = false;
+  q.algorithm = plan::Algorithm::Scale;
+  EXPECT_THROW(plan::collect(w, Model{}, q, Budget()), InputError);
+  q.algorithm = plan::Algorithm::Sticky;
+  EXPECT_THROW(plan::collect(w, Model{MoveKind::Discrete, ParticleSize::Large, true}, q, Budget()), InputError);
   q.algorithm = plan::Algorithm::Greedy;
+  q.strategy = "backward";
   EXPECT_THROW(plan::collect(w, Model{}, q, Budget()), InputError);
+  q.strategy.clear();
+  for (auto a : {plan::Algorithm::Greedy, plan::Algorithm::Beam, plan::Algorithm::Auto}) {
+    q.algorithm = a;
+    const auto r = plan::collect(w, Model{}, q, Budget());
+    ASSERT_EQ(r.status, plan::Status::Found) << to_string(a);
+    EXPECT_EQ(to_string(r.plan), "ll") << to_string(a);  // r would lose the particle next to the exit
+    EXPECT_EQ(r.lost, 0u) << to_string(a);
+  }
+  // CollectAB moves a (the first particle) onto b: its first command "r" would push the
+  // third particle into the exit, so it stops without a plan (not a proof).
   q.algorithm = plan::Algorithm::CollectAb;
-  EXPECT_THROW(plan::collect(w, Model{}, q, Budget()), InputError);
-  q.algorithm = plan::Algorithm::Auto;
-  const auto r = plan::collect(w, Model{}, q, Budget());
-  ASSERT_EQ(r.status, plan::Status::Found);
-  EXPECT_EQ(to_string(r.plan), "ll");  // r would lose the particle next to the exit
-  EXPECT_EQ(r.lost, 0u);
+  const auto ab = plan::collect(w, Model{}, q, Budget());
+  EXPECT_EQ(ab.status, plan::Status::LimitReached);
+  EXPECT_EQ(ab.stop_reason, StopReason::DiedOut);
+  EXPECT_FALSE(ab.has_plan);
   // Maximal moves: "l" collects; "r" would lose all three (not a collection).
+  q.algorithm = plan::Algorithm::Auto;
   q.allow_loss = any_loss;
   const auto all = plan::collect(w, Model{MoveKind::Maximal}, q, Budget());
   ASSERT_EQ(all.status, plan::Status::Found);
@@ -188,6 +203,94 @@ TEST(ExitsFrontDoor, RefusesWhatItCannotHonour) {
   // --allow-loss in a world without exits is refused.
   const World plain(3, 1, 1, std::vector<CellKind>(3, CellKind::Free));
   EXPECT_THROW(plan::collect(plain, Model{}, q, Budget()), InputError);
+}
+
+// greedy, beam and collect_ab under the constraints, small particles: on tiny random
+// worlds with exits (and some with sensitive cells) every plan they return passes the
+// validator under the goal and is no shorter than the brute-force optimum; they never
+// answer where brute force proves that no plan exists, and never claim infeasible where
+// one does. How often each finds a plan on the collectable ones is measured and held to
+// a floor (docs/algorithms.md "Heuristics under exits and sensitive cells").
+TEST(ExitsHeuristics, PlansMeetTheGoalAndAreNoShorterThanTheOptimum) {
+  std::mt19937_64 rng(2126);
+  test::RandomWorldOptions o;
+  o.max_width = 5;
+  o.max_height = 4;
+  o.connected = true;
+  o.exit_density = 0.12;
+  // The beam twice: its default width, and width 2 (which makes it a heuristic here).
+  const std::vector<plan::Algorithm> algorithms = {plan::Algorithm::Greedy, plan::Algorithm::Beam,
+                                                   plan::Algorithm::CollectAb, plan::Algorithm::Beam};
+  const std::vector<std::size_t> widths = {0, 0, 0, 2};
+  std::vector<int> found(algorithms.size(), 0), optimal(algorithms.size(), 0);
+  int worlds = 0, collectable = 0, not_collectable = 0;
+  int skipped = 0;
+  for (int i = 0; i < 900; ++i) {
+    // Widths 4..7, heights 3..5: the larger ones are where the heuristics differ.
+    o.max_width = 4 + i % 4;
+    o.max_height = 3 + (i / 4) % 3;
+    o.sensitive_density = i % 2 ? 0.15 : 0.0;
+    o.obstacle_density = std::uniform_real_distribution<double>(0.0, 0.4)(rng);
+    o.particle_density = std::uniform_real_distribution<double>(0.2, 0.6)(rng);
+    const World w = test::random_world(rng, o);
+    if (w.exits().empty()) continue;
+    const int variant = i % 4;  // loss allowance 0, 1, all; sensitive cells ignored in the last
+    Goal goal;
+    goal.allow_loss = variant == 1 ? 1 : variant == 2 ? any_loss : 0;
+    goal.ignore_sensitive = variant == 3;
+    ++worlds;
+    for (auto move : {MoveKind::Discrete, MoveKind::Maximal}) {
+      const Model m{move, ParticleSize::Small, true};
+      const Brute b = brute_force(w, m, goal.allow_loss == 1 ? 1 : 0, variant == 2, goal.ignore_sensitive, 50'000);
+      if (b.status == Brute::TooBig) {
+        ++skipped;
+        continue;
+      }
+      (b.status == Brute::Found ? collectable : not_collectable) += 1;
+      for (std::size_t a = 0; a < algorithms.size(); ++a) {
+        const std::string where = "world " + std::to_string(i) + " " + std::string(to_string(move)) + " variant " +
+                                  std::to_string(variant) + " " + std::string(to_string(algorithms[a]));
+        plan::CollectRequest q;
+        q.algorithm = algorithms[a];
+        q.width = widths[a];
+        q.progress = false;
+        q.allow_loss = goal.allow_loss;
+        q.ignore_sensitive = goal.ignore_sensitive;
+        Limits limits;
+        limits.max_nodes = 200'000;
+        const auto r = plan::collect(w, m, q, Budget(limits));
+        if (r.has_plan) {
+          const auto v = checkers::validate(w, m, r.plan, goal);
+          ASSERT_TRUE(v.ok) << where << ": " << v.reason;
+          ASSERT_EQ(b.status, Brute::Found) << where;
+          ASSERT_GE(r.plan.size(), b.length) << where;
+          if (r.optimal) {
+            EXPECT_EQ(r.plan.size(), b.length) << where;
+          }
+          ++found[a];
+          if (r.plan.size() == b.length) ++optimal[a];
+        }
+        if (b.status == Brute::Found) {
+          ASSERT_NE(r.status, plan::Status::Infeasible) << where << ": " << r.note;
+        }
+      }
+    }
+  }
+  std::cout << "worlds with exits: " << worlds << "; world x move kind collectable: " << collectable
+            << ", not: " << not_collectable << ", skipped as too big for the brute force: " << skipped << "\n";
+  for (std::size_t a = 0; a < algorithms.size(); ++a)
+    std::cout << to_string(algorithms[a]) << (widths[a] ? " width " + std::to_string(widths[a]) : "") << ": plan on " << found[a] << " of " << collectable << " collectable ("
+              << 100.0 * found[a] / collectable << " %), of optimal length on " << optimal[a] << "\n";
+  EXPECT_GE(worlds, 300);
+  EXPECT_GE(collectable, 300);
+  // Floors measured on this seed (docs/algorithms.md), a few points below the rates seen.
+  // Measured: greedy 484 of 511 (94.7 %), beam 511 (100 %; 496 of them optimal at width
+  // 2), collect_ab 357 (69.9 %: moving a onto b pushes others into exits or onto
+  // sensitive cells, and it has no way around that).
+  EXPECT_GE(found[0] * 100, collectable * 90);
+  EXPECT_GE(found[1] * 100, collectable * 98);
+  EXPECT_GE(found[2] * 100, collectable * 65);
+  EXPECT_GE(found[3] * 100, collectable * 95);
 }
 
 World row(const std::string& cells) {  // one row: '.' free, 'E' exit, 'X' sensitive; all but exits full

@@ -201,3 +201,152 @@ std::optional<std::pair<std::int32_t, std::int32_t>> unmergeable_pair(const Engi
 }
 
 }  // namespace tilt::analysis
+
+namespace tilt::analysis {
+
+GoalGuard::GoalGuard(const Engine& engine, const Goal& goal)
+    : engine_(&engine),
+      goal_(goal),
+      k_(loss_allowance(engine.world(), goal)),
+      avoid_(!engine.world().sensitive_cells().empty() && !goal.ignore_sensitive),
+      counts_(false),
+      small_(!engine.model().large()) {
+  const std::size_t n = engine.world().particles().size();
+  counts_ = small_ && k_ > 0 && k_ + 1 < n;
+}
+
+std::optional<GoalGuard::State> GoalGuard::start() const {
+  std::size_t lost0 = 0;
+  State s;
+  s.config = engine_->start(nullptr, &lost0);
+  if (lost0 > k_) return std::nullopt;
+  s.lost = lost0;
+  if (counts_) {
+    s.count.assign(static_cast<std::size_t>(engine_->world().grid_size()), 0);
+    s.config.for_each([&](std::size_t i) { s.count[i] = 1; });
+  }
+  return s;
+}
+
+bool GoalGuard::step(State& s, Direction d) const {
+  Bitset next = s.config;
+  std::uint64_t now = s.lost;
+  std::vector<std::uint32_t> count;
+  if (counts_) {
+    count = s.count;
+    now += engine_->apply_counted(next, count, d);
+  } else {
+    std::size_t cells = 0;
+    engine_->apply(next, d, &cells);
+    // Small particles without counts: none lost allowed, or any as long as one remains.
+    if (small_ && k_ == 0 && cells > 0) return false;
+    now += small_ ? 0 : cells;
+  }
+  if (now > k_) return false;
+  if (!engine_->sticky() && !next.any()) return false;
+  if (avoid_) {
+    Bitset on = next;
+    on &= engine_->world().sensitive_mask();
+    if (on.any()) return false;
+  }
+  s.config = std::move(next);
+  s.lost = now;
+  if (counts_) s.count = std::move(count);
+  return true;
+}
+
+bool GoalGuard::collected(const State& s) const {
+  if (!engine_->collected(s.config)) return false;
+  return !goal_.cell || (s.config.count() == 1 && s.config.test(static_cast<std::size_t>(*goal_.cell)));
+}
+
+std::string GoalGuard::key(const State& s) const {
+  const std::size_t words = s.config.word_count();
+  std::string key(words * 8 + 8, '\0');
+  std::memcpy(key.data(), s.config.words(), words * 8);
+  const std::uint64_t lost = small_ && !counts_ ? 0 : s.lost;
+  std::memcpy(key.data() + words * 8, &lost, 8);
+  if (counts_) s.config.for_each([&](std::size_t i) { key.append(reinterpret_cast<const char*>(&s.count[i]), 4); });
+  return key;
+}
+
+std::int32_t GoalGuard::lone_step(std::int32_t c, Direction d) const {
+  static const Bitset none;
+  const std::int32_t t = engine_->track(none, c, d);  // small particles: independent of the others
+  if (t == no_cell || (avoid_ && engine_->world().is_sensitive(t))) return no_cell;
+  return t;
+}
+
+std::optional<ConstrainedPairs> ConstrainedPairs::build(const GoalGuard& guard, const Limits& limits) {
+  const World& w = guard.engine().world();
+  const auto n = static_cast<std::size_t>(w.free_count());
+  if (guard.engine().model().large() || w.free_count() > max_cells) return std::nullopt;
+  const std::uint64_t bytes = n * n * sizeof(std::uint16_t) + n * 6 * 8;
+  if (limits.max_memory_mb && bytes > limits.max_memory_mb * 1024 * 1024) return std::nullopt;
+  const Deadline clock(limits.max_seconds);
+  ConstrainedPairs p;
+  p.guard_ = &guard;
+  p.n_ = n;
+  p.table_.assign(n * n, UINT16_MAX);
+  // Images (dense, or -1) and preimage lists per direction.
+  const auto dirs = w.directions();
+  std::vector<std::vector<std::int32_t>> img(dirs.size(), std::vector<std::int32_t>(n, -1));
+  std::vector<std::vector<std::vector<std::int32_t>>> pre(dirs.size(), std::vector<std::vector<std::int32_t>>(n));
+  for (std::size_t k = 0; k < dirs.size(); ++k)
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto t = guard.lone_step(w.free_cells()[i], dirs[k]);
+      if (t == no_cell) continue;
+      img[k][i] = w.dense(t);
+      pre[k][static_cast<std::size_t>(img[k][i])].push_back(static_cast<std::int32_t>(i));
+    }
+  std::vector<std::pair<std::int32_t, std::int32_t>> frontier, next;
+  for (std::size_t i = 0; i < n; ++i) {
+    p.table_[i * n + i] = 0;
+    frontier.emplace_back(static_cast<std::int32_t>(i), static_cast<std::int32_t>(i));
+  }
+  for (std::uint32_t level = 1; !frontier.empty(); ++level) {
+    if (clock.expired() || level >= UINT16_MAX) return std::nullopt;
+    next.clear();
+    for (const auto& [u, v] : frontier)
+      for (std::size_t k = 0; k < dirs.size(); ++k)
+        for (auto a : pre[k][static_cast<std::size_t>(u)])
+          for (auto b : pre[k][static_cast<std::size_t>(v)]) {
+            if (a == b) continue;
+            auto& e = p.table_[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)];
+            if (e != UINT16_MAX) continue;
+            e = static_cast<std::uint16_t>(level);
+            p.table_[static_cast<std::size_t>(b) * n + static_cast<std::size_t>(a)] = static_cast<std::uint16_t>(level);
+            next.emplace_back(a, b);
+          }
+    frontier.swap(next);
+  }
+  return p;
+}
+
+std::int32_t ConstrainedPairs::distance(std::int32_t a, std::int32_t b) const {
+  const World& w = guard_->engine().world();
+  const auto v = table_[static_cast<std::size_t>(w.dense(a)) * n_ + static_cast<std::size_t>(w.dense(b))];
+  return v == UINT16_MAX ? -1 : static_cast<std::int32_t>(v);
+}
+
+Plan ConstrainedPairs::merge_word(std::int32_t a, std::int32_t b) const {
+  Plan word;
+  std::int32_t dist = distance(a, b);
+  if (dist <= 0) return word;
+  const auto dirs = guard_->engine().world().directions();
+  while (a != b) {
+    bool moved = false;
+    for (auto d : dirs) {
+      const auto x = guard_->lone_step(a, d), y = guard_->lone_step(b, d);
+      if (x == no_cell || y == no_cell || distance(x, y) != dist - 1) continue;
+      word.push_back(d);
+      a = x, b = y, --dist;
+      moved = true;
+      break;
+    }
+    if (!moved) return {};  // cannot happen: a distance is one more than some successor's
+  }
+  return word;
+}
+
+}  // namespace tilt::analysis

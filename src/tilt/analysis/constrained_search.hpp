@@ -28,6 +28,74 @@ bool constrained(const World& world, const Goal& goal);
 /// initial particles (at least one must remain, or be delivered).
 std::size_t loss_allowance(const World& world, const Goal& goal);
 
+/// A forward walk under the goal's constraints, for the heuristic planners (greedy, beam,
+/// CollectAB under exits and sensitive cells): the state a plan prefix has reached and
+/// whether a command may follow it — the same rule as constrained_collect(): a command is
+/// refused when the initial particles lost so far would exceed loss_allowance(), when it
+/// would leave no particle, or (sensitive cells not ignored) when a particle would rest on
+/// a sensitive cell after it.
+class GoalGuard {
+ public:
+  /// A plan prefix's end: the configuration, the initial particles on each grid cell (kept
+  /// only for small particles when the allowance is neither none nor all), the lost count.
+  struct State {
+    Bitset config;
+    std::vector<std::uint32_t> count;
+    std::uint64_t lost = 0;
+  };
+  GoalGuard(const Engine& engine, const Goal& goal);
+  /// The start; nullopt when the particles an exit loses before the first move exceed the
+  /// allowance (then no plan exists).
+  std::optional<State> start() const;
+  /// Applies d to s when the goal allows it and returns true; otherwise returns false and
+  /// leaves s unchanged.
+  bool step(State& s, Direction d) const;
+  /// Whether s ends a plan for the goal (Engine::collected, and on goal.cell if asked).
+  bool collected(const State& s) const;
+  /// A key equal for two states exactly when every continuation is allowed from both alike.
+  std::string key(const State& s) const;
+  /// Small particles: where a lone particle at grid cell c is after d, or no_cell when d
+  /// would lose it or leave it resting on a sensitive cell the goal avoids.
+  std::int32_t lone_step(std::int32_t c, Direction d) const;
+  std::size_t allowance() const { return k_; }
+  bool avoids_sensitive() const { return avoid_; }
+  const Engine& engine() const { return *engine_; }
+  const Goal& goal() const { return goal_; }
+
+ private:
+  const Engine* engine_;
+  Goal goal_;
+  std::size_t k_;
+  bool avoid_, counts_, small_;
+};
+
+/// Merge distances of pairs of small particles under the goal's constraints on the pair
+/// itself: a command is allowed for the pair when neither particle is lost by it nor rests
+/// on an avoided sensitive cell (GoalGuard::lone_step). With no loss allowed every
+/// collecting plan moves each occupied pair this way until it merges, so the largest
+/// distance over occupied pairs is a lower bound and an unmergeable pair a proof; with
+/// losses allowed it is only a guide. One backward breadth-first search from the merged
+/// pairs; a full n x n table of 16-bit distances over dense free-cell indices.
+class ConstrainedPairs {
+ public:
+  /// Worlds with more free cells get no table (build() returns nullopt).
+  static constexpr std::int32_t max_cells = 4096;
+  /// Builds the table; nullopt beyond max_cells, over limits.max_memory_mb or max_seconds.
+  static std::optional<ConstrainedPairs> build(const GoalGuard& guard, const Limits& limits);
+  /// Merge distance of the particles at grid cells a and b (0 when equal, -1 never).
+  std::int32_t distance(std::int32_t a, std::int32_t b) const;
+  /// A shortest allowed merge word of the particles at grid cells a and b (empty when they
+  /// are equal or cannot merge): each command lowers the distance by one, the first such
+  /// in the world's letter order.
+  Plan merge_word(std::int32_t a, std::int32_t b) const;
+  std::uint64_t memory_bytes() const { return table_.size() * sizeof(std::uint16_t); }
+
+ private:
+  const GoalGuard* guard_ = nullptr;
+  std::size_t n_ = 0;
+  std::vector<std::uint16_t> table_;
+};
+
 /// What constrained_collect() found.
 struct ConstrainedResult {
   enum class Status { Found, Infeasible, LimitReached } status = Status::LimitReached;

@@ -6,7 +6,7 @@ add_library(tilt_plan
   exact/automaton.cpp exact/merge_tables.cpp exact/quadruples.cpp exact/bounds.cpp exact/upper_bounds.cpp
   exact/small_search.cpp exact/large_search.cpp
   anytime.cpp
-  collect.cpp repair.cpp
+  collect.cpp repair.cpp constrained_heuristics.cpp
 )
 target_include_directories(tilt_plan PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tilt_plan PUBLIC tilt_core tilt_analysis Threads::Threads)

@@ -19,6 +19,7 @@
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
 #include "tilt/plan/collect_ab.hpp"
+#include "tilt/plan/constrained_heuristics.hpp"
 #include "tilt/plan/exact_search.hpp"
 #include "tilt/plan/greedy.hpp"
 #include "tilt/plan/scale_planner.hpp"
@@ -61,6 +62,7 @@ struct Run {
   const bool sticky_ok;  // large particles, sticky targets present, discrete moves
   const Goal goal;       // what the validator checks: the cell, losses, sensitive cells
   const bool constrained;  // exits, or sensitive cells not ignored
+  const analysis::GoalGuard guard;  // the goal's command filter for the heuristics
 
   static Goal goal_of(const CollectRequest& r) {
     Goal g;
@@ -72,7 +74,8 @@ struct Run {
 
   Run(const World& w, const Model& m, const CollectRequest& r, const Budget& b)
       : world(w), model(m), request(r), budget(b), engine(w, m), start(engine.start()), small(!m.large()),
-        sticky_ok(engine.sticky() && !m.maximal()), goal(goal_of(r)), constrained(analysis::constrained(w, goal)) {}
+        sticky_ok(engine.sticky() && !m.maximal()), goal(goal_of(r)), constrained(analysis::constrained(w, goal)),
+        guard(engine, goal) {}
 
   // Exits and sensitive cells: the constrained breadth-first search, optimal under them.
   PlanResult constrained_search(const Limits& limits) const {
@@ -225,10 +228,13 @@ void check_request(const Run& run) {
   }
   if (q.cell && !run.small) throw InputError("--cell", 0, 0, "--cell applies to small particles");
   if (q.allow_loss && run.world.exits().empty()) throw InputError("--allow-loss", 0, 0, "the world has no exit cells");
-  if (run.constrained && a != Algorithm::Auto && a != Algorithm::Exact && a != Algorithm::Bfs)
+  if (run.constrained && (a == Algorithm::Sticky || a == Algorithm::Scale))
     throw InputError("--algorithm", 0, 0, std::string(to_string(a)) +
-                                              " does not model exits or sensitive cells; use exact, bfs or auto (or --ignore-sensitive "
-                                              "in a world without exits)");
+                                              " does not model exits or sensitive cells; use exact, bfs, auto, greedy, beam or "
+                                              "collect_ab (or --ignore-sensitive in a world without exits)");
+  if (run.constrained && a == Algorithm::Greedy && !q.strategy.empty() && q.strategy != "eppstein")
+    throw InputError("--strategy", 0, 0, "under exits or sensitive cells greedy merges pairs (eppstein); --strategy " +
+                                             q.strategy + " does not model them");
   if (a == Algorithm::CollectAb && !run.small)
     throw InputError("--algorithm", 0, 0, "collect_ab (Alg. 2) is defined for small particles");
   if (a == Algorithm::Sticky && !run.sticky_ok)
@@ -295,7 +301,25 @@ PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
   const Budget& budget = run.budget;
   if (run.constrained) {
     const Limits l = budget.stage();
-    note = "exits or sensitive cells: breadth-first search under the constraints";
+    if (run.small && q.algorithm == Algorithm::Greedy) {
+      note = "exits or sensitive cells: Eppstein's pair merging under the constraints";
+      return staged(constrained_greedy(run.guard, without_horizon(l)), budget, l);
+    }
+    if (run.small && q.algorithm == Algorithm::Beam) {
+      note = "exits or sensitive cells: forward beam under the constraints, seeded by the greedy";
+      return staged(constrained_beam(run.guard, without_horizon(l), q.width), budget, l);
+    }
+    if (q.algorithm == Algorithm::CollectAb) {
+      const auto s = q.strategy.empty() ? PairStrategy::ConnectToFirst : *parse_pair_strategy(q.strategy);
+      auto ab = collect_ab(run.engine, run.start, s, q.seed, without_horizon(l), &run.guard);
+      out.pairs = ab.pairs.size();
+      out.max_pair_commands = ab.max_pair_commands;
+      out.seed = q.seed;
+      return staged(static_cast<PlanResult&&>(std::move(ab)), budget, l);
+    }
+    note = q.algorithm == Algorithm::Greedy || q.algorithm == Algorithm::Beam
+               ? "exits or sensitive cells, large particles: breadth-first search under the constraints within the limits"
+               : "exits or sensitive cells: breadth-first search under the constraints";
     return staged(run.constrained_search(l), budget, l);
   }
   switch (q.algorithm) {

@@ -71,9 +71,12 @@ inline constexpr double auto_exact_seconds = 60;
 inline constexpr std::int32_t auto_exact_cells = 120;
 
 /// Answers the collection question. In a world with exits, or sensitive cells the request
-/// does not ignore, only auto, exact and bfs answer, by the constrained breadth-first search
-/// of analysis/constrained_search.hpp (optimal under the constraints); the other
-/// algorithms are refused with one line. Throws InputError for a request that does not fit the
+/// does not ignore, auto, exact and bfs answer by the constrained breadth-first search of
+/// analysis/constrained_search.hpp (optimal under the constraints); greedy, beam and
+/// collect_ab (small particles) by their constrained forms (constrained_heuristics.hpp,
+/// collect_ab with a guard), which take only commands the goal allows and say "limit
+/// reached" where they get stuck; greedy and beam with large particles by the constrained
+/// search within the limits; sticky and scale are refused with one line. Throws InputError for a request that does not fit the
 /// world or model (one line, naming the option), std::runtime_error if a plan fails the
 /// independent validator (a bug). Status Found (with a validated plan), Infeasible
 /// (proven), LimitReached (stop_reason says which; the best plan found, if any).

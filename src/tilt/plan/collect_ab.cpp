@@ -134,7 +134,7 @@ Pair furthest_pair(const World& world, const Bitset& config, const DistanceTable
 }  // namespace
 
 CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrategy strategy, std::uint64_t seed,
-                           const Limits& limits) {
+                           const Limits& limits, const analysis::GoalGuard* guard) {
   const Deadline deadline(limits.max_seconds);
   const World& world = engine.world();
   CollectAbResult result;
@@ -147,9 +147,15 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
   if (engine.model().large()) return finish(Status::LimitReached, StopReason::DiedOut, "CollectAB is defined for small particles only");
 
   Bitset config = start;
+  std::optional<analysis::GoalGuard::State> state;
+  if (guard) {
+    state = guard->start();
+    if (!state) return finish(Status::Infeasible, StopReason::None, "more particles start on exits than the goal allows to lose");
+    config = state->config;
+  }
   result.lower_bound = config.count() > 1 ? 1 : 0;
   const auto components = free_components(world);
-  if (!in_one_component(world, components, config))
+  if ((!guard || guard->allowance() == 0) && !in_one_component(world, components, config))
     return finish(Status::Infeasible, StopReason::None, "the particles lie in different components of the free space");
 
   const auto n = static_cast<std::size_t>(world.grid_size());
@@ -205,7 +211,7 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
     // CollectAB(a, b).
     std::int32_t a = pair.a, b = pair.b;
     std::unordered_set<std::uint64_t> seen;  // (a, b) at round starts: a repeat is a cycle
-    while (a != b) {
+    while (a != b && b != no_cell) {
       if (!seen.insert((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b)).second)
         return finish(Status::LimitReached, StopReason::DiedOut, "CollectAB cycles: this pair can never be joined this way");
       if (limits.max_nodes && result.nodes_expanded >= limits.max_nodes)
@@ -220,8 +226,8 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
       for (std::size_t head = 0; head < queue.size() && dist[static_cast<std::size_t>(b)] == unreachable; ++head) {
         const auto c = queue[head];
         for (auto d : dirs) {
-          const auto j = engine.track(before_unused, c, d);
-          if (dist[static_cast<std::size_t>(j)] != unreachable) continue;
+          const auto j = guard ? guard->lone_step(c, d) : engine.track(before_unused, c, d);
+          if (j == no_cell || dist[static_cast<std::size_t>(j)] != unreachable) continue;
           dist[static_cast<std::size_t>(j)] = dist[static_cast<std::size_t>(c)] + 1;
           parent[static_cast<std::size_t>(j)] = c;
           via[static_cast<std::size_t>(j)] = static_cast<std::uint8_t>(d);
@@ -234,13 +240,23 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
       for (auto c = b; c != a; c = parent[static_cast<std::size_t>(c)])
         path.push_back(static_cast<Direction>(via[static_cast<std::size_t>(c)]));
       std::reverse(path.begin(), path.end());
+      std::uint64_t issued = 0;
       for (auto d : path) {
-        engine.apply(config, d);
+        ++issued;
+        if (guard) {
+          if (!guard->step(*state, d))
+            return finish(Status::LimitReached, StopReason::DiedOut,
+                          "a command of CollectAB's path would break the goal's constraints (a heuristic failure, not a proof)");
+          config = state->config;
+        } else {
+          engine.apply(config, d);
+        }
         a = engine.track(before_unused, a, d);
         b = engine.track(before_unused, b, d);
         result.plan.push_back(d);
+        if (b == no_cell) break;  // b was lost, as the allowance permits: this call is over
       }
-      record.commands += path.size();
+      record.commands += issued;
       ++record.iterations;
       if (limits.max_horizon && result.plan.size() > limits.max_horizon)
         return finish(Status::LimitReached, StopReason::Horizon, "plan length limit (max_horizon) reached");

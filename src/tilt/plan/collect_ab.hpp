@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tilt/analysis/constrained_search.hpp"
 #include "tilt/core/bitset.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/limits.hpp"
@@ -61,7 +62,14 @@ struct CollectAbResult : PlanResult {
 /// LimitReached on limits (max_seconds, max_horizon = plan length, max_nodes = shortest-
 /// path searches) or when CollectAB provably cycles. nodes_expanded counts shortest-path
 /// searches.
+/// With `guard` (exits, sensitive cells; SPEC.md "Exits, sensitive cells, losses") a's
+/// shortest sequence keeps a itself (no exit entered, no avoided sensitive cell rested on)
+/// and every command must be allowed for the whole swarm (GoalGuard::step): when one is not,
+/// the run stops with LimitReached (died out; a heuristic failure, not a proof). A pair
+/// whose b is lost (as the allowance permits) ends its call. Infeasible then only when no
+/// loss is allowed and the particles lie in different components, or when more start on
+/// exits than may be lost. `start` is then the guard's start.
 CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrategy strategy, std::uint64_t seed,
-                           const Limits& limits);
+                           const Limits& limits, const analysis::GoalGuard* guard = nullptr);
 
 }  // namespace tilt::plan
