@@ -28,6 +28,7 @@ struct SmtCliOptions {
   std::string smt2_out;
   WorldOptions world;
   ModelOptions model;
+  GoalOptions goal_options;
 };
 
 int run_smt(const SmtCliOptions& o) {
@@ -46,6 +47,8 @@ int run_smt(const SmtCliOptions& o) {
     q.target_name = o.target_config;
   }
   q.max_horizon = o.max_horizon;
+  q.allow_loss = o.goal_options.loss();
+  q.ignore_sensitive = o.goal_options.ignore_sensitive;
   q.prune_repeats = !o.no_prune;
   q.want_smt2 = !o.smt2_out.empty();
   const smt::SmtResult r = smt::solve(w, model, q, command_budget(Limits{0, o.max_memory_mb, o.max_seconds, 0}), o.path);
@@ -105,6 +108,7 @@ void add_smt(CLI::App& app, Runner& run) {
       ->check(integer_in(0, max_memory_mb_option))
       ->capture_default_str();
   add_model_options(cmd, o->model);
+  add_goal_options(cmd, o->goal_options);
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_option("--smt2-out", o->smt2_out, "Write the last query (SMT-LIB 2, Booleans) to this file");
   cmd->add_flag("--no-prune", o->no_prune, "Maximal moves: also allow the same command twice in a row (idempotent, so never needed)");

@@ -135,6 +135,38 @@ TEST(SmtCli, BadInputIsOneLineAndExitOne) {
   }
 }
 
+// A bottle with an exit: "ll" collects without a loss (exit 10); one command is too few
+// (exit 20); with --allow-loss 1, "r" loses one and leaves the other (length 1). A
+// sensitive cell between two particles: every useful command rests one on it, so no plan
+// unless it is ignored ("ll").
+TEST(SmtCli, ExitsLossesAndSensitiveCells) {
+  const auto w = write("exit.tilt", "#####\n#ooE#\n#####\n");
+  auto r = smt({w, "--json"});
+  ASSERT_EQ(r.exit_code, 10) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["plan"], "l");
+  EXPECT_EQ(j["verified"], true);
+  r = smt({w, "--json", "--allow-loss", "1"});
+  ASSERT_EQ(r.exit_code, 10) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["length"], 1);
+  r = smt({w, "--max-horizon", "0"});
+  EXPECT_EQ(r.exit_code, 20) << r.out << r.err;
+  const auto x = write("sensitive.tilt", "#####\n#Xoo#\n#####\n");
+  r = smt({x, "--max-horizon", "3"});
+  EXPECT_EQ(r.exit_code, 10) << r.out << r.err;  // "r" collects on the right end
+  r = smt({x, "--model", "maximal", "--json", "--max-horizon", "3"});
+  ASSERT_EQ(r.exit_code, 10) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["plan"], "r");
+  const auto trap = write("trap.tilt", "#####\n#oXo#\n#####\n");
+  r = smt({trap, "--max-horizon", "4"});
+  EXPECT_EQ(r.exit_code, 20) << r.out << r.err;  // "l" and "r" each rest one particle on X
+  r = smt({trap, "--max-horizon", "4", "--ignore-sensitive", "--json"});
+  ASSERT_EQ(r.exit_code, 10) << r.err;
+  // --allow-loss needs exits.
+  r = smt({x, "--allow-loss", "1"});
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+}
+
 TEST(SmtCli, Help) {
   const auto r = smt({"--help"});
   EXPECT_EQ(r.exit_code, 0);

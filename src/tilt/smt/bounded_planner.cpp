@@ -139,9 +139,12 @@ std::string_view to_string(SmtStatus s) {
 }
 
 SmtAnswer solve_bounded(const World& world, const SmtOptions& o) {
-  // The encodings know no lost particles and no sensitive cells yet: refuse, never guess.
-  if (!world.exits().empty() || !world.sensitive_cells().empty())
-    throw InputError("the SMT encodings do not model exit or sensitive cells yet; use collect or analyze");
+  // Exits with sticky targets (lost or delivered: the count of each is not encoded) and a
+  // tracked particle that may be lost are refused, never guessed.
+  if (!world.exits().empty() && Engine(world, o.model).sticky())
+    throw InputError("the SMT encodings do not model sticky targets together with exit cells; use collect or analyze");
+  if (!world.exits().empty() && o.goal.kind == GoalKind::Deliver)
+    throw InputError("the SMT encodings do not model delivery in a world with exit cells; use collect or analyze");
   const double t_begin = now_seconds();
   SmtAnswer ans;
   std::optional<std::int32_t> designated = o.designated ? o.designated : world.designated();

@@ -44,6 +44,16 @@ Encoding::Encoding(const World& world, const Model& model, const Goal& goal,
   target_.assign(n, false);
   if (model_.sticky)
     for (std::size_t c = 0; c < n; ++c) target_[c] = world.is_target(free[c]);
+  // Exits (SPEC.md "Exits, sensitive cells, losses"): absorbing like a sticky target, the
+  // particle lost instead of delivered. Sticky targets with exits, and delivery with exits,
+  // are not encoded (refused by solve_bounded).
+  has_exits_ = !world.exits().empty();
+  absorb_ = target_;
+  for (std::size_t c = 0; c < n; ++c)
+    if (world.is_exit(free[c])) absorb_[c] = true;
+  avoid_ = !world.sensitive_cells().empty() && !goal.ignore_sensitive;
+  initial_ = world.particles().size();
+  allowance_ = initial_ == 0 ? 0 : std::min(goal.allow_loss, initial_ - 1);
 
   if (model_.large()) {
     seg_.resize(dirs_.size());
@@ -58,11 +68,16 @@ Encoding::Encoding(const World& world, const Model& model, const Goal& goal,
     }
   } else {
     pre_.resize(dirs_.size());
+    lose_.resize(dirs_.size());
     const Bitset empty(static_cast<std::size_t>(world.grid_size()));
     for (std::size_t di = 0; di < dirs_.size(); ++di) {
       pre_[di].resize(n);
       for (std::size_t p = 0; p < n; ++p) {
         const auto to = engine.track(empty, free[p], dirs_[di]);
+        if (to == no_cell) {  // lost through an exit
+          lose_[di].push_back(static_cast<std::int32_t>(p));
+          continue;
+        }
         pre_[di][static_cast<std::size_t>(world.dense(to))].push_back(static_cast<std::int32_t>(p));
       }
     }
@@ -75,6 +90,16 @@ Encoding::Encoding(const World& world, const Model& model, const Goal& goal,
   for (std::size_t c = 0; c < n; ++c)
     if (start.test(static_cast<std::size_t>(free[c]))) o0[c] = lit_true;
   occ_.push_back(std::move(o0));
+  // Small particles losing some but not all: each initial particle's cell, per step (the
+  // ones an exit loses before the first move have none).
+  count_losses_ = goal_.kind == GoalKind::Collect && has_exits_ && !model_.large() && allowance_ > 0 &&
+                  allowance_ + 1 < initial_;
+  if (count_losses_)
+    for (auto q : world.particles()) {
+      std::vector<Lit> p0(n, lit_false);
+      if (!world.is_exit(q)) p0[static_cast<std::size_t>(world.dense(q))] = lit_true;
+      part_.push_back({std::move(p0)});
+    }
 
   if (goal_.kind == GoalKind::Deliver) {
     if (!designated || !world.is_free(*designated) || !world.initial().test(static_cast<std::size_t>(*designated)))
@@ -173,9 +198,9 @@ void Encoding::add_step() {
       const std::size_t len = seg.size();
       auto oc = [&](std::size_t j) { return j < len ? o[static_cast<std::size_t>(seg[j])] : lit_false; };
       if (model_.maximal()) {
-        std::size_t e = len;  // cells before the frontmost target (sticky)
+        std::size_t e = len;  // cells before the frontmost absorbing cell (sticky target, exit)
         for (std::size_t j = 0; j < len; ++j)
-          if (target_[static_cast<std::size_t>(seg[j])]) {
+          if (absorb_[static_cast<std::size_t>(seg[j])]) {
             e = j;
             break;
           }
@@ -214,7 +239,7 @@ void Encoding::add_step() {
           const auto c = static_cast<std::size_t>(seg[j]);
           const Lit behind_moves = j + 1 < len ? -b[j + 1] : lit_false;
           const Lit pbehind = (p && j + 1 < len) ? (*p)[static_cast<std::size_t>(seg[j + 1])] : lit_false;
-          if (target_[c]) {  // sticky: absorbs whoever moves in
+          if (absorb_[c]) {  // sticky target or exit: absorbs whoever moves in
             if (p) absorbed[di].push_back(cnf_.and2(pbehind, behind_moves));
             continue;
           }
@@ -235,6 +260,25 @@ void Encoding::add_step() {
       for (std::size_t di = 0; di < nd; ++di) ps[di] = pnext[di][c];
       p1[c] = define_cases(x, std::move(ps), cell_name('p', t + 1, static_cast<std::int32_t>(c)));
     }
+  }
+  // Sensitive cells: no particle rests on one after the command.
+  if (avoid_)
+    for (std::size_t c = 0; c < n; ++c)
+      if (world_.is_sensitive(world_.free_cells()[c])) cnf_.add({-o1[c]});
+  // Collect with no loss allowed (small particles): no occupied cell may be lost.
+  if (goal_.kind == GoalKind::Collect && has_exits_ && !model_.large() && allowance_ == 0)
+    for (std::size_t di = 0; di < nd; ++di)
+      for (auto q : lose_[di]) cnf_.add({-x[di], -o[static_cast<std::size_t>(q)]});
+  for (std::size_t i = 0; i < part_.size(); ++i) {
+    const auto& pi = part_[i].back();
+    std::vector<Lit> p1i(n);
+    for (std::size_t c = 0; c < n; ++c) {
+      std::vector<std::vector<Lit>> sets(nd);
+      for (std::size_t di = 0; di < nd; ++di)
+        for (auto q : pre_[di][c]) sets[di].push_back(pi[static_cast<std::size_t>(q)]);
+      p1i[c] = define_cases(x, std::move(sets), "q" + std::to_string(i) + "_" + cell_name('t', t + 1, static_cast<std::int32_t>(c)));
+    }
+    part_[i].push_back(std::move(p1i));
   }
   occ_.push_back(std::move(o1));
   if (track_) {
@@ -291,38 +335,60 @@ Lit Encoding::collect_large_connected(const std::vector<Lit>& occ) {
   return g;
 }
 
-Lit Encoding::goal_literal() {
+Lit Encoding::kept_enough() {
+  // Losses by the initial count: at least initial - allowance particles remain.
+  const auto& o = occ_.back();
+  std::size_t lost0 = 0;
+  for (auto q : world_.particles()) lost0 += world_.is_exit(q) ? 1 : 0;
+  if (lost0 > allowance_) return lit_false;
+  const std::size_t keep = initial_ - allowance_;
+  if (model_.large()) return at_least(o, keep);
+  if (count_losses_) {
+    std::vector<Lit> here;
+    for (const auto& pi : part_) here.push_back(cnf_.or_n(pi.back()));
+    return at_least(here, keep);
+  }
+  if (allowance_ > 0) return cnf_.or_n(o);  // any number lost, one remains
+  return lit_true;                           // none allowed: the step clauses forbid every loss
+}
+
+Lit Encoding::collected() {
   const int k = horizon();
+  const auto& o = occ_.back();
+  const auto n = o.size();
+  if (model_.sticky) {
+    std::vector<Lit> none;
+    for (Lit a : o) none.push_back(-a);
+    return cnf_.and_n(std::move(none));
+  }
+  if (model_.large()) return collect_large_connected(o);
+  if (goal_.cell) {
+    const auto want = static_cast<std::size_t>(world_.dense(*goal_.cell));
+    std::vector<Lit> all;
+    for (std::size_t c = 0; c < n; ++c) all.push_back(c == want ? o[c] : -o[c]);
+    return cnf_.and_n(std::move(all));
+  }
+  // At most one occupied cell (at least one: small particles never vanish without exits;
+  // with them kept_enough() asks for it).
+  std::vector<Lit> live;
+  for (Lit a : o)
+    if (a != lit_false) live.push_back(a);
+  if (live.size() <= 1) return lit_true;
+  const Lit g = cnf_.new_var(tag('g', k));
+  Lit seen = lit_false;
+  for (Lit a : live) {
+    cnf_.add({-g, -a, -seen});
+    seen = cnf_.or2(seen, a);
+  }
+  return g;
+}
+
+Lit Encoding::goal_literal() {
   const auto& o = occ_.back();
   const auto n = o.size();
   const auto& free = world_.free_cells();
   switch (goal_.kind) {
-    case GoalKind::Collect: {
-      if (model_.sticky) {
-        std::vector<Lit> none;
-        for (Lit a : o) none.push_back(-a);
-        return cnf_.and_n(std::move(none));
-      }
-      if (model_.large()) return collect_large_connected(o);
-      if (goal_.cell) {
-        const auto want = static_cast<std::size_t>(world_.dense(*goal_.cell));
-        std::vector<Lit> all;
-        for (std::size_t c = 0; c < n; ++c) all.push_back(c == want ? o[c] : -o[c]);
-        return cnf_.and_n(std::move(all));
-      }
-      // At most one occupied cell (at least one always is: small particles never vanish).
-      std::vector<Lit> live;
-      for (Lit a : o)
-        if (a != lit_false) live.push_back(a);
-      if (live.size() <= 1) return lit_true;
-      const Lit g = cnf_.new_var(tag('g', k));
-      Lit seen = lit_false;
-      for (Lit a : live) {
-        cnf_.add({-g, -a, -seen});
-        seen = cnf_.or2(seen, a);
-      }
-      return g;
-    }
+    case GoalKind::Collect: return has_exits_ ? cnf_.and2(kept_enough(), collected()) : collected();
     case GoalKind::Deliver: {
       std::vector<Lit> any{del_.back()};
       for (std::size_t c = 0; c < n; ++c)
@@ -346,17 +412,30 @@ Lit Encoding::goal_literal() {
       for (Lit a : live)
         for (std::size_t j = m + 1; j >= 1; --j) at_least[j] = cnf_.or2(at_least[j], cnf_.and2(a, at_least[j - 1]));
       all.push_back(-at_least[m + 1]);
-      if (model_.large() && !model_.sticky) all.push_back(at_least[m]);
+      if (model_.large() && !model_.sticky && !has_exits_) all.push_back(at_least[m]);
       return cnf_.and_n(std::move(all));
     }
   }
   return lit_false;
 }
 
+Lit Encoding::at_least(const std::vector<Lit>& lits, std::size_t m) {
+  if (m == 0) return lit_true;
+  std::vector<Lit> c(m + 1, lit_false);  // c[j]: at least j of the literals so far
+  c[0] = lit_true;
+  for (Lit a : lits) {
+    if (a == lit_false) continue;
+    for (std::size_t j = m; j >= 1; --j) c[j] = cnf_.or2(c[j], cnf_.and2(a, c[j - 1]));
+  }
+  return c[m];
+}
+
 std::size_t Encoding::memory_bytes() const {
   std::size_t b = 0;
   for (const auto* table : {&occ_, &pos_, &cmd_})
     for (const auto& v : *table) b += sizeof(v) + v.capacity() * sizeof(Lit);
+  for (const auto& per : part_)
+    for (const auto& v : per) b += sizeof(v) + v.capacity() * sizeof(Lit);
   for (const auto* table : {&pre_, &seg_})
     for (const auto& per_dir : *table)
       for (const auto& v : per_dir) b += sizeof(v) + v.capacity() * sizeof(std::int32_t);

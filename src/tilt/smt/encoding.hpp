@@ -46,6 +46,12 @@ class Encoding {
   Lit define_cases(const std::vector<Lit>& cmds, std::vector<std::vector<Lit>> sets, const std::string& name);
   std::string cell_name(char kind, int t, std::int32_t dense) const;
   Lit collect_large_connected(const std::vector<Lit>& occ);
+  /// Collect's plain goal at the current horizon (no loss condition).
+  Lit collected();
+  /// Worlds with exits, collect: no more initial particles lost than allowed.
+  Lit kept_enough();
+  /// "at least m of `lits` are true" (a sequential counter).
+  Lit at_least(const std::vector<Lit>& lits, std::size_t m);
 
   const World& world_;
   Model model_;
@@ -54,6 +60,14 @@ class Encoding {
   CnfBuilder& cnf_;
   std::vector<Direction> dirs_;
   std::vector<bool> target_;                                // per dense cell (sticky only)
+  std::vector<bool> absorb_;                                // per dense cell: exit, or sticky target
+  std::vector<std::vector<std::int32_t>> lose_;             // small: [dir] cells whose particle is lost
+  bool has_exits_ = false;
+  bool avoid_ = false;                                      // sensitive cells forbidden as rests
+  std::size_t initial_ = 0;                                 // the world's initial particles
+  std::size_t allowance_ = 0;                               // collect: initial particles that may be lost
+  bool count_losses_ = false;                               // small, 0 < allowance < initial - 1: per particle
+  std::vector<std::vector<std::vector<Lit>>> part_;         // count_losses_: [particle][step][cell]
   std::vector<std::vector<std::vector<std::int32_t>>> pre_;  // small: [dir][cell] preimage
   std::vector<std::vector<std::vector<std::int32_t>>> seg_;  // large: [dir] segments, front first
   std::size_t particles_ = 0;                                // at step 0

@@ -22,6 +22,12 @@ std::string cell_text(const World& w, std::int32_t i) {
 Goal checked_goal(World& w, const SmtRequest& q, const std::string& world_name) {
   Goal goal;
   goal.kind = q.goal;
+  if (q.allow_loss) {
+    if (w.exits().empty()) throw InputError("--allow-loss", 0, 0, "the world has no exit cells");
+    if (q.goal != GoalKind::Collect) throw InputError("--allow-loss", 0, 0, "--allow-loss applies to --goal collect");
+  }
+  goal.allow_loss = q.allow_loss;
+  goal.ignore_sensitive = q.ignore_sensitive;
   if (q.cell) {
     if (q.goal != GoalKind::Collect && q.goal != GoalKind::Occupy)
       throw InputError("--cell", 0, 0, "--cell applies to --goal collect (small particles) and occupy");

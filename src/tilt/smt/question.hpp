@@ -22,6 +22,8 @@ struct SmtRequest {
   const World* target = nullptr;         ///< reach: a world of the same size whose particles are the goal
   std::string target_name;               ///< reach: its name, for messages
   std::uint32_t max_horizon = 30;
+  std::size_t allow_loss = 0;            ///< collect in a world with exits: particles that may be lost (any_loss: all but one)
+  bool ignore_sensitive = false;         ///< particles may rest on sensitive cells
   bool prune_repeats = true;             ///< maximal moves: no command twice in a row
   bool want_smt2 = false;                ///< keep the last query as SMT-LIB 2 text
 };
