@@ -39,6 +39,7 @@
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/outcome_json.hpp"
+#include "tilt/io/file_io.hpp"
 #include "tilt/plan/anytime.hpp"
 #include "tilt/plan/collect.hpp"
 
@@ -56,6 +57,8 @@ struct CollectCliOptions {
   unsigned threads = 0;
   bool json = false;
   std::string plan_out;
+  std::optional<double> evaluate_slip;
+  std::uint64_t trials = 1000;
   Limits limits;
   WorldOptions world;
   ModelOptions model;
@@ -76,6 +79,8 @@ int run_collect(const CollectCliOptions& o) {
   q.threads = o.threads;
   q.allow_loss = o.goal.loss();
   q.ignore_sensitive = o.goal.ignore_sensitive;
+  q.evaluate_slip = o.evaluate_slip;
+  q.slip_trials = o.trials;
   if (!o.cell.empty()) {
     if (model.large()) throw InputError("--cell", 0, 0, "--cell applies to small particles");
     q.cell = parse_cell(w, o.cell, "--cell");
@@ -92,6 +97,10 @@ int run_collect(const CollectCliOptions& o) {
   } else {
     print_text(j, {"algorithm", "strategy", "status", "stop_reason", "plan", "length", "optimal", "lower_bound",
                    "lower_bound_method", "upper_bounds", "nodes_expanded", "peak_memory_mb", "seconds", "verified", "lost", "note"});
+    if (r.slip) {
+      std::cout << "slip: " << slip_line(*r.slip) << "\n";
+      io::finish_stdout();
+    }
   }
   return code;
 }
@@ -112,7 +121,7 @@ void add_collect(CLI::App& app, Runner& run) {
   cmd->add_option("--strategy", o->strategy,
                   "collect_ab: closest, furthest, connect_to_first (default), random, first_to_last; "
                   "greedy: backward (default), eppstein, rate");
-  cmd->add_option("--seed", o->seed, "Seed of the random pair choice")->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the random pair choice (collect_ab) and of the slip trials (--evaluate-slip)")->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
   cmd->add_option("--width", o->width, "Beam width (greedy backward: 12 on grids of 20,480 cells or more, up to 1000 on smaller ones; beam: 3000)")->check(integer_in(1, 1000000));
   cmd->add_option("--cell", o->cell, "Small particles: collect on this cell X,Y");
   cmd->add_option("--max-horizon", o->max_horizon, "Return no plan longer than this, for every algorithm (0 = no limit)")
@@ -126,6 +135,11 @@ void add_collect(CLI::App& app, Runner& run) {
   add_limit_options(cmd, o->limits);
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->add_option("--plan-out", o->plan_out, "Write the plan (one line of move letters) to this file");
+  cmd->add_option("--evaluate-slip", o->evaluate_slip,
+                  "After the plan is found and verified, estimate its collection probability when each particle fails "
+                  "to move with probability P at every command (as simulate --slip)")
+      ->check(real_in(0.0, 1.0));
+  cmd->add_option("--trials", o->trials, "--evaluate-slip: number of random trials")->check(integer_in(1, 100000000))->capture_default_str();
   add_world_options(cmd, o->world);
   cmd->footer("Without --max-seconds, auto gives its exact stage " + std::to_string(static_cast<int>(plan::auto_exact_seconds)) +
               " s and beam (the anytime thorough planner) improves its plan for " +

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/outcome_json.hpp"
 #include "tilt/core/slip.hpp"
 #include "tilt/render/plan_file.hpp"
 
@@ -44,15 +45,7 @@ int simulate(const SimulateOptions& o) {
   if (o.json) {
     nlohmann::json j = checkers::to_json(s, w);
     j["world"] = o.path;
-    if (slip)
-      j["slip"] = {{"p", *o.slip},
-                   {"trials", slip->trials},
-                   {"seed", o.seed},
-                   {"collected", slip->collected},
-                   {"probability", slip->probability},
-                   {"interval", {slip->low, slip->high}},
-                   {"mean_lost", slip->mean_lost},
-                   {"mean_unique", slip->mean_unique}};
+    if (slip) j["slip"] = slip_json(*slip);
     if (o.model.conflict(w)) j["note"] = o.model.conflict_note(w);
     print_json(j);
   } else {
@@ -68,10 +61,7 @@ int simulate(const SimulateOptions& o) {
               << "cross_checked: " << (s.cross_checked ? "true" : "false") << "\n";
     if (s.designated_delivered) std::cout << "designated_delivered: " << (*s.designated_delivered ? "true" : "false") << "\n";
     if (o.model.conflict(w)) std::cout << "note: " << o.model.conflict_note(w) << "\n";
-    if (slip)
-      std::cout << "slip: p " << *o.slip << ", " << slip->trials << " trials (seed " << o.seed << "): collected "
-                << slip->collected << " (probability " << slip->probability << ", 95% interval " << slip->low << " to "
-                << slip->high << "), mean lost " << slip->mean_lost << ", mean unique " << slip->mean_unique << "\n";
+    if (slip) std::cout << "slip: " << slip_line(*slip) << "\n";
     std::cout
               << "final:";
     const auto& cells = s.final_cells;

@@ -82,6 +82,31 @@ TEST_F(CliCollect, TextOutputSaysVerified) {
   EXPECT_NE(r.out.find("plan: "), std::string::npos);
 }
 
+// --evaluate-slip: the verified plan's slip estimate, the same numbers (and the same JSON
+// object) as simulate --slip with the plan, the trials and the seed; in the text too.
+TEST_F(CliCollect, EvaluateSlipEqualsSimulateSlip) {
+  const auto w = write("slip.tilt", "#######\n#o...E#\n#.#.#.#\n#o..o.#\n#######\n");
+  for (const char* algorithm : {"exact", "greedy", "beam", "collect_ab"}) {
+    SCOPED_TRACE(algorithm);
+    const auto c = json_of(run_tiltlab({"collect", w, "--algorithm", algorithm, "--evaluate-slip", "0.1", "--trials", "300",
+                                        "--seed", "7", "--json"}),
+                           0);
+    ASSERT_TRUE(c.contains("slip")) << c.dump();
+    const auto s = json_of(run_tiltlab({"simulate", w, "--moves", c["plan"].get<std::string>(), "--slip", "0.1", "--trials",
+                                        "300", "--seed", "7", "--json"}),
+                           0);
+    EXPECT_EQ(c["slip"], s["slip"]);
+    EXPECT_EQ(c["slip"]["trials"], 300);
+    EXPECT_EQ(c["slip"]["seed"], 7);
+    EXPECT_LE(c["slip"]["probability"].get<double>(), 1.0);
+  }
+  const auto text = run_tiltlab({"collect", w, "--evaluate-slip", "0", "--trials", "10"});
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  // No slip: the verified plan collects in every trial.
+  EXPECT_NE(text.out.find("slip: p 0, 10 trials (seed 1): collected 10 (probability 1"), std::string::npos) << text.out;
+  EXPECT_EQ(run_tiltlab({"collect", w, "--evaluate-slip", "1.5"}).exit_code, 1);
+}
+
 TEST_F(CliCollect, ProvenNotCollectableExits20) {
   const auto w = write("split.tilt", split);
   for (const char* algo : {"auto", "exact", "bfs", "collect_ab", "greedy"}) {

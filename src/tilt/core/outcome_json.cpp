@@ -55,4 +55,15 @@ void outcome_json(nlohmann::json& j, const Outcome& o) {
   j["note"] = o.note;
 }
 
+nlohmann::json slip_json(const SlipStats& s) {
+  return {{"p", s.p},
+          {"trials", s.trials},
+          {"seed", s.seed},
+          {"collected", s.collected},
+          {"probability", s.probability},
+          {"interval", {s.low, s.high}},
+          {"mean_lost", s.mean_lost},
+          {"mean_unique", s.mean_unique}};
+}
+
 }  // namespace tilt

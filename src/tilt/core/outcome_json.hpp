@@ -11,6 +11,7 @@
 #include "tilt/core/direction.hpp"
 #include "tilt/core/model.hpp"
 #include "tilt/core/outcome.hpp"
+#include "tilt/core/slip.hpp"
 #include "tilt/core/world.hpp"
 
 namespace tilt {
@@ -30,5 +31,8 @@ void plan_json(nlohmann::json& j, const std::optional<Plan>& plan, std::optional
 /// `stop_reason`, `lower_bound`, `lower_bound_method`, `upper_bounds` ([{length,
 /// algorithm}]), `nodes_expanded`, `nodes_generated`, `peak_memory_mb`, `seconds`, `note`.
 void outcome_json(nlohmann::json& j, const Outcome& o);
+/// A slip estimate (`simulate --slip`, `collect --evaluate-slip`): `p`, `trials`, `seed`,
+/// `collected`, `probability`, `interval` ([low, high]), `mean_lost`, `mean_unique`.
+nlohmann::json slip_json(const SlipStats& s);
 
 }  // namespace tilt

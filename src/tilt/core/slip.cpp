@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <sstream>
 #include <vector>
 
 namespace tilt {
@@ -95,6 +96,8 @@ SlipStats slip_trials(const World& world, const Model& model, const Plan& plan, 
   std::bernoulli_distribution slips(std::clamp(p, 0.0, 1.0));
   const bool sticky = model.large() && model.sticky && !world.targets().empty();
   SlipStats s;
+  s.p = p;
+  s.seed = seed;
   s.trials = trials;
   double lost_sum = 0, unique_sum = 0;
   for (std::uint64_t t = 0; t < trials; ++t) {
@@ -167,6 +170,18 @@ SlipStats slip_trials(const World& world, const Model& model, const Plan& plan, 
     s.mean_unique = unique_sum / static_cast<double>(trials);
   }
   return s;
+}
+
+}  // namespace tilt
+
+namespace tilt {
+
+std::string slip_line(const SlipStats& s) {
+  std::ostringstream out;
+  out << "p " << s.p << ", " << s.trials << " trials (seed " << s.seed << "): collected " << s.collected
+      << " (probability " << s.probability << ", 95% interval " << s.low << " to " << s.high << "), mean lost "
+      << s.mean_lost << ", mean unique " << s.mean_unique;
+  return out.str();
 }
 
 }  // namespace tilt

@@ -8,6 +8,8 @@
 // targets deliver as without slip. Small particles that end a command on one cell merge.
 // A Monte Carlo estimate over seeded trials: deterministic for a seed.
 #include <cstdint>
+#include <string>
+#include <utility>
 
 #include "tilt/core/direction.hpp"
 #include "tilt/core/model.hpp"
@@ -17,6 +19,8 @@ namespace tilt {
 
 /// What slip_trials() estimated.
 struct SlipStats {
+  double p = 0;                     ///< the slip probability asked for
+  std::uint64_t seed = 0;           ///< the seed of the trials
   std::uint64_t trials = 0;
   std::uint64_t collected = 0;      ///< trials that ended collected (Engine::collected's goal)
   double probability = 0;           ///< collected / trials
@@ -29,6 +33,9 @@ struct SlipStats {
 /// initial particles, with a generator seeded by `seed`.
 SlipStats slip_trials(const World& world, const Model& model, const Plan& plan, double p, std::uint64_t trials,
                       std::uint64_t seed);
+
+/// The one line `simulate` and `collect --evaluate-slip` print for `s`.
+std::string slip_line(const SlipStats& s);
 
 /// The 95 % Wilson score interval of `successes` out of `trials` (trials > 0).
 std::pair<double, double> wilson_interval(std::uint64_t successes, std::uint64_t trials);

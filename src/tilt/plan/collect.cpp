@@ -227,6 +227,9 @@ void check_request(const Run& run) {
     }
   }
   if (q.cell && !run.small) throw InputError("--cell", 0, 0, "--cell applies to small particles");
+  if (q.evaluate_slip && !(*q.evaluate_slip >= 0 && *q.evaluate_slip <= 1))
+    throw InputError("--evaluate-slip", 0, 0, "the slip probability must lie in 0..1");
+  if (q.evaluate_slip && q.slip_trials == 0) throw InputError("--trials", 0, 0, "at least one trial");
   if (q.allow_loss && run.world.exits().empty()) throw InputError("--allow-loss", 0, 0, "the world has no exit cells");
   if (run.constrained && (a == Algorithm::Sticky || a == Algorithm::Scale))
     throw InputError("--algorithm", 0, 0, std::string(to_string(a)) +
@@ -463,6 +466,8 @@ CollectResult collect(const World& world, const Model& model, const CollectReque
     if (!v.ok) throw std::runtime_error(r.algorithm + " returned a plan that fails validation (" + v.reason + "); please report");
     out.verified = true;
     if (!world.exits().empty()) out.lost = v.lost;
+    // The verified plan under slip: the same estimate `simulate --slip` prints.
+    if (request.evaluate_slip) out.slip = slip_trials(world, model, r.plan, *request.evaluate_slip, request.slip_trials, request.seed);
   }
   if (!note.empty()) r.note = r.note.empty() ? note : note + "; " + r.note;
 
@@ -501,6 +506,7 @@ nlohmann::json to_json(const CollectResult& r, const World& world) {
     j["bound"] = {{"particles", b.particles}, {"distance", b.distance}, {"commands", b.commands}, {"m_times_d", b.particles * b.distance}};
   }
   if (r.cell) j["cell"] = cell_json(world, *r.cell);
+  if (r.slip) j["slip"] = slip_json(*r.slip);
   return j;
 }
 

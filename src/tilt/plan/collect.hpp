@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tilt/core/limits.hpp"
+#include "tilt/core/slip.hpp"
 #include "tilt/core/model.hpp"
 #include "tilt/core/world.hpp"
 #include "tilt/plan/plan_result.hpp"
@@ -44,6 +45,10 @@ struct CollectRequest {
   std::size_t allow_loss = 0;
   /// Worlds with sensitive cells: allow particles to rest on them.
   bool ignore_sensitive = false;
+  /// After a plan is found and verified, estimate its collection probability under this
+  /// slip probability (core/slip.hpp) with `slip_trials` trials seeded by `seed`.
+  std::optional<double> evaluate_slip;
+  std::uint64_t slip_trials = 1000;
 };
 
 /// What `collect` returns: the planner's result with the request's context.
@@ -61,6 +66,8 @@ struct CollectResult : PlanResult {
   std::optional<std::uint64_t> pairs;
   std::optional<std::uint64_t> max_pair_commands;
   std::optional<std::uint64_t> seed;
+  /// evaluate_slip: the plan's slip estimate (absent when there is no plan).
+  std::optional<SlipStats> slip;
   /// sticky (Theorem 4): the bound it checked.
   std::optional<StickyBound> sticky_bound;
 };
