@@ -44,13 +44,35 @@ Limits make_limits(std::uint64_t max_nodes, std::uint64_t max_memory_mb, double 
 
 // ------------------------------------------------------------------ analyze, collect
 
+// `--allow-loss K|all` as a keyword: None or an integer >= 0, or "all".
+std::size_t loss_keyword(const py::object& allow_loss) {
+  if (allow_loss.is_none()) return 0;
+  if (py::isinstance<py::str>(allow_loss)) {
+    if (allow_loss.cast<std::string>() == "all") return any_loss;
+  } else if (py::isinstance<py::int_>(allow_loss) && !py::isinstance<py::bool_>(allow_loss)) {
+    const auto v = allow_loss.cast<long long>();
+    if (v >= 0) return static_cast<std::size_t>(v);
+  }
+  throw InputError("allow_loss", 0, 0, "expected a number of particles (>= 0) or 'all', got " + py::repr(allow_loss).cast<std::string>());
+}
+
+// The goal's keywords: allow_loss, ignore_sensitive (as --allow-loss, --ignore-sensitive).
+Goal goal_keywords(const World& w, const py::object& allow_loss, bool ignore_sensitive) {
+  Goal g;
+  g.allow_loss = loss_keyword(allow_loss);
+  if (g.allow_loss && w.exits().empty()) throw InputError("allow_loss", 0, 0, "the world has no exit cells");
+  g.ignore_sensitive = ignore_sensitive;
+  return g;
+}
+
 // `tiltlab analyze --json`: analysis::decide, the program's own call.
 py::object analyze(const PyWorld& pw, const Model& model, std::uint64_t max_nodes, std::uint64_t max_memory_mb,
-                   double max_seconds, const py::object& progress) {
+                   double max_seconds, const py::object& allow_loss, bool ignore_sensitive, const py::object& progress) {
   const Limits limits = make_limits(max_nodes, max_memory_mb, max_seconds);
+  const Goal goal = goal_keywords(pw.world, allow_loss, ignore_sensitive);
   const nlohmann::json j = run_interruptible(
       [&](const std::atomic<bool>& stop) {
-        const auto d = timed([&] { return analysis::decide(pw.world, model, Budget(limits, &stop)); });
+        const auto d = timed([&] { return analysis::decide(pw.world, model, Budget(limits, &stop), goal); });
         nlohmann::json j;
         j["world"] = pw.name;
         j.update(analysis::to_json(d, pw.world));
@@ -64,8 +86,14 @@ py::object analyze(const PyWorld& pw, const Model& model, std::uint64_t max_node
 py::object collect(const PyWorld& pw, const std::string& algorithm, const std::optional<std::string>& strategy,
                    std::uint64_t seed, std::size_t width, const py::object& cell, std::uint32_t max_horizon,
                    unsigned threads, const Model& model, std::uint64_t max_nodes, std::uint64_t max_memory_mb,
-                   double max_seconds, const py::object& progress) {
+                   double max_seconds, const py::object& allow_loss, bool ignore_sensitive,
+                   std::optional<double> evaluate_slip, std::uint64_t trials, const py::object& progress) {
   plan::CollectRequest q;
+  const Goal goal = goal_keywords(pw.world, allow_loss, ignore_sensitive);
+  q.allow_loss = goal.allow_loss;
+  q.ignore_sensitive = goal.ignore_sensitive;
+  q.evaluate_slip = evaluate_slip;
+  q.slip_trials = trials;
   const auto a = plan::parse_algorithm(algorithm);
   if (!a) throw InputError("algorithm", 0, 0, "unknown algorithm '" + algorithm + "' (expected " + plan::algorithm_names() + ")");
   q.algorithm = *a;
@@ -96,7 +124,8 @@ py::object collect(const PyWorld& pw, const std::string& algorithm, const std::o
 // `tiltlab smt --json`: smt::solve and smt::to_json, the program's own calls.
 py::object smt(const PyWorld& pw, const std::string& goal_name, const Model& model, const py::object& particle,
                const py::object& cell, const py::object& target, std::uint32_t max_horizon, double max_seconds,
-               std::uint64_t max_memory_mb, bool prune, bool want_smt2, const py::object& progress) {
+               std::uint64_t max_memory_mb, bool prune, bool want_smt2, const py::object& allow_loss, bool ignore_sensitive,
+               const py::object& progress) {
   const World& w = pw.world;
   const auto kind = parse_goal_kind(goal_name);
   if (!kind) throw InputError("goal", 0, 0, "unknown goal '" + goal_name + "' (expected collect, deliver, occupy or reach)");
@@ -110,6 +139,8 @@ py::object smt(const PyWorld& pw, const std::string& goal_name, const Model& mod
     q.target_name = target.cast<const PyWorld&>().name;
   }
   q.max_horizon = max_horizon;
+  q.allow_loss = loss_keyword(allow_loss);
+  q.ignore_sensitive = ignore_sensitive;
   q.prune_repeats = prune;
   q.want_smt2 = want_smt2;
   const Limits limits = make_limits(0, max_memory_mb, max_seconds);
@@ -273,12 +304,13 @@ py::tuple check_worst(const std::string& objective_name, const std::string& stra
 void bind_questions(py::module_& m) {
   m.def("collect", &collect, py::arg("world"), py::arg("algorithm"), py::arg("strategy"), py::arg("seed"), py::arg("width"),
         py::arg("cell"), py::arg("max_horizon"), py::arg("threads"), py::arg("model"), py::arg("max_nodes"),
-        py::arg("max_memory_mb"), py::arg("max_seconds"), py::arg("progress"));
+        py::arg("max_memory_mb"), py::arg("max_seconds"), py::arg("allow_loss"), py::arg("ignore_sensitive"),
+        py::arg("evaluate_slip"), py::arg("trials"), py::arg("progress"));
   m.def("analyze", &analyze, py::arg("world"), py::arg("model"), py::arg("max_nodes"), py::arg("max_memory_mb"),
-        py::arg("max_seconds"), py::arg("progress"));
+        py::arg("max_seconds"), py::arg("allow_loss"), py::arg("ignore_sensitive"), py::arg("progress"));
   m.def("smt", &smt, py::arg("world"), py::arg("goal"), py::arg("model"), py::arg("particle"), py::arg("cell"),
         py::arg("target"), py::arg("max_horizon"), py::arg("max_seconds"), py::arg("max_memory_mb"), py::arg("prune"),
-        py::arg("smt2"), py::arg("progress"));
+        py::arg("smt2"), py::arg("allow_loss"), py::arg("ignore_sensitive"), py::arg("progress"));
   m.def("reduce", &reduce, py::arg("formula"), py::arg("variables"), py::arg("assignment"));
   m.def("verify", &verify, py::arg("formula"), py::arg("variables"), py::arg("max_nodes"), py::arg("max_memory_mb"),
         py::arg("max_seconds"), py::arg("progress"));

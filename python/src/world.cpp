@@ -16,6 +16,8 @@
 #include "checkers/simulation.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/outcome_json.hpp"
+#include "tilt/core/slip.hpp"
 #include "tilt/geometry/world_info.hpp"
 #include "tilt/geometry/wkt.hpp"
 #include "tilt/io/world_io.hpp"
@@ -196,7 +198,7 @@ bool same_world(const World& a, const World& b) {
 // The simulate command's JSON plus the trace: per-step unique counts, or per-step
 // occupancy (how many initial particles are in each cell), and the final occupancy.
 py::tuple simulate(const PyWorld& pw, const std::string& moves, const Model& model, const std::optional<std::string>& trace,
-                   bool check) {
+                   bool check, std::optional<double> slip, std::uint64_t trials, std::uint64_t seed) {
   const World& w = pw.world;
   if (trace && *trace != "unique" && *trace != "occupancy")
     throw InputError("trace", 0, 0, "expected 'unique', 'occupancy' or None, got '" + *trace + "'");
@@ -205,6 +207,12 @@ py::tuple simulate(const PyWorld& pw, const std::string& moves, const Model& mod
   const auto s = checkers::simulate(w, model, plan, check ? checkers::CrossCheck::Always : checkers::CrossCheck::Never);
   nlohmann::json j = checkers::to_json(s, w);
   j["world"] = pw.name;
+  // simulate --slip P --trials N --seed S: the program's estimate and its JSON.
+  if (slip) {
+    if (!(*slip >= 0 && *slip <= 1)) throw InputError("slip", 0, 0, "expected a probability from 0 to 1");
+    if (trials < 1 || trials > 100000000) throw InputError("trials", 0, 0, "expected an integer from 1 to 100000000");
+    j["slip"] = slip_json(slip_trials(w, model, plan, *slip, trials, seed));
+  }
   const Engine engine(w, model);
   Bitset config(static_cast<std::size_t>(w.grid_size()));
   for (auto i : s.final_cells) config.set(static_cast<std::size_t>(i));
@@ -378,7 +386,8 @@ void bind_world(py::module_& m) {
         },
         py::arg("data"), py::arg("name"), py::arg("threshold"), py::arg("largest_component"), py::arg("swamp_water"),
         py::arg("crop"), py::arg("resize"), py::arg("resample"), py::arg("format"));
-  m.def("simulate", &simulate, py::arg("world"), py::arg("plan"), py::arg("model"), py::arg("trace"), py::arg("check"));
+  m.def("simulate", &simulate, py::arg("world"), py::arg("plan"), py::arg("model"), py::arg("trace"), py::arg("check"),
+        py::arg("slip"), py::arg("trials"), py::arg("seed"));
   m.def("render", &render, py::arg("world"), py::arg("plan"), py::arg("frames"), py::arg("format"), py::arg("model"),
         py::arg("cell_size"), py::arg("columns"), py::arg("title"), py::arg("counts"), py::arg("grid"),
         py::arg("highlights"));

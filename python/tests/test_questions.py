@@ -155,3 +155,52 @@ def test_a_worlds_model_line_is_the_default_of_every_call(tmp_path):
     big = tiltlab.from_text("; model discrete large non-sticky\n#####\n#oT.#\n#o..#\n#####\n")
     assert tiltlab.simulate(big, "r").to_dict()["sticky"] is False
     assert tiltlab.simulate(big, "r", sticky=True).to_dict()["sticky"] is True
+
+
+EXITS = "#######\n#o...E#\n#.#X#.#\n#o..o.#\n#######\n"
+
+
+@pytest.mark.parametrize("kw,args", [
+    (dict(), []),
+    (dict(allow_loss=1), ["--allow-loss", "1"]),
+    (dict(allow_loss="all", ignore_sensitive=True), ["--allow-loss", "all", "--ignore-sensitive"]),
+    (dict(algorithm="greedy", allow_loss="all"), ["--algorithm", "greedy", "--allow-loss", "all"]),
+    (dict(algorithm="beam", evaluate_slip=0.1, trials=200, seed=3),
+     ["--algorithm", "beam", "--evaluate-slip", "0.1", "--trials", "200", "--seed", "3"]),
+])
+def test_collect_goal_keywords_match_the_program(tmp_path, kw, args):
+    path = tmp_path / "exits.tilt"
+    path.write_text(EXITS)
+    w = tiltlab.load(path)
+    r = tiltlab.collect(w, **kw)
+    assert without(r.to_dict()) == without(run_program("collect", path, *args))
+    assert r.verified and r.lost is not None
+    if "evaluate_slip" in kw:
+        assert r.slip == tiltlab.simulate(w, r.plan, slip=0.1, trials=200, seed=3).slip
+
+
+@pytest.mark.parametrize("kw,args", [
+    (dict(), []),
+    (dict(allow_loss=2), ["--allow-loss", "2"]),
+    (dict(ignore_sensitive=True, particles="large"), ["--ignore-sensitive", "--particles", "large"]),
+])
+def test_analyze_and_smt_goal_keywords_match_the_program(tmp_path, kw, args):
+    path = tmp_path / "exits.tilt"
+    path.write_text(EXITS)
+    w = tiltlab.load(path)
+    assert without(tiltlab.analyze(w, **kw).to_dict()) == without(run_program("analyze", path, *args))
+    s = tiltlab.smt(w, max_horizon=12, **kw)
+    cli = run_program("smt", path, "--max-horizon", "12", *args)
+    assert without(s.to_dict(), *SMT_DROP) == without(cli, *SMT_DROP)
+
+
+def test_goal_keywords_are_checked():
+    w = tiltlab.from_text(EXITS)
+    plain = tiltlab.from_text("#####\n#...#\n#####\n")
+    for bad in (-1, "some", 1.5, True):
+        with pytest.raises(ValueError, match="allow_loss"):
+            tiltlab.collect(w, allow_loss=bad)
+    with pytest.raises(ValueError, match="no exit cells"):
+        tiltlab.analyze(plain, allow_loss=1)
+    with pytest.raises(ValueError, match="evaluate-slip|probability"):
+        tiltlab.collect(w, evaluate_slip=2.0)

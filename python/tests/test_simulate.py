@@ -56,3 +56,16 @@ def test_plan_from_a_result_and_3d():
     cube = tiltlab.World.from_array(np.ones((2, 2, 2), bool))
     r = tiltlab.simulate(cube, "ulf")
     assert r.collected and r.final == [[0, 0, 0]]
+
+
+def test_slip_matches_the_program(tmp_path):
+    path = tmp_path / "exits.tilt"
+    path.write_text("#######\n#o...E#\n#.#X#.#\n#o..o.#\n#######\n")
+    w = tiltlab.load(path)
+    r = tiltlab.simulate(w, "lu", slip=0.25, trials=300, seed=9)
+    cli = run_program("simulate", path, "--moves", "lu", "--slip", "0.25", "--trials", "300", "--seed", "9")
+    assert r.slip == cli["slip"]
+    assert r.slip["trials"] == 300 and r.slip["seed"] == 9 and 0 <= r.slip["probability"] <= 1
+    assert tiltlab.simulate(w, "lu").to_dict().get("slip") is None
+    with pytest.raises(ValueError, match="slip"):
+        tiltlab.simulate(w, "lu", slip=-0.5)

@@ -153,7 +153,8 @@ def from_text(text, *, name="<text>", threshold=0.5, largest_component=False, sw
                               resample, format)
 
 
-def simulate(world, plan, *, model=None, particles=None, sticky=None, trace="unique", check=True):
+def simulate(world, plan, *, model=None, particles=None, sticky=None, trace="unique", check=True, slip=None,
+             trials=1000, seed=1):
     """Applies the plan (move letters) under a motion model; returns a :class:`SimulationResult`.
 
     ``model`` is "discrete"/"maximal" or a :class:`Model`; ``particles`` "small"/"large";
@@ -161,9 +162,12 @@ def simulate(world, plan, *, model=None, particles=None, sticky=None, trace="uni
     is not given comes from the world's ``; model`` line, as in every call and the program.
     ``trace`` is "unique", "occupancy" or None; ``check`` replays the plan with the
     independent reference simulator too and raises RuntimeError if the two disagree.
+    ``slip=P`` (0..1) adds the field ``slip``: the plan's collection probability when each
+    particle fails to move with probability P at every command, over ``trials`` seeded
+    trials (``tiltlab simulate --slip P --trials N --seed S``).
     """
     m = _model(world, model, particles, sticky)
-    fields, trace_data, final = _tiltlab.simulate(world, _plan_text(plan), m, trace, check)
+    fields, trace_data, final = _tiltlab.simulate(world, _plan_text(plan), m, trace, check, slip, trials, seed)
     return SimulationResult(fields, trace_data, final, world, m)
 
 
@@ -181,7 +185,8 @@ def render(world, plan=None, *, frames="auto", format="png", model=None, particl
 
 
 def collect(world, algorithm="auto", *, strategy=None, seed=1, width=0, cell=None, max_horizon=0, threads=0,
-            model=None, particles=None, sticky=None, max_nodes=0, max_memory_mb=0, max_seconds=0, progress=None):
+            model=None, particles=None, sticky=None, max_nodes=0, max_memory_mb=0, max_seconds=0, allow_loss=None,
+            ignore_sensitive=False, evaluate_slip=None, trials=1000, progress=None):
     """A plan that collects the swarm: the fields of ``tiltlab collect --json`` (``status``,
     ``plan``, ``length``, ``optimal``, ``lower_bound``, ``nodes_expanded``, ``verified``,
     ``note``, ...), computed by the library's one collect call (the program's own).
@@ -191,39 +196,47 @@ def collect(world, algorithm="auto", *, strategy=None, seed=1, width=0, cell=Non
     "closest", "furthest", "connect_to_first", "random", "first_to_last", with ``seed``),
     "greedy" (``strategy`` "backward", "eppstein" or "rate"), "beam" (``width``) or
     "sticky" (Theorem 4, large particles). ``cell=(x, y)``: collect on that cell.
+    Worlds with exits: ``allow_loss`` (an int, or "all") particles may be lost; with
+    sensitive cells ``ignore_sensitive=True`` lets particles rest on them (``--allow-loss``,
+    ``--ignore-sensitive``). ``evaluate_slip=P`` adds ``slip``, the verified plan's
+    estimate under slip over ``trials`` trials seeded by ``seed`` (``--evaluate-slip``).
     ``progress(seconds)`` is called about every 50 ms; return False to stop the search.
     """
     m = _model(world, model, particles, sticky)
     fields = _tiltlab.collect(world, algorithm, strategy, seed, width, cell, max_horizon, threads, m, max_nodes,
-                              max_memory_mb, max_seconds, progress)
+                              max_memory_mb, max_seconds, allow_loss, ignore_sensitive, evaluate_slip, trials, progress)
     return Result("collect", fields, world, m)
 
 
 def analyze(world, *, model=None, particles=None, sticky=None, max_nodes=0, max_memory_mb=None, max_seconds=0,
-            progress=None):
+            allow_loss=None, ignore_sensitive=False, progress=None):
     """Can the world's particles be collected? The fields of ``tiltlab analyze --json``:
     ``verdict`` ("collectable", "not_collectable", "unknown"), ``reason``, ``explanation``,
     ``witness``, ``plan`` (validated), ``facts``. ``max_memory_mb=None`` means 2048, the
-    program's default. ``progress(seconds)`` is called about every 50 ms; return False to stop.
+    program's default. ``allow_loss`` and ``ignore_sensitive`` as for :func:`collect`.
+    ``progress(seconds)`` is called about every 50 ms; return False to stop.
     """
     m = _model(world, model, particles, sticky)
     memory = 2048 if max_memory_mb is None else max_memory_mb
-    return Result("analyze", _tiltlab.analyze(world, m, max_nodes, memory, max_seconds, progress), world, m)
+    return Result("analyze", _tiltlab.analyze(world, m, max_nodes, memory, max_seconds, allow_loss, ignore_sensitive,
+                                              progress), world, m)
 
 
 def smt(world, *, goal="collect", model=None, particles=None, sticky=None, particle=None, cell=None, target=None,
-        max_horizon=30, max_seconds=0, max_memory_mb=0, prune=True, smt2=False, progress=None):
+        max_horizon=30, max_seconds=0, max_memory_mb=0, prune=True, smt2=False, allow_loss=None, ignore_sensitive=False,
+        progress=None):
     """Bounded-horizon reachability by Z3: the fields of ``tiltlab smt --json``.
 
     ``goal``: "collect", "deliver" (``particle=(x, y)`` or the world's designated one, to a
     target cell), "occupy" (``cell=(x, y)``) or "reach" (``target`` = a World whose
     particles are the goal). ``result`` is "found" (a shortest plan, validated),
     "none_within_horizon" (a proof up to ``max_horizon``) or "unknown". ``smt2=True`` adds
-    the last query as SMT-LIB 2 text in the field ``smt2``.
+    the last query as SMT-LIB 2 text in the field ``smt2``. ``allow_loss`` and
+    ``ignore_sensitive`` as for :func:`collect`.
     """
     m = _model(world, model, particles, sticky)
     fields = _tiltlab.smt(world, goal, m, particle, cell, target, max_horizon, max_seconds, max_memory_mb, prune, smt2,
-                          progress)
+                          allow_loss, ignore_sensitive, progress)
     return Result("smt", fields, world, m)
 
 
