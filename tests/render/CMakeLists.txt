@@ -17,3 +17,12 @@ endif()
 
 # The headless-browser test of the replay page lives in tests/browser (label `browser`).
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/browser ${CMAKE_BINARY_DIR}/tests/browser)
+# The replay page's own JavaScript simulator under node (a stub DOM, no browser): exits,
+# lost counts and sensitive-cell flags against tiltlab simulate. Skipped without node.
+find_program(TILT_NODE node)
+if(TILT_NODE AND TARGET tiltlab)
+  add_test(NAME replay_page_node
+           COMMAND ${TILT_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/replay_node_test.mjs $<TARGET_FILE:tiltlab>
+                   ${CMAKE_CURRENT_BINARY_DIR}/replay_node_work)
+  set_tests_properties(replay_page_node PROPERTIES TIMEOUT 300)
+endif()

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "ascii_world.hpp"
+#include "checkers/simulation.hpp"
 #include "support/test_support.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
@@ -87,4 +88,46 @@ TEST(PlanFile, LettersWhitespaceCommentsAndLocatedErrors) {
   EXPECT_THROW(parse_plan_text("uf", 2, "p"), InputError);
   EXPECT_EQ(parse_plan_text("uf", 3, "p").size(), 2u);
   EXPECT_THROW(read_plan_file("/nonexistent/plan.txt", 2), InputError);
+}
+
+// Exits and sensitive cells: the trace's lost count after every prefix and its first
+// sensitive rest equal checkers::simulate's (the program's simulate), and the payload
+// names exits 'E' and sensitive cells 'X'.
+TEST(ReplayTrace, LostAndSensitiveRestsMatchSimulate) {
+  int with_loss = 0, with_rest = 0;
+  for (std::uint64_t seed = 1; seed <= 80; ++seed) {
+    std::mt19937_64 rng(seed);
+    tilt::test::RandomWorldOptions opt;
+    opt.particle_density = 0.6;
+    opt.exit_density = 0.1;
+    opt.sensitive_density = 0.1;
+    opt.target_density = seed % 4 == 0 ? 0.05 : 0.0;
+    World w = tilt::test::random_world(rng, opt);
+    Plan plan = tilt::test::random_plan(rng, w, 12);
+    Model m{seed % 2 ? MoveKind::Discrete : MoveKind::Maximal, seed % 3 ? ParticleSize::Small : ParticleSize::Large, true};
+    const ReplayTrace t = replay_trace(w, m, plan, 1000000);
+    ASSERT_EQ(t.lost.size(), plan.size() + 1);
+    for (std::size_t k = 0; k <= plan.size(); ++k) {
+      const Plan prefix(plan.begin(), plan.begin() + static_cast<std::ptrdiff_t>(k));
+      const auto s = checkers::simulate(w, m, prefix, checkers::CrossCheck::Always);
+      ASSERT_EQ(t.lost[k], s.lost) << "seed " << seed << " step " << k;
+      if (k == plan.size()) {
+        if (s.sensitive_step) {
+          ASSERT_FALSE(t.sensitive_steps.empty()) << "seed " << seed;
+          EXPECT_EQ(t.sensitive_steps.front(), *s.sensitive_step) << "seed " << seed;
+          ++with_rest;
+        } else {
+          EXPECT_TRUE(t.sensitive_steps.empty()) << "seed " << seed;
+        }
+      }
+    }
+    with_loss += t.lost.back() > 0;
+    const std::string page = replay_html(w, m, plan, ReplayOptions{});
+    if (!w.exits().empty()) {
+      EXPECT_NE(page.find("\"exits\":true"), std::string::npos);
+      EXPECT_NE(page.find("\"lost\":["), std::string::npos);
+    }
+  }
+  EXPECT_GT(with_loss, 10);
+  EXPECT_GT(with_rest, 5);
 }

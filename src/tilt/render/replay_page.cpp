@@ -30,16 +30,28 @@ ReplayTrace replay_trace(const World& world, const Model& model, const Plan& pla
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   std::size_t next = 0, used = 0;
 
-  std::size_t delivered = 0;
-  Bitset config = engine.start(&delivered);
+  std::size_t delivered = 0, lost = 0;
+  Bitset config = engine.start(&delivered, &lost);
+  // Initial particles per cell, so that merged small particles are lost by their number.
+  std::vector<std::uint32_t> count(engine.has_exits() ? static_cast<std::size_t>(world.grid_size()) : 0, 0);
+  if (engine.has_exits()) config.for_each([&](std::size_t i) { count[i] = 1; });
   std::vector<std::int32_t> cells;
   for (std::size_t k = 0; k <= n; ++k) {
-    if (k > 0) delivered += engine.apply(config, plan[k - 1]);
+    if (k > 0) {
+      if (engine.has_exits()) lost += engine.apply_counted(config, count, plan[k - 1], &delivered);
+      else delivered += engine.apply(config, plan[k - 1]);
+    }
     cells.clear();
-    config.for_each([&](std::size_t i) { cells.push_back(static_cast<std::int32_t>(i)); });
+    bool on_sensitive = false;
+    config.for_each([&](std::size_t i) {
+      cells.push_back(static_cast<std::int32_t>(i));
+      on_sensitive = on_sensitive || world.is_sensitive(static_cast<std::int32_t>(i));
+    });
     t.unique.push_back(cells.size());
     t.hash.push_back(occupancy_hash(cells));
     t.delivered.push_back(delivered);
+    t.lost.push_back(lost);
+    if (k > 0 && on_sensitive) t.sensitive_steps.push_back(k);
     if (next < candidates.size() && candidates[next] == k) {
       bool must = k == 0 || k == n;
       if (must || used + cells.size() <= budget) {
@@ -86,17 +98,22 @@ std::string replay_html(const World& world, const Model& model, const Plan& plan
   j["dimensions"] = world.dimensions();
   std::string cells(static_cast<std::size_t>(world.grid_size()), '#');
   for (std::int32_t i = 0; i < world.grid_size(); ++i)
-    if (world.is_free(i)) cells[static_cast<std::size_t>(i)] = world.is_target(i) ? 'T' : '.';
+    if (world.is_free(i))
+      cells[static_cast<std::size_t>(i)] = world.is_target(i) ? 'T' : world.is_exit(i) ? 'E' : world.is_sensitive(i) ? 'X' : '.';
   j["cells"] = std::move(cells);
   j["start"] = world.particles();
   j["plan"] = to_string(plan);
   j["move"] = std::string(to_string(engine.model().move));
   j["particles"] = std::string(to_string(engine.model().size));
   j["sticky"] = engine.sticky();
+  j["exits"] = !world.exits().empty();
+  j["sensitive"] = !world.sensitive_cells().empty();
   nlohmann::json tr;
   tr["unique"] = t.unique;
   tr["hash"] = t.hash;
   tr["delivered"] = t.delivered;
+  tr["lost"] = t.lost;
+  tr["sensitive_steps"] = t.sensitive_steps;
   tr["checkpoint_steps"] = t.checkpoint_steps;
   tr["checkpoint_cells"] = t.checkpoint_cells;
   tr["collected"] = t.collected;

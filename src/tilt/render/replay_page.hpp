@@ -1,8 +1,9 @@
 #pragma once
 // The replay page: ONE self-contained HTML file (inline CSS and JS, no network) that
 // animates a plan with play, pause, step, back, a speed slider and a step scrubber,
-// showing the command, the step number, the unique positions and (sticky targets) the
-// delivered particles. The page carries the world and the plan and runs its own small
+// showing the command, the step number, the unique positions, (sticky targets) the
+// delivered particles and (exits) the particles lost so far; exits and sensitive cells are
+// drawn, and a frame after which a particle rests on a sensitive cell is flagged. The page carries the world and the plan and runs its own small
 // JavaScript simulator of the four motion models; every step it computes is checked
 // against tiltlab's own frames embedded in the page (unique count and a hash of the
 // occupied cells for every step, full occupied-cell lists at checkpoints), and the page
@@ -36,6 +37,9 @@ struct ReplayTrace {
   std::vector<std::size_t> unique;     ///< per step 0..n
   std::vector<std::uint32_t> hash;     ///< per step 0..n
   std::vector<std::size_t> delivered;  ///< per step 0..n
+  std::vector<std::size_t> lost;       ///< per step 0..n: initial particles lost through exits so far
+  /// Steps 1..n after which a particle rests on a sensitive cell (SPEC.md "rests").
+  std::vector<std::size_t> sensitive_steps;
   std::vector<std::size_t> checkpoint_steps;
   std::vector<std::vector<std::int32_t>> checkpoint_cells;
   bool collected = false;              ///< after the last command
