@@ -107,5 +107,40 @@ TEST(EngineDifferential, TwoDimensionalExitsStickyTargets) { run_differential(8,
 TEST(EngineDifferential, ThreeDimensionalExits) { run_differential(9, 200, {3, 0.0, 0.6, 0.05, 0.1}); }
 TEST(EngineDifferential, ThreeDimensionalExitsStickyTargets) { run_differential(10, 200, {3, 0.1, 0.6, 0.05, 0.05}); }
 
+// tilt::lone_move in worlds with exits: the cell a lone small particle reaches, or the exit
+// it is lost on — never a cell past an exit — for both move kinds, 2D and 3D; where the
+// particle survives it equals Engine::track, and Engine::lone_move gives the same cell.
+TEST(LoneMove, StopsAtExitsAsTheEngineDoes) {
+  int lost = 0, kept = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    std::mt19937_64 rng(seed);
+    tilt::test::RandomWorldOptions o;
+    o.max_layers = seed % 4 == 0 ? 3 : 1;
+    o.exit_density = 0.1;
+    const World w = tilt::test::random_world(rng, o);
+    for (auto move : {MoveKind::Discrete, MoveKind::Maximal}) {
+      const Engine e(w, Model{move, ParticleSize::Small, true});
+      const Bitset none(static_cast<std::size_t>(w.grid_size()));
+      for (auto c : w.free_cells()) {
+        if (w.is_exit(c)) continue;
+        for (auto d : w.directions()) {
+          const auto to = lone_move(w, move, c, d);
+          ASSERT_EQ(e.lone_move(c, d), to) << "seed " << seed;
+          const auto t = e.track(none, c, d);
+          if (t == no_cell) {
+            ASSERT_TRUE(w.is_exit(to)) << "seed " << seed;
+            ++lost;
+          } else {
+            ASSERT_EQ(t, to) << "seed " << seed;
+            ++kept;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(lost, 100);
+  EXPECT_GT(kept, 1000);
+}
+
 }  // namespace
 }  // namespace tilt

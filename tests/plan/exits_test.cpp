@@ -18,6 +18,7 @@
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/plan/collect.hpp"
+#include "tilt/plan/repair.hpp"
 
 namespace tilt {
 namespace {
@@ -330,6 +331,86 @@ TEST(ExitsValidator, ChecksLossesAndSensitiveRests) {
   v = checkers::validate(y, Model{MoveKind::Maximal}, parse_plan("r", 2), none);
   EXPECT_TRUE(v.ok) << v.reason;
   EXPECT_FALSE(v.sensitive_step);
+}
+
+// repair with exits and sensitive cells: on tiny random worlds with exits the fewest walls
+// (at most 2) that make the goal achievable, by brute force over every wall set (the
+// brute force above on each walled world), equal repair()'s answer; its plan meets the
+// goal on the repaired world.
+World walled(const World& w, const std::vector<std::int32_t>& walls) {
+  std::vector<CellKind> kinds;
+  for (std::int32_t i = 0; i < w.grid_size(); ++i) kinds.push_back(w.kind(i));
+  for (auto c : walls) kinds[static_cast<std::size_t>(c)] = CellKind::Obstacle;
+  return World(w.width(), w.height(), w.layers(), kinds, w.particles());
+}
+
+TEST(ExitsRepair, MinimumWallsMatchBruteForce) {
+  std::mt19937_64 rng(2128);
+  int needed = 0, impossible = 0, none_needed = 0, compared = 0;
+  for (int i = 0; i < 60000 && (needed < 60 || needed + impossible < 200); ++i) {
+    test::RandomWorldOptions o;
+    o.max_width = 5;
+    o.max_height = 4;
+    o.connected = true;
+    o.exit_density = 0.12;
+    o.sensitive_density = i % 3 == 0 ? 0.12 : 0.0;
+    o.obstacle_density = std::uniform_real_distribution<double>(0.1, 0.4)(rng);
+    World w = test::random_world(rng, o);
+    if (w.exits().empty() || w.free_count() > 12 || w.free_count() < 4) continue;
+    std::vector<std::int32_t> cells;
+    for (auto c : w.free_cells())
+      if (!w.is_exit(c)) cells.push_back(c);
+    std::shuffle(cells.begin(), cells.end(), rng);
+    cells.resize(std::min<std::size_t>(cells.size(), std::uniform_int_distribution<std::size_t>(2, 3)(rng)));
+    w.set_particles(cells);
+    const int variant = i % 4;
+    const bool all = variant == 2, ignore = variant == 3;
+    const std::size_t k = variant == 1 ? 1 : 0;
+    const Model m{i % 2 ? MoveKind::Maximal : MoveKind::Discrete, (i / 2) % 2 ? ParticleSize::Large : ParticleSize::Small,
+                  false};
+    std::vector<std::int32_t> cand;
+    for (auto c : w.free_cells())
+      if (!w.is_exit(c) && !w.is_target(c) && !w.initial().test(static_cast<std::size_t>(c))) cand.push_back(c);
+    std::optional<std::size_t> expect;
+    bool too_big = false;
+    for (std::size_t size = 0; size <= 2 && !expect && !too_big; ++size)
+      for (std::uint32_t mask = 0; mask < (1u << cand.size()) && !expect; ++mask) {
+        if (static_cast<std::size_t>(__builtin_popcount(mask)) != size) continue;
+        std::vector<std::int32_t> walls;
+        for (std::size_t j = 0; j < cand.size(); ++j)
+          if (mask >> j & 1u) walls.push_back(cand[j]);
+        const Brute b = brute_force(walled(w, walls), m, k, all, ignore, 50'000);
+        if (b.status == Brute::TooBig) too_big = true;
+        if (b.status == Brute::Found) expect = size;
+      }
+    if (too_big || (expect == 0u && none_needed >= 30) || (!expect && impossible >= 100)) continue;
+    plan::RepairRequest q;
+    q.max_walls = 2;
+    q.allow_loss = all ? any_loss : k;
+    q.ignore_sensitive = ignore;
+    const auto r = plan::repair(w, m, q, Budget{});
+    const std::string where = "world " + std::to_string(i) + " variant " + std::to_string(variant) + " " + model_line(m);
+    ++compared;
+    if (!expect) {
+      ++impossible;
+      ASSERT_EQ(r.answer, analysis::Verdict::NotCollectable) << where << " " << r.method;
+      continue;
+    }
+    ++(*expect == 0 ? none_needed : needed);
+    ASSERT_EQ(r.answer, analysis::Verdict::Collectable) << where << " " << r.method;
+    EXPECT_EQ(r.walls.size(), *expect) << where;
+    EXPECT_TRUE(r.minimal) << where;
+    ASSERT_TRUE(r.plan && r.plan->has_plan) << where;
+    Goal goal;
+    goal.allow_loss = q.allow_loss;
+    goal.ignore_sensitive = ignore;
+    EXPECT_TRUE(checkers::validate(walled(w, r.walls), m, r.plan->plan, goal).ok) << where;
+  }
+  std::cout << "compared " << compared << ": walls needed " << needed << ", none needed " << none_needed
+            << ", impossible with 2 " << impossible << "\n";
+  EXPECT_GE(needed + impossible, 200);
+  EXPECT_GE(needed, 60);
+  EXPECT_GE(impossible, 20);
 }
 
 // instances/exits/: the expected answers of its README (derived by hand there).

@@ -117,7 +117,12 @@ std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direct
     const auto nb = world.neighbour(c, d);
     return nb == no_cell ? c : nb;
   }
-  for (auto nb = world.neighbour(c, d); nb != no_cell; nb = world.neighbour(c, d)) c = nb;
+  // A slide ends at the first exit it reaches (the particle is lost there), as the
+  // engine's slide table says; it never passes one.
+  for (auto nb = world.neighbour(c, d); nb != no_cell; nb = world.neighbour(c, d)) {
+    c = nb;
+    if (world.is_exit(c)) break;
+  }
   return c;
 }
 

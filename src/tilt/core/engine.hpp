@@ -19,7 +19,11 @@ namespace tilt {
 
 /// Where a lone particle at free grid cell `c` ends after command d under `move` (one
 /// step, or a slide to the last free cell, staying put when blocked): the one definition
-/// of a lone particle's move.
+/// of a lone particle's move. A particle that enters an exit ends on it — it is lost
+/// there (Engine::track says no_cell): a step onto an exit, or a slide that stops at the
+/// first exit it reaches, never past it. Callers that model no losses (pair graph,
+/// automaton, transition graph, backward beam, shortening) run only where the world has
+/// no exits: the front doors send such worlds to the constrained searches and heuristics.
 std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direction d);
 
 /// Applies commands under one motion model in one world. Cheap to copy-free share; immutable.
