@@ -235,7 +235,10 @@ CollectAbResult collect_ab(const Engine& engine, const Bitset& start, PairStrate
         }
       }
       if (dist[static_cast<std::size_t>(b)] == unreachable)
-        return finish(Status::LimitReached, StopReason::DiedOut, "a cannot be moved onto b's position (maximal moves)");
+        return finish(Status::LimitReached, StopReason::DiedOut,
+                      guard ? "a cannot be moved onto b's position by commands that keep it (no exit entered, no avoided "
+                              "sensitive cell rested on; a heuristic failure, not a proof)"
+                            : "a cannot be moved onto b's position (maximal moves)");
       Plan path;
       for (auto c = b; c != a; c = parent[static_cast<std::size_t>(c)])
         path.push_back(static_cast<Direction>(via[static_cast<std::size_t>(c)]));
