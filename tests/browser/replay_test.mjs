@@ -57,6 +57,12 @@ const cases = [
     plan: "ldrulurdlurdldru",
     args: ["--model", "maximal"],
   },
+  {
+    name: "exits-sensitive",  // particles lost through the exits; some frames rest on X
+    world: ["#########", "#o.o..o.E", "#.X##.o.#", "#o..o.X.#", "#E....o.#", "#########"].join("\n") + "\n",
+    plan: "rrdlldrul",
+    args: [],
+  },
 ];
 
 let failures = 0;
@@ -139,6 +145,10 @@ try {
       if (d !== sim.delivered) fail(c, `delivered shown ${d}, simulate says ${sim.delivered}`);
     }
     if ((await page.getAttribute("body", "data-check")) !== "ok") fail(c, "mismatch after playing: " + (await page.textContent("#check")));
+    if (c.world.includes("E")) {
+      const lost = Number((await page.textContent("#lost")).trim());
+      if (lost !== sim.lost) fail(c, `lost shown ${lost}, simulate says ${sim.lost}`);
+    }
 
     // Screenshot: decode it in the page and count the colours that are not background.
     const shot = await page.screenshot({ fullPage: true });

@@ -49,6 +49,8 @@ const cases = [
   { name: "exit-small", world: "#######\n#o...E#\n#.#X#.#\n#o..o.#\n#######\n", plan: "rrruldlu" },
   { name: "exit-merged", world: "######\n#oo.E#\n#o...#\n######\n", plan: "urrrl" },
   { name: "sensitive-slide", world: "#######\n#oX..o#\n#..#..#\n#o...X#\n#######\n", plan: "rdlur" },
+  // The browser test's exits case (tests/browser/replay_test.mjs), checked here too.
+  { name: "exits-sensitive", world: "#########\n#o.o..o.E\n#.X##.o.#\n#o..o.X.#\n#E....o.#\n#########\n", plan: "rrdlldrul" },
 ];
 const models = [[], ["--model", "maximal"], ["--particles", "large"], ["--particles", "large", "--model", "maximal"]];
 let failures = 0, runs = 0, flaggedTotal = 0;
