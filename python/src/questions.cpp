@@ -22,6 +22,7 @@
 #include "tilt/core/outcome_json.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/plan/collect.hpp"
+#include "tilt/plan/repair.hpp"
 #include "tilt/smt/question.hpp"
 #include "tilt/smt/cnf_solver.hpp"
 
@@ -117,6 +118,33 @@ py::object collect(const PyWorld& pw, const std::string& algorithm, const std::o
       },
       progress);
   return to_python(j);
+}
+
+// `tiltlab repair --json` (without -o: `output` null) and the repaired world, if any.
+py::tuple repair(const PyWorld& pw, std::uint32_t max_walls, std::uint64_t seed, const Model& model,
+                 std::uint64_t max_nodes, std::uint64_t max_memory_mb, double max_seconds, const py::object& allow_loss,
+                 bool ignore_sensitive, const py::object& progress) {
+  if (max_walls > 64) throw InputError("max_walls", 0, 0, "expected an integer from 0 to 64, got " + std::to_string(max_walls));
+  const Goal goal = goal_keywords(pw.world, allow_loss, ignore_sensitive);
+  plan::RepairRequest q;
+  q.max_walls = max_walls;
+  q.seed = seed;
+  q.allow_loss = goal.allow_loss;
+  q.ignore_sensitive = goal.ignore_sensitive;
+  const Limits limits = make_limits(max_nodes, max_memory_mb, max_seconds);
+  auto [j, repaired] = run_interruptible(
+      [&](const std::atomic<bool>& stop) {
+        const auto r = plan::repair(pw.world, model, q, Budget(limits, &stop));
+        nlohmann::json j;
+        j["world"] = pw.name;
+        j.update(plan::to_json(r, pw.world));
+        j["output"] = nullptr;
+        return std::make_pair(std::move(j), r.repaired);
+      },
+      progress);
+  py::object world = py::none();
+  if (repaired) world = py::cast(PyWorld{std::move(*repaired), pw.name + " (repaired)", {}});
+  return py::make_tuple(to_python(j), world);
 }
 
 // ------------------------------------------------------------------ smt
@@ -306,6 +334,9 @@ void bind_questions(py::module_& m) {
         py::arg("cell"), py::arg("max_horizon"), py::arg("threads"), py::arg("model"), py::arg("max_nodes"),
         py::arg("max_memory_mb"), py::arg("max_seconds"), py::arg("allow_loss"), py::arg("ignore_sensitive"),
         py::arg("evaluate_slip"), py::arg("trials"), py::arg("progress"));
+  m.def("repair", &repair, py::arg("world"), py::arg("max_walls"), py::arg("seed"), py::arg("model"), py::arg("max_nodes"),
+        py::arg("max_memory_mb"), py::arg("max_seconds"), py::arg("allow_loss"), py::arg("ignore_sensitive"),
+        py::arg("progress"));
   m.def("analyze", &analyze, py::arg("world"), py::arg("model"), py::arg("max_nodes"), py::arg("max_memory_mb"),
         py::arg("max_seconds"), py::arg("allow_loss"), py::arg("ignore_sensitive"), py::arg("progress"));
   m.def("smt", &smt, py::arg("world"), py::arg("goal"), py::arg("model"), py::arg("particle"), py::arg("cell"),

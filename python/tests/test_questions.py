@@ -204,3 +204,25 @@ def test_goal_keywords_are_checked():
         tiltlab.analyze(plain, allow_loss=1)
     with pytest.raises(ValueError, match="evaluate-slip|probability"):
         tiltlab.collect(w, evaluate_slip=2.0)
+
+
+@pytest.mark.parametrize("path,kw,args", [
+    (SOURCE / "instances" / "impossible" / "fig3b_bottles.tilt", dict(model="maximal", max_walls=2),
+     ["--model", "maximal", "--max-walls", "2"]),
+    (None, dict(), []),
+    (None, dict(allow_loss=1, max_walls=2), ["--allow-loss", "1", "--max-walls", "2"]),
+])
+def test_repair_matches_the_program(tmp_path, path, kw, args):
+    if path is None:  # a world with an exit: walls keep the particles from it
+        path = tmp_path / "exits.tilt"
+        path.write_text("#######\n#o...E#\n#.#X#.#\n#o..o.#\n#######\n")
+    w = tiltlab.load(path)
+    r = tiltlab.repair(w, **kw)
+    assert without(r.to_dict()) == without(run_program("repair", path, *args))
+    if r.answer == "yes":
+        assert r.repaired is not None and r.verified
+        assert r.repaired.free_cells == w.free_cells - len(r.walls)
+    else:
+        assert r.repaired is None
+    with pytest.raises(ValueError, match="max_walls"):
+        tiltlab.repair(w, max_walls=65)

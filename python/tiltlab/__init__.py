@@ -17,9 +17,9 @@ from . import _tiltlab
 from ._tiltlab import InputError, Model, World
 
 __all__ = [
-    "World", "Model", "InputError", "Result", "SimulationResult",
+    "World", "Model", "InputError", "Result", "SimulationResult", "RepairResult",
     "load", "from_text", "simulate", "render",
-    "analyze", "collect", "smt", "reduce", "verify", "generate", "check_bounds", "check_worst",
+    "analyze", "collect", "repair", "smt", "reduce", "verify", "generate", "check_bounds", "check_worst",
     "family_names", "checker_names",
 ]
 __version__ = "0.1.0"
@@ -220,6 +220,29 @@ def analyze(world, *, model=None, particles=None, sticky=None, max_nodes=0, max_
     memory = 2048 if max_memory_mb is None else max_memory_mb
     return Result("analyze", _tiltlab.analyze(world, m, max_nodes, memory, max_seconds, allow_loss, ignore_sensitive,
                                               progress), world, m)
+
+
+class RepairResult(Result):
+    """``repair``'s answer: the fields of ``tiltlab repair --json`` (``answer``, ``walls``,
+    ``minimal``, ``plan``, ...; ``output`` is None) and ``repaired``, the world with the
+    walls (None when no set was found)."""
+
+    def __init__(self, fields, repaired, world, model):
+        super().__init__("repair", fields, world, model)
+        self.repaired = repaired
+
+
+def repair(world, *, max_walls=3, seed=1, model=None, particles=None, sticky=None, allow_loss=None,
+           ignore_sensitive=False, max_nodes=0, max_memory_mb=0, max_seconds=0, progress=None):
+    """Virtual walls (``tiltlab repair``): the fewest extra obstacle cells (at most
+    ``max_walls``) that make the goal achievable, with a verified plan for the repaired
+    world. ``allow_loss`` and ``ignore_sensitive`` as for :func:`collect`; ``seed`` picks
+    the random sets tried where a size has too many to try all.
+    """
+    m = _model(world, model, particles, sticky)
+    fields, repaired = _tiltlab.repair(world, max_walls, seed, m, max_nodes, max_memory_mb, max_seconds, allow_loss,
+                                       ignore_sensitive, progress)
+    return RepairResult(fields, repaired, world, m)
 
 
 def smt(world, *, goal="collect", model=None, particles=None, sticky=None, particle=None, cell=None, target=None,

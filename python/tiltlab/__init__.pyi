@@ -123,6 +123,12 @@ def analyze(world: World, *, model: Optional[ModelLike] = None, particles: Optio
             sticky: Optional[bool] = None, max_nodes: int = 0, max_memory_mb: Optional[int] = None,
             max_seconds: float = 0, allow_loss: Union[int, str, None] = None, ignore_sensitive: bool = False,
             progress: Progress = None) -> Result: ...
+class RepairResult(Result):
+    repaired: Optional[World]
+def repair(world: World, *, max_walls: int = 3, seed: int = 1, model: Optional[ModelLike] = None,
+           particles: Optional[str] = None, sticky: Optional[bool] = None, allow_loss: Union[int, str, None] = None,
+           ignore_sensitive: bool = False, max_nodes: int = 0, max_memory_mb: int = 0, max_seconds: float = 0,
+           progress: Progress = None) -> RepairResult: ...
 def smt(world: World, *, goal: str = "collect", model: Optional[ModelLike] = None, particles: Optional[str] = None,
         sticky: Optional[bool] = None, particle: Optional[Sequence[int]] = None, cell: Optional[Sequence[int]] = None,
         target: Optional[World] = None, max_horizon: int = 30, max_seconds: float = 0, max_memory_mb: int = 0,
