@@ -273,6 +273,7 @@ TEST(ExitsHeuristics, PlansMeetTheGoalAndAreNoShorterThanTheOptimum) {
         }
         if (b.status == Brute::Found) {
           ASSERT_NE(r.status, plan::Status::Infeasible) << where << ": " << r.note;
+          ASSERT_LE(r.lower_bound, b.length) << where << " " << r.lower_bound_method;  // a bound, when one is given
         }
       }
     }
