@@ -108,7 +108,8 @@ def from_text(text: Union[str, bytes], *, name: str = "<text>", threshold: float
               swamp_water: str = "free", crop: Optional[Sequence[int]] = None, resize: Optional[Sequence[int]] = None,
               resample: str = "nearest", format: Optional[str] = None) -> World: ...
 def simulate(world: World, plan: PlanLike, *, model: Optional[ModelLike] = None, particles: Optional[str] = None,
-             sticky: Optional[bool] = None, trace: Optional[str] = "unique", check: bool = True) -> SimulationResult: ...
+             sticky: Optional[bool] = None, trace: Optional[str] = "unique", check: bool = True,
+             slip: Optional[float] = None, trials: int = 1000, seed: int = 1) -> SimulationResult: ...
 def render(world: World, plan: Optional[PlanLike] = None, *, frames: str = "auto", format: str = "png",
            model: Optional[ModelLike] = None, particles: Optional[str] = None, sticky: Optional[bool] = None,
            cell_size: float = 0, columns: int = 0, title: str = "", counts: bool = True, grid: bool = True,
@@ -116,14 +117,23 @@ def render(world: World, plan: Optional[PlanLike] = None, *, frames: str = "auto
 def collect(world: World, algorithm: str = "auto", *, strategy: Optional[str] = None, seed: int = 1, width: int = 0,
             cell: Optional[Sequence[int]] = None, max_horizon: int = 0, threads: int = 0, model: Optional[ModelLike] = None,
             particles: Optional[str] = None, sticky: Optional[bool] = None, max_nodes: int = 0, max_memory_mb: int = 0,
-            max_seconds: float = 0, progress: Progress = None) -> Result: ...
+            max_seconds: float = 0, allow_loss: Union[int, str, None] = None, ignore_sensitive: bool = False,
+            evaluate_slip: Optional[float] = None, trials: int = 1000, progress: Progress = None) -> Result: ...
 def analyze(world: World, *, model: Optional[ModelLike] = None, particles: Optional[str] = None,
             sticky: Optional[bool] = None, max_nodes: int = 0, max_memory_mb: Optional[int] = None,
-            max_seconds: float = 0, progress: Progress = None) -> Result: ...
+            max_seconds: float = 0, allow_loss: Union[int, str, None] = None, ignore_sensitive: bool = False,
+            progress: Progress = None) -> Result: ...
+class RepairResult(Result):
+    repaired: Optional[World]
+def repair(world: World, *, max_walls: int = 3, seed: int = 1, model: Optional[ModelLike] = None,
+           particles: Optional[str] = None, sticky: Optional[bool] = None, allow_loss: Union[int, str, None] = None,
+           ignore_sensitive: bool = False, max_nodes: int = 0, max_memory_mb: int = 0, max_seconds: float = 0,
+           progress: Progress = None) -> RepairResult: ...
 def smt(world: World, *, goal: str = "collect", model: Optional[ModelLike] = None, particles: Optional[str] = None,
         sticky: Optional[bool] = None, particle: Optional[Sequence[int]] = None, cell: Optional[Sequence[int]] = None,
         target: Optional[World] = None, max_horizon: int = 30, max_seconds: float = 0, max_memory_mb: int = 0,
-        prune: bool = True, smt2: bool = False, progress: Progress = None) -> Result: ...
+        prune: bool = True, smt2: bool = False, allow_loss: Union[int, str, None] = None,
+        ignore_sensitive: bool = False, progress: Progress = None) -> Result: ...
 def reduce(formula: Union[PathLike, Sequence[Sequence[int]]], *, variables: Optional[int] = None,
            assignment: Union[None, str, Sequence[int]] = None) -> ReductionResult: ...
 def verify(formula: Union[PathLike, Sequence[Sequence[int]]], *, variables: Optional[int] = None, max_nodes: int = 0,

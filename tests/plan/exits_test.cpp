@@ -18,6 +18,7 @@
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/plan/collect.hpp"
+#include "tilt/plan/repair.hpp"
 
 namespace tilt {
 namespace {
@@ -163,7 +164,8 @@ TEST(ExitsAgreement, AnalyzeAndExactCollectMatchBruteForce) {
 }
 
 TEST(ExitsFrontDoor, RefusesWhatItCannotHonour) {
-  // A bottle with an exit: greedy and its kin do not model exits.
+  // A bottle with an exit: sticky and scale do not model exits; greedy, beam and
+  // collect_ab take only commands the goal allows.
   const World w = [] {
     std::vector<CellKind> k(4, CellKind::Free);
     k[3] = CellKind::Exit;
@@ -171,16 +173,30 @@ TEST(ExitsFrontDoor, RefusesWhatItCannotHonour) {
   }();
   plan::CollectRequest q;
   q.progress = false;
+  q.algorithm = plan::Algorithm::Scale;
+  EXPECT_THROW(plan::collect(w, Model{}, q, Budget()), InputError);
+  q.algorithm = plan::Algorithm::Sticky;
+  EXPECT_THROW(plan::collect(w, Model{MoveKind::Discrete, ParticleSize::Large, true}, q, Budget()), InputError);
   q.algorithm = plan::Algorithm::Greedy;
+  q.strategy = "backward";
   EXPECT_THROW(plan::collect(w, Model{}, q, Budget()), InputError);
+  q.strategy.clear();
+  for (auto a : {plan::Algorithm::Greedy, plan::Algorithm::Beam, plan::Algorithm::Auto}) {
+    q.algorithm = a;
+    const auto r = plan::collect(w, Model{}, q, Budget());
+    ASSERT_EQ(r.status, plan::Status::Found) << to_string(a);
+    EXPECT_EQ(to_string(r.plan), "ll") << to_string(a);  // r would lose the particle next to the exit
+    EXPECT_EQ(r.lost, 0u) << to_string(a);
+  }
+  // CollectAB moves a (the first particle) onto b: its first command "r" would push the
+  // third particle into the exit, so it stops without a plan (not a proof).
   q.algorithm = plan::Algorithm::CollectAb;
-  EXPECT_THROW(plan::collect(w, Model{}, q, Budget()), InputError);
-  q.algorithm = plan::Algorithm::Auto;
-  const auto r = plan::collect(w, Model{}, q, Budget());
-  ASSERT_EQ(r.status, plan::Status::Found);
-  EXPECT_EQ(to_string(r.plan), "ll");  // r would lose the particle next to the exit
-  EXPECT_EQ(r.lost, 0u);
+  const auto ab = plan::collect(w, Model{}, q, Budget());
+  EXPECT_EQ(ab.status, plan::Status::LimitReached);
+  EXPECT_EQ(ab.stop_reason, StopReason::DiedOut);
+  EXPECT_FALSE(ab.has_plan);
   // Maximal moves: "l" collects; "r" would lose all three (not a collection).
+  q.algorithm = plan::Algorithm::Auto;
   q.allow_loss = any_loss;
   const auto all = plan::collect(w, Model{MoveKind::Maximal}, q, Budget());
   ASSERT_EQ(all.status, plan::Status::Found);
@@ -188,6 +204,95 @@ TEST(ExitsFrontDoor, RefusesWhatItCannotHonour) {
   // --allow-loss in a world without exits is refused.
   const World plain(3, 1, 1, std::vector<CellKind>(3, CellKind::Free));
   EXPECT_THROW(plan::collect(plain, Model{}, q, Budget()), InputError);
+}
+
+// greedy, beam and collect_ab under the constraints, small particles: on tiny random
+// worlds with exits (and some with sensitive cells) every plan they return passes the
+// validator under the goal and is no shorter than the brute-force optimum; they never
+// answer where brute force proves that no plan exists, and never claim infeasible where
+// one does. How often each finds a plan on the collectable ones is measured and held to
+// a floor (docs/algorithms.md "Heuristics under exits and sensitive cells").
+TEST(ExitsHeuristics, PlansMeetTheGoalAndAreNoShorterThanTheOptimum) {
+  std::mt19937_64 rng(2126);
+  test::RandomWorldOptions o;
+  o.max_width = 5;
+  o.max_height = 4;
+  o.connected = true;
+  o.exit_density = 0.12;
+  // The beam twice: its default width, and width 2 (which makes it a heuristic here).
+  const std::vector<plan::Algorithm> algorithms = {plan::Algorithm::Greedy, plan::Algorithm::Beam,
+                                                   plan::Algorithm::CollectAb, plan::Algorithm::Beam};
+  const std::vector<std::size_t> widths = {0, 0, 0, 2};
+  std::vector<int> found(algorithms.size(), 0), optimal(algorithms.size(), 0);
+  int worlds = 0, collectable = 0, not_collectable = 0;
+  int skipped = 0;
+  for (int i = 0; i < 900; ++i) {
+    // Widths 4..7, heights 3..5: the larger ones are where the heuristics differ.
+    o.max_width = 4 + i % 4;
+    o.max_height = 3 + (i / 4) % 3;
+    o.sensitive_density = i % 2 ? 0.15 : 0.0;
+    o.obstacle_density = std::uniform_real_distribution<double>(0.0, 0.4)(rng);
+    o.particle_density = std::uniform_real_distribution<double>(0.2, 0.6)(rng);
+    const World w = test::random_world(rng, o);
+    if (w.exits().empty()) continue;
+    const int variant = i % 4;  // loss allowance 0, 1, all; sensitive cells ignored in the last
+    Goal goal;
+    goal.allow_loss = variant == 1 ? 1 : variant == 2 ? any_loss : 0;
+    goal.ignore_sensitive = variant == 3;
+    ++worlds;
+    for (auto move : {MoveKind::Discrete, MoveKind::Maximal}) {
+      const Model m{move, ParticleSize::Small, true};
+      const Brute b = brute_force(w, m, goal.allow_loss == 1 ? 1 : 0, variant == 2, goal.ignore_sensitive, 50'000);
+      if (b.status == Brute::TooBig) {
+        ++skipped;
+        continue;
+      }
+      (b.status == Brute::Found ? collectable : not_collectable) += 1;
+      for (std::size_t a = 0; a < algorithms.size(); ++a) {
+        const std::string where = "world " + std::to_string(i) + " " + std::string(to_string(move)) + " variant " +
+                                  std::to_string(variant) + " " + std::string(to_string(algorithms[a]));
+        plan::CollectRequest q;
+        q.algorithm = algorithms[a];
+        q.width = widths[a];
+        q.progress = false;
+        q.allow_loss = goal.allow_loss;
+        q.ignore_sensitive = goal.ignore_sensitive;
+        Limits limits;
+        limits.max_nodes = 200'000;
+        const auto r = plan::collect(w, m, q, Budget(limits));
+        if (r.has_plan) {
+          const auto v = checkers::validate(w, m, r.plan, goal);
+          ASSERT_TRUE(v.ok) << where << ": " << v.reason;
+          ASSERT_EQ(b.status, Brute::Found) << where;
+          ASSERT_GE(r.plan.size(), b.length) << where;
+          if (r.optimal) {
+            EXPECT_EQ(r.plan.size(), b.length) << where;
+          }
+          ++found[a];
+          if (r.plan.size() == b.length) ++optimal[a];
+        }
+        if (b.status == Brute::Found) {
+          ASSERT_NE(r.status, plan::Status::Infeasible) << where << ": " << r.note;
+          ASSERT_LE(r.lower_bound, b.length) << where << " " << r.lower_bound_method;  // a bound, when one is given
+        }
+      }
+    }
+  }
+  std::cout << "worlds with exits: " << worlds << "; world x move kind collectable: " << collectable
+            << ", not: " << not_collectable << ", skipped as too big for the brute force: " << skipped << "\n";
+  for (std::size_t a = 0; a < algorithms.size(); ++a)
+    std::cout << to_string(algorithms[a]) << (widths[a] ? " width " + std::to_string(widths[a]) : "") << ": plan on " << found[a] << " of " << collectable << " collectable ("
+              << 100.0 * found[a] / collectable << " %), of optimal length on " << optimal[a] << "\n";
+  EXPECT_GE(worlds, 300);
+  EXPECT_GE(collectable, 300);
+  // Floors measured on this seed (docs/algorithms.md), a few points below the rates seen.
+  // Measured: greedy 484 of 511 (94.7 %), beam 511 (100 %; 496 of them optimal at width
+  // 2), collect_ab 357 (69.9 %: moving a onto b pushes others into exits or onto
+  // sensitive cells, and it has no way around that).
+  EXPECT_GE(found[0] * 100, collectable * 90);
+  EXPECT_GE(found[1] * 100, collectable * 98);
+  EXPECT_GE(found[2] * 100, collectable * 65);
+  EXPECT_GE(found[3] * 100, collectable * 95);
 }
 
 World row(const std::string& cells) {  // one row: '.' free, 'E' exit, 'X' sensitive; all but exits full
@@ -227,6 +332,86 @@ TEST(ExitsValidator, ChecksLossesAndSensitiveRests) {
   v = checkers::validate(y, Model{MoveKind::Maximal}, parse_plan("r", 2), none);
   EXPECT_TRUE(v.ok) << v.reason;
   EXPECT_FALSE(v.sensitive_step);
+}
+
+// repair with exits and sensitive cells: on tiny random worlds with exits the fewest walls
+// (at most 2) that make the goal achievable, by brute force over every wall set (the
+// brute force above on each walled world), equal repair()'s answer; its plan meets the
+// goal on the repaired world.
+World walled(const World& w, const std::vector<std::int32_t>& walls) {
+  std::vector<CellKind> kinds;
+  for (std::int32_t i = 0; i < w.grid_size(); ++i) kinds.push_back(w.kind(i));
+  for (auto c : walls) kinds[static_cast<std::size_t>(c)] = CellKind::Obstacle;
+  return World(w.width(), w.height(), w.layers(), kinds, w.particles());
+}
+
+TEST(ExitsRepair, MinimumWallsMatchBruteForce) {
+  std::mt19937_64 rng(2128);
+  int needed = 0, impossible = 0, none_needed = 0, compared = 0;
+  for (int i = 0; i < 60000 && (needed < 60 || needed + impossible < 200); ++i) {
+    test::RandomWorldOptions o;
+    o.max_width = 5;
+    o.max_height = 4;
+    o.connected = true;
+    o.exit_density = 0.12;
+    o.sensitive_density = i % 3 == 0 ? 0.12 : 0.0;
+    o.obstacle_density = std::uniform_real_distribution<double>(0.1, 0.4)(rng);
+    World w = test::random_world(rng, o);
+    if (w.exits().empty() || w.free_count() > 12 || w.free_count() < 4) continue;
+    std::vector<std::int32_t> cells;
+    for (auto c : w.free_cells())
+      if (!w.is_exit(c)) cells.push_back(c);
+    std::shuffle(cells.begin(), cells.end(), rng);
+    cells.resize(std::min<std::size_t>(cells.size(), std::uniform_int_distribution<std::size_t>(2, 3)(rng)));
+    w.set_particles(cells);
+    const int variant = i % 4;
+    const bool all = variant == 2, ignore = variant == 3;
+    const std::size_t k = variant == 1 ? 1 : 0;
+    const Model m{i % 2 ? MoveKind::Maximal : MoveKind::Discrete, (i / 2) % 2 ? ParticleSize::Large : ParticleSize::Small,
+                  false};
+    std::vector<std::int32_t> cand;
+    for (auto c : w.free_cells())
+      if (!w.is_exit(c) && !w.is_target(c) && !w.initial().test(static_cast<std::size_t>(c))) cand.push_back(c);
+    std::optional<std::size_t> expect;
+    bool too_big = false;
+    for (std::size_t size = 0; size <= 2 && !expect && !too_big; ++size)
+      for (std::uint32_t mask = 0; mask < (1u << cand.size()) && !expect; ++mask) {
+        if (static_cast<std::size_t>(__builtin_popcount(mask)) != size) continue;
+        std::vector<std::int32_t> walls;
+        for (std::size_t j = 0; j < cand.size(); ++j)
+          if (mask >> j & 1u) walls.push_back(cand[j]);
+        const Brute b = brute_force(walled(w, walls), m, k, all, ignore, 50'000);
+        if (b.status == Brute::TooBig) too_big = true;
+        if (b.status == Brute::Found) expect = size;
+      }
+    if (too_big || (expect == 0u && none_needed >= 30) || (!expect && impossible >= 100)) continue;
+    plan::RepairRequest q;
+    q.max_walls = 2;
+    q.allow_loss = all ? any_loss : k;
+    q.ignore_sensitive = ignore;
+    const auto r = plan::repair(w, m, q, Budget{});
+    const std::string where = "world " + std::to_string(i) + " variant " + std::to_string(variant) + " " + model_line(m);
+    ++compared;
+    if (!expect) {
+      ++impossible;
+      ASSERT_EQ(r.answer, analysis::Verdict::NotCollectable) << where << " " << r.method;
+      continue;
+    }
+    ++(*expect == 0 ? none_needed : needed);
+    ASSERT_EQ(r.answer, analysis::Verdict::Collectable) << where << " " << r.method;
+    EXPECT_EQ(r.walls.size(), *expect) << where;
+    EXPECT_TRUE(r.minimal) << where;
+    ASSERT_TRUE(r.plan && r.plan->has_plan) << where;
+    Goal goal;
+    goal.allow_loss = q.allow_loss;
+    goal.ignore_sensitive = ignore;
+    EXPECT_TRUE(checkers::validate(walled(w, r.walls), m, r.plan->plan, goal).ok) << where;
+  }
+  std::cout << "compared " << compared << ": walls needed " << needed << ", none needed " << none_needed
+            << ", impossible with 2 " << impossible << "\n";
+  EXPECT_GE(needed + impossible, 200);
+  EXPECT_GE(needed, 60);
+  EXPECT_GE(impossible, 20);
 }
 
 // instances/exits/: the expected answers of its README (derived by hand there).

@@ -21,6 +21,7 @@
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
 #include "tilt/plan/collect_ab.hpp"
+#include "tilt/plan/constrained_heuristics.hpp"
 #include "tilt/plan/exact_search.hpp"
 #include "tilt/plan/greedy.hpp"
 #include "tilt/plan/scale_planner.hpp"
@@ -63,6 +64,7 @@ struct Run {
   const bool sticky_ok;  // large particles, sticky targets present, discrete moves
   const Goal goal;       // what the validator checks: the cell, losses, sensitive cells
   const bool constrained;  // exits, or sensitive cells not ignored
+  const analysis::GoalGuard guard;  // the goal's command filter for the heuristics
 
   static Goal goal_of(const CollectRequest& r) {
     Goal g;
@@ -74,7 +76,8 @@ struct Run {
 
   Run(const World& w, const Model& m, const CollectRequest& r, const Budget& b)
       : world(w), model(m), request(r), budget(b), engine(w, m), start(engine.start()), small(!m.large()),
-        sticky_ok(engine.sticky() && !m.maximal()), goal(goal_of(r)), constrained(analysis::constrained(w, goal)) {}
+        sticky_ok(engine.sticky() && !m.maximal()), goal(goal_of(r)), constrained(analysis::constrained(w, goal)),
+        guard(engine, goal) {}
 
   // Exits and sensitive cells: the constrained breadth-first search, optimal under them.
   PlanResult constrained_search(const Limits& limits) const {
@@ -226,11 +229,17 @@ void check_request(const Run& run) {
     }
   }
   if (q.cell && !run.small) throw InputError("--cell", 0, 0, "--cell applies to small particles");
+  if (q.evaluate_slip && !(*q.evaluate_slip >= 0 && *q.evaluate_slip <= 1))
+    throw InputError("--evaluate-slip", 0, 0, "the slip probability must lie in 0..1");
+  if (q.evaluate_slip && q.slip_trials == 0) throw InputError("--trials", 0, 0, "at least one trial");
   if (q.allow_loss && run.world.exits().empty()) throw InputError("--allow-loss", 0, 0, "the world has no exit cells");
-  if (run.constrained && a != Algorithm::Auto && a != Algorithm::Exact && a != Algorithm::Bfs)
+  if (run.constrained && (a == Algorithm::Sticky || a == Algorithm::Scale))
     throw InputError("--algorithm", 0, 0, std::string(to_string(a)) +
-                                              " does not model exits or sensitive cells; use exact, bfs or auto (or --ignore-sensitive "
-                                              "in a world without exits)");
+                                              " does not model exits or sensitive cells; use exact, bfs, auto, greedy, beam or "
+                                              "collect_ab (or --ignore-sensitive in a world without exits)");
+  if (run.constrained && a == Algorithm::Greedy && !q.strategy.empty() && q.strategy != "eppstein")
+    throw InputError("--strategy", 0, 0, "under exits or sensitive cells greedy merges pairs (eppstein); --strategy " +
+                                             q.strategy + " does not model them");
   if (a == Algorithm::CollectAb && !run.small)
     throw InputError("--algorithm", 0, 0, "collect_ab (Alg. 2) is defined for small particles");
   if (a == Algorithm::Sticky && !run.sticky_ok)
@@ -338,7 +347,25 @@ PlanResult dispatch(const Run& run, CollectResult& out, std::string& note) {
   }
   if (run.constrained) {
     const Limits l = budget.stage();
-    note = "exits or sensitive cells: breadth-first search under the constraints";
+    if (run.small && q.algorithm == Algorithm::Greedy) {
+      note = "exits or sensitive cells: Eppstein's pair merging under the constraints";
+      return staged(constrained_greedy(run.guard, without_horizon(l)), budget, l);
+    }
+    if (run.small && q.algorithm == Algorithm::Beam) {
+      note = "exits or sensitive cells: forward beam under the constraints, seeded by the greedy";
+      return staged(constrained_beam(run.guard, without_horizon(l), q.width), budget, l);
+    }
+    if (q.algorithm == Algorithm::CollectAb) {
+      const auto s = q.strategy.empty() ? PairStrategy::ConnectToFirst : *parse_pair_strategy(q.strategy);
+      auto ab = collect_ab(run.engine, run.start, s, q.seed, without_horizon(l), &run.guard);
+      out.pairs = ab.pairs.size();
+      out.max_pair_commands = ab.max_pair_commands;
+      out.seed = q.seed;
+      return staged(static_cast<PlanResult&&>(std::move(ab)), budget, l);
+    }
+    note = q.algorithm == Algorithm::Greedy || q.algorithm == Algorithm::Beam
+               ? "exits or sensitive cells, large particles: breadth-first search under the constraints within the limits"
+               : "exits or sensitive cells: breadth-first search under the constraints";
     return staged(run.constrained_search(l), budget, l);
   }
   switch (q.algorithm) {
@@ -504,6 +531,8 @@ CollectResult collect(const World& world, const Model& model, const CollectReque
     if (!v.ok) throw std::runtime_error(r.algorithm + " returned a plan that fails validation (" + v.reason + "); please report");
     out.verified = true;
     if (!world.exits().empty()) out.lost = v.lost;
+    // The verified plan under slip: the same estimate `simulate --slip` prints.
+    if (request.evaluate_slip) out.slip = slip_trials(world, model, r.plan, *request.evaluate_slip, request.slip_trials, request.seed);
   }
   if (!note.empty()) r.note = r.note.empty() ? note : note + "; " + r.note;
 
@@ -547,6 +576,7 @@ nlohmann::json to_json(const CollectResult& r, const World& world) {
     j["bound"] = {{"particles", b.particles}, {"distance", b.distance}, {"commands", b.commands}, {"m_times_d", b.particles * b.distance}};
   }
   if (r.cell) j["cell"] = cell_json(world, *r.cell);
+  if (r.slip) j["slip"] = slip_json(*r.slip);
   return j;
 }
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tilt/core/limits.hpp"
+#include "tilt/core/slip.hpp"
 #include "tilt/core/model.hpp"
 #include "tilt/core/world.hpp"
 #include "tilt/plan/plan_result.hpp"
@@ -44,6 +45,10 @@ struct CollectRequest {
   std::size_t allow_loss = 0;
   /// Worlds with sensitive cells: allow particles to rest on them.
   bool ignore_sensitive = false;
+  /// After a plan is found and verified, estimate its collection probability under this
+  /// slip probability (core/slip.hpp) with `slip_trials` trials seeded by `seed`.
+  std::optional<double> evaluate_slip;
+  std::uint64_t slip_trials = 1000;
 };
 
 /// What `collect` returns: the planner's result with the request's context.
@@ -61,6 +66,8 @@ struct CollectResult : PlanResult {
   std::optional<std::uint64_t> pairs;
   std::optional<std::uint64_t> max_pair_commands;
   std::optional<std::uint64_t> seed;
+  /// evaluate_slip: the plan's slip estimate (absent when there is no plan).
+  std::optional<SlipStats> slip;
   /// sticky (Theorem 4): the bound it checked.
   std::optional<StickyBound> sticky_bound;
 };
@@ -71,9 +78,12 @@ inline constexpr double auto_exact_seconds = 60;
 inline constexpr std::int32_t auto_exact_cells = 120;
 
 /// Answers the collection question. In a world with exits, or sensitive cells the request
-/// does not ignore, only auto, exact and bfs answer, by the constrained breadth-first search
-/// of analysis/constrained_search.hpp (optimal under the constraints); the other
-/// algorithms are refused with one line. Throws InputError for a request that does not fit the
+/// does not ignore, auto, exact and bfs answer by the constrained breadth-first search of
+/// analysis/constrained_search.hpp (optimal under the constraints); greedy, beam and
+/// collect_ab (small particles) by their constrained forms (constrained_heuristics.hpp,
+/// collect_ab with a guard), which take only commands the goal allows and say "limit
+/// reached" where they get stuck; greedy and beam with large particles by the constrained
+/// search within the limits; sticky and scale are refused with one line. Throws InputError for a request that does not fit the
 /// world or model (one line, naming the option), std::runtime_error if a plan fails the
 /// independent validator (a bug). Status Found (with a validated plan), Infeasible
 /// (proven), LimitReached (stop_reason says which; the best plan found, if any).
