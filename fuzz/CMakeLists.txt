@@ -18,5 +18,5 @@ tilt_add_fuzzer(fuzz_cnf SOURCES fuzz_cnf.cpp LIBS tilt_core tilt_reductions)
 # Option values: compiles the CLI's common.cpp (parse_cell, load_world's --crop/--resize, option
 # registration) into the target; CLI11 and nlohmann-json are header-only.
 tilt_add_fuzzer(fuzz_options SOURCES fuzz_options.cpp ${PROJECT_SOURCE_DIR}/src/cli/common.cpp
-  LIBS tilt_core tilt_io tilt_reductions CLI11::CLI11 nlohmann_json::nlohmann_json)
+  LIBS tilt_core tilt_io tilt_geometry tilt_reductions CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_options PRIVATE ${PROJECT_SOURCE_DIR}/src)
