@@ -53,6 +53,12 @@ TEST(TiltFormat, LayersDeliverAndMetadata) {
   ASSERT_EQ(w.metadata().size(), 1u);
   EXPECT_EQ(w.metadata()[0].first, "source");
   EXPECT_EQ(w.metadata()[0].second, "hand drawn");
+  // A value that is only blanks (a carriage return among tabs) is no value: round trips keep
+  // the world (fuzz_tilt finding, fuzz/seeds/fuzz_tilt/finding_comment_value_cr.tilt).
+  const World cr = io::parse_tilt(";ee\t  \t\r \t\t\n...\n; note a\t\r\t\n", "cr.tilt");
+  ASSERT_EQ(cr.metadata().size(), 1u);
+  EXPECT_EQ(cr.metadata()[0].second, "a");
+  EXPECT_EQ(io::format_tilt(io::parse_tilt(io::format_tilt(cr), "again.tilt")), io::format_tilt(cr));
   const World one = io::parse_tilt("; dimensions 3\n..\n", "d.tilt");
   EXPECT_EQ(one.dimensions(), 3);
   EXPECT_EQ(one.directions().size(), 6u);

@@ -20,9 +20,13 @@ bool is_key_char(char c) {
          c == '.';
 }
 
+// Blanks around a comment's key and value: spaces, tabs and carriage returns (a value that
+// ended in '\r' was kept, written back before the newline and then lost as the line end on
+// the next read: a round trip that changed the world, fuzz_tilt 2026-12-24).
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
   return s;
 }
 
