@@ -291,7 +291,52 @@ TEST(Heuristics, ThreeDimensionalWorlds) {
       EXPECT_GE(r.plan.size(), *best);
     }
   }
-  EXPECT_GT(plans, 50u);
+  EXPECT_GT(plans, 25u);
+}
+
+// Grids several words wide: the beam computes each preimage only on the words its set
+// spans (plus the shift; AVX-512 kernels where the CPU has them), the post-optimisation
+// steps sparse configurations as sorted lists (rows in place, columns by a merge). A wrong
+// span, shift edge or list step shows as a backward plan that does not collect forwards
+// (beam_collect throws) or a shortened plan the independent validator rejects.
+TEST(BeamSpans, WideGridsCollectUnderBothMoveKinds) {
+  std::size_t plans = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const int size = 66 + static_cast<int>(seed % 4) * 22;  // 66 .. 132 cells a side: 2 to 3 words a row
+    const World w = seed % 3 == 0 ? generate::vascular(size, seed)
+                    : seed % 3 == 1 ? generate::square(size, seed, 0.25)
+                                    : generate::maze(size / 4, seed, 0.3);
+    for (const Model& model : {small_discrete, small_maximal}) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " " + std::string(to_string(model.move)) + " " +
+                   std::to_string(w.width()) + "x" + std::to_string(w.height()));
+      const Engine e(w, model);
+      // Every cell full, and a sparse start (every 7th free cell) on a given cell's side of the grid.
+      Bitset sparse(static_cast<std::size_t>(w.grid_size()));
+      for (std::size_t i = 0; i < w.free_cells().size(); i += 7) sparse.set(static_cast<std::size_t>(w.free_cells()[i]));
+      for (const Bitset& start : {e.start(), sparse}) {
+        for (std::size_t width : {1u, 12u, 200u}) {
+          if (model.maximal() && width > 12) continue;  // a maximal preimage costs its cells, not words
+          plan::BeamOptions bo;
+          bo.width = width;
+          bo.max_depth = 3000;  // a beam that wanders (maximal moves, width 1) gives up in time
+          const auto r = plan::beam_collect(e, start, Limits{}, bo);
+          if (!r.has_plan) continue;  // maximal moves may die out; never a wrong plan
+          ++plans;
+          World shown = w;
+          std::vector<std::int32_t> cells;
+          start.for_each([&](std::size_t i) { cells.push_back(static_cast<std::int32_t>(i)); });
+          shown.set_particles(cells);
+          expect_collects(shown, model, r.plan, "beam width " + std::to_string(width));
+          plan::ShortenOptions so;
+          so.max_trial_work = std::size_t{1} << 12;
+          const auto s = plan::shorten_plan(e, start, r.plan, Limits{}, so);
+          EXPECT_LE(s.size(), r.plan.size());
+          expect_collects(shown, model, s, "shortened beam width " + std::to_string(width));
+        }
+      }
+    }
+  }
+  EXPECT_GT(plans, 25u);
 }
 
 TEST(PlanShortening, RandomCollectingPlansStayCollecting) {

@@ -69,6 +69,11 @@ class Engine {
   std::int32_t lone_move(std::int32_t i, Direction d) const {
     return model_.maximal() ? slide(i, d) : tilt::lone_move(*world_, MoveKind::Discrete, i, d);
   }
+  /// The free cells whose neighbour in direction d is free (a discrete move takes a lone
+  /// particle there, to grid index + shift(d)); the others stay.
+  const Bitset& movable(Direction d) const { return movable_[static_cast<std::size_t>(d)]; }
+  /// The grid index change of a one-cell step in direction d.
+  std::int64_t shift(Direction d) const { return shift_[static_cast<std::size_t>(d)]; }
 
  private:
   void apply_small_discrete(Bitset& config, Direction d) const;

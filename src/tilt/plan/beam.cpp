@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 #include <memory>
 #include <numeric>
 #include <stdexcept>
@@ -15,38 +18,75 @@
 namespace tilt::plan {
 namespace {
 
-// out = pre(t, d) for discrete moves in one pass: out[q] = (t[q + s] & movable[q]) | (t[q] & still[q])
-// (bits shifted in from outside are zero). The loops are branch-free in their bulk, so the
-// compiler vectorises them (the earlier shift-then-mask version, two branchy passes, was a
-// third of the beam's time).
-void preimage_discrete(const std::uint64_t* t, const std::uint64_t* m, const std::uint64_t* st, std::uint64_t* out,
-                       std::size_t n, std::int64_t s) {
+// The words [lo, hi) of a set that may be non-zero: every word outside is zero. A set
+// grown from one cell spans few words for a long time, and the kernels below touch only
+// its span (plus the shift) instead of the whole grid.
+struct Span {
+  std::size_t lo = 0, hi = 0;
+  bool operator==(const Span&) const = default;
+};
+
+// out[j] = pre(t, d)[j] for j in [a, b) under discrete moves: out[q] = (t[q + s] & movable[q]) |
+// (t[q] & still[q]) (bits shifted in from outside the grid are zero). The loops are
+// branch-free in their bulk, so the compiler vectorises them (the earlier shift-then-mask
+// version, two branchy passes, was a third of the beam's time); the few words at the
+// grid's ends, where t[j +- qw (+1)] would leave it, are done one by one.
+inline __attribute__((always_inline)) void preimage_discrete_body(const std::uint64_t* t, const std::uint64_t* m,
+                                                                   const std::uint64_t* st, std::uint64_t* out,
+                                                                   std::size_t n, std::int64_t s, std::size_t a,
+                                                                   std::size_t b) {
   const std::size_t qw = static_cast<std::size_t>(s >= 0 ? s : -s) >> 6;
   const unsigned r = static_cast<unsigned>((s >= 0 ? s : -s) & 63);
-  std::size_t j = 0;
+  const auto word = [&](std::size_t k) { return k < n ? t[k] : std::uint64_t{0}; };  // k wraps below 0
   if (s >= 0) {  // out[j] takes bits from t[j + qw] and t[j + qw + 1]
+    const std::size_t bulk = std::max(a, std::min(b, n > qw + 1 ? n - qw - 1 : 0));
     if (r == 0) {
-      for (; j + qw < n; ++j) out[j] = (t[j + qw] & m[j]) | (t[j] & st[j]);
+      for (std::size_t j = a; j < bulk; ++j) out[j] = (t[j + qw] & m[j]) | (t[j] & st[j]);
     } else {
-      for (; j + qw + 1 < n; ++j) out[j] = ((t[j + qw] >> r | t[j + qw + 1] << (64 - r)) & m[j]) | (t[j] & st[j]);
-      if (j + qw < n) {
-        out[j] = ((t[j + qw] >> r) & m[j]) | (t[j] & st[j]);
-        ++j;
-      }
+      for (std::size_t j = a; j < bulk; ++j) out[j] = ((t[j + qw] >> r | t[j + qw + 1] << (64 - r)) & m[j]) | (t[j] & st[j]);
     }
-    for (; j < n; ++j) out[j] = t[j] & st[j];
+    for (std::size_t j = bulk; j < b; ++j) {
+      const std::uint64_t in = r == 0 ? word(j + qw) : (word(j + qw) >> r | word(j + qw + 1) << (64 - r));
+      out[j] = (in & m[j]) | (t[j] & st[j]);
+    }
   } else {  // out[j] takes bits from t[j - qw] and t[j - qw - 1]
-    for (; j < qw && j < n; ++j) out[j] = t[j] & st[j];
+    const std::size_t bulk = std::min(b, std::max(a, qw + 1));
+    for (std::size_t j = a; j < bulk; ++j) {
+      const std::uint64_t in = r == 0 ? word(j - qw) : (word(j - qw) << r | word(j - qw - 1) >> (64 - r));
+      out[j] = (in & m[j]) | (t[j] & st[j]);
+    }
     if (r == 0) {
-      for (; j < n; ++j) out[j] = (t[j - qw] & m[j]) | (t[j] & st[j]);
+      for (std::size_t j = bulk; j < b; ++j) out[j] = (t[j - qw] & m[j]) | (t[j] & st[j]);
     } else {
-      if (j < n) {
-        out[j] = ((t[j - qw] << r) & m[j]) | (t[j] & st[j]);
-        ++j;
-      }
-      for (; j < n; ++j) out[j] = ((t[j - qw] << r | t[j - qw - 1] >> (64 - r)) & m[j]) | (t[j] & st[j]);
+      for (std::size_t j = bulk; j < b; ++j) out[j] = ((t[j - qw] << r | t[j - qw - 1] >> (64 - r)) & m[j]) | (t[j] & st[j]);
     }
   }
+}
+
+// x86-64 CPUs with AVX-512 (and its 64-bit popcount): the same kernels compiled for them,
+// chosen once at run time (the project builds for generic x86-64). 8 words per operation
+// instead of 2; the same sets, hashes and plans.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define TILT_BEAM_AVX512 1
+#define TILT_AVX512_TARGET __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl,avx512vpopcntdq,popcnt")))
+inline bool has_avx512() {
+  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                          __builtin_cpu_supports("avx512vpopcntdq") && __builtin_cpu_supports("popcnt");
+  return yes;
+}
+TILT_AVX512_TARGET void preimage_discrete_avx512(const std::uint64_t* t, const std::uint64_t* m, const std::uint64_t* st,
+                                                 std::uint64_t* out, std::size_t n, std::int64_t s, std::size_t a,
+                                                 std::size_t b) {
+  preimage_discrete_body(t, m, st, out, n, s, a, b);
+}
+#endif
+
+void preimage_discrete(const std::uint64_t* t, const std::uint64_t* m, const std::uint64_t* st, std::uint64_t* out,
+                       std::size_t n, std::int64_t s, std::size_t a, std::size_t b) {
+#ifdef TILT_BEAM_AVX512
+  if (has_avx512()) return preimage_discrete_avx512(t, m, st, out, n, s, a, b);
+#endif
+  preimage_discrete_body(t, m, st, out, n, s, a, b);
 }
 
 // A word buffer that grows without zero-filling (std::vector would write every word of a
@@ -99,29 +139,50 @@ class Preimage {
           front_[k].push_back(c);
           group_begin_[k].push_back(static_cast<std::int32_t>(group_cells_[k].size()));
           group_cells_[k].insert(group_cells_[k].end(), g.begin(), g.end());
+          const auto [lo, hi] = std::minmax_element(g.begin(), g.end());
+          group_span_[k].push_back({static_cast<std::size_t>(*lo) >> 6, (static_cast<std::size_t>(*hi) >> 6) + 1});
         }
         group_begin_[k].push_back(static_cast<std::int32_t>(group_cells_[k].size()));
       }
     }
   }
   std::size_t words() const { return words_; }
-  /// out = pre(t, d); both arrays of words() words.
-  void apply(const std::uint64_t* t, Direction d, std::uint64_t* out) const {
+  /// out = pre(t, d) on the words of the returned span (the words of out outside it are
+  /// not written; pre(t, d) is zero there); t is zero outside `span`, both arrays have
+  /// words() words. Discrete: the span widened by the shift. Maximal: the words of the
+  /// groups whose front cell is in t.
+  Span apply(const std::uint64_t* t, Span span, Direction d, std::uint64_t* out) const {
     const auto k = static_cast<std::size_t>(d);
     if (!maximal_) {
-      preimage_discrete(t, movable_[k].words(), still_[k].words(), out, words_, shift_[k]);
-      return;
+      const std::size_t reach = (static_cast<std::size_t>(shift_[k] >= 0 ? shift_[k] : -shift_[k]) >> 6) + 1;
+      const Span to{span.lo > reach ? span.lo - reach : 0, std::min(words_, span.hi + reach)};
+      preimage_discrete(t, movable_[k].words(), still_[k].words(), out, words_, shift_[k], to.lo, to.hi);
+      return to;
     }
-    std::memset(out, 0, words_ * 8);
     const auto& fronts = front_[k];
-    for (std::size_t g = 0; g < fronts.size(); ++g) {
+    const auto first = static_cast<std::size_t>(
+        std::lower_bound(fronts.begin(), fronts.end(), static_cast<std::int32_t>(span.lo * 64)) - fronts.begin());
+    const auto lit = [&](std::size_t g) {
       const auto f = static_cast<std::size_t>(fronts[g]);
-      if (!((t[f >> 6] >> (f & 63)) & 1u)) continue;
-      for (auto i = group_begin_[k][g]; i < group_begin_[k][g + 1]; ++i) {
+      return (t[f >> 6] >> (f & 63)) & 1u;
+    };
+    Span to{words_, 0};
+    std::size_t g = first;
+    for (; g < fronts.size() && static_cast<std::size_t>(fronts[g]) < span.hi * 64; ++g) {
+      if (!lit(g)) continue;
+      to.lo = std::min(to.lo, group_span_[k][g].lo);
+      to.hi = std::max(to.hi, group_span_[k][g].hi);
+    }
+    if (to.lo >= to.hi) return {0, 0};
+    std::memset(out + to.lo, 0, (to.hi - to.lo) * 8);
+    for (std::size_t h = first; h < g; ++h) {
+      if (!lit(h)) continue;
+      for (auto i = group_begin_[k][h]; i < group_begin_[k][h + 1]; ++i) {
         const auto c = static_cast<std::size_t>(group_cells_[k][static_cast<std::size_t>(i)]);
         out[c >> 6] |= std::uint64_t{1} << (c & 63);
       }
     }
+    return to;
   }
 
  private:
@@ -132,64 +193,114 @@ class Preimage {
   std::int64_t shift_[6] = {};
   Bitset movable_[6], still_[6];
   std::vector<std::int32_t> front_[6], group_begin_[6], group_cells_[6];
+  std::vector<Span> group_span_[6];  // the words a group's cells lie in
 };
 
-// What the beam needs of a new preimage, in one pass over its words: whether it differs
-// from its parent, its size, how many start cells it covers, and a hash for the duplicate
-// table (four independent multiply-rotate lanes, so the pass is not one long dependency
-// chain; murmur's finaliser mixes them).
+// What the beam needs of a new preimage, in one pass over the words [a, b) of its span:
+// whether it differs from its parent (which is zero outside its own span, inside this one),
+// its size, how many start cells it covers, and a hash for the duplicate table. The hash
+// is a sum over the non-zero words of a mix of (word, index), so it depends on the set
+// only, not on the span it was computed over; both kernels compute the same sum.
 struct ChildStats {
   bool changed = false;
   std::size_t size = 0, covered = 0;
   std::uint64_t hash = 0;
 };
 
-inline std::uint64_t rotl(std::uint64_t x, int r) { return (x << r) | (x >> (64 - r)); }
+constexpr std::uint64_t hash_key = 0xff51afd7ed558ccdull, hash_mul = 0x9e3779b97f4a7c15ull;
+
+inline std::uint64_t word_hash(std::uint64_t v, std::size_t j) {
+  std::uint64_t x = (v ^ (static_cast<std::uint64_t>(j) * hash_key)) * hash_mul;
+  return x ^ (x >> 32);
+}
+
+inline std::uint64_t finish_hash(std::uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  return h ^ (h >> 33);
+}
 
 template <class Popcount>
 inline __attribute__((always_inline)) ChildStats child_stats_body(const std::uint64_t* c, const std::uint64_t* p,
-                                                                  const std::uint64_t* s, std::size_t n, Popcount pc) {
-  constexpr std::uint64_t m = 0xff51afd7ed558ccdull;
-  std::uint64_t diff = 0, h[4] = {0x9e3779b97f4a7c15ull, 0xc2b2ae3d27d4eb4full, 0x165667b19e3779f9ull,
-                                   0x27d4eb2f165667c5ull};
-  std::size_t cnt = 0, cov = 0, j = 0;
-  for (; j + 4 <= n; j += 4) {
-    for (std::size_t k = 0; k < 4; ++k) {
-      const std::uint64_t v = c[j + k];
-      diff |= v ^ p[j + k];
-      cnt += pc(v);
-      cov += pc(v & s[j + k]);
-      h[k] = rotl((h[k] ^ v) * m, 29);
-    }
-  }
-  for (; j < n; ++j) {
+                                                                  const std::uint64_t* s, std::size_t a,
+                                                                  std::size_t b, Popcount pc) {
+  std::uint64_t diff = 0, h = 0;
+  std::size_t cnt = 0, cov = 0;
+  for (std::size_t j = a; j < b; ++j) {
     const std::uint64_t v = c[j];
     diff |= v ^ p[j];
     cnt += pc(v);
     cov += pc(v & s[j]);
-    h[0] = rotl((h[0] ^ v) * m, 29);
+    if (v) h += word_hash(v, j);
   }
-  std::uint64_t x = h[0] ^ rotl(h[1], 16) ^ rotl(h[2], 32) ^ rotl(h[3], 48) ^ n;
-  x ^= x >> 33;
-  x *= m;
-  x ^= x >> 33;
-  x *= 0xc4ceb9fe1a85ec53ull;
-  x ^= x >> 33;
-  return {diff != 0, cnt, cov, x};
+  return {diff != 0, cnt, cov, finish_hash(h)};
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target("popcnt"))) ChildStats child_stats_hw(const std::uint64_t* c, const std::uint64_t* p,
-                                                            const std::uint64_t* s, std::size_t n) {
-  return child_stats_body(c, p, s, n, [](std::uint64_t v) { return static_cast<std::size_t>(__builtin_popcountll(v)); });
+                                                            const std::uint64_t* s, std::size_t a, std::size_t b) {
+  return child_stats_body(c, p, s, a, b, [](std::uint64_t v) { return static_cast<std::size_t>(__builtin_popcountll(v)); });
 }
 #endif
 
-ChildStats child_stats(const std::uint64_t* c, const std::uint64_t* p, const std::uint64_t* s, std::size_t n) {
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (detail::has_popcnt()) return child_stats_hw(c, p, s, n);
+#ifdef TILT_BEAM_AVX512
+struct Avx512Sums {
+  __m512i diff, cnt, cov, h, key;
+};
+TILT_AVX512_TARGET inline __attribute__((always_inline)) void avx512_lane(Avx512Sums& a, __m512i v, __m512i pv,
+                                                                          __m512i sv) {
+  a.diff = _mm512_or_si512(a.diff, _mm512_xor_si512(v, pv));
+  a.cnt = _mm512_add_epi64(a.cnt, _mm512_popcnt_epi64(v));
+  a.cov = _mm512_add_epi64(a.cov, _mm512_popcnt_epi64(_mm512_and_si512(v, sv)));
+  __m512i x = _mm512_mullo_epi64(_mm512_xor_si512(v, a.key), _mm512_set1_epi64(static_cast<long long>(hash_mul)));
+  x = _mm512_xor_si512(x, _mm512_maskz_srli_epi64(0xff, x, 32));  // maskz: no GCC 12 false warning
+  a.h = _mm512_mask_add_epi64(a.h, _mm512_test_epi64_mask(v, v), a.h, x);
+  a.key = _mm512_add_epi64(a.key, _mm512_set1_epi64(static_cast<long long>(8 * hash_key)));
+}
+TILT_AVX512_TARGET ChildStats child_stats_avx512(const std::uint64_t* c, const std::uint64_t* p, const std::uint64_t* s,
+                                                 std::size_t a, std::size_t b) {
+  Avx512Sums sums;
+  sums.diff = sums.cnt = sums.cov = sums.h = _mm512_setzero_si512();
+  // key = j * hash_key for the 8 lanes j, j + 1, ..., j + 7 (wrapping, as in word_hash)
+  sums.key = _mm512_mullo_epi64(_mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(a)),
+                                                 _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0)),
+                                _mm512_set1_epi64(static_cast<long long>(hash_key)));
+  std::size_t j = a;
+  for (; j + 8 <= b; j += 8)
+    avx512_lane(sums, _mm512_loadu_si512(c + j), _mm512_loadu_si512(p + j), _mm512_loadu_si512(s + j));
+  if (j < b) {
+    const auto m = static_cast<__mmask8>((1u << (b - j)) - 1);
+    avx512_lane(sums, _mm512_maskz_loadu_epi64(m, c + j), _mm512_maskz_loadu_epi64(m, p + j),
+                _mm512_maskz_loadu_epi64(m, s + j));
+  }
+  // The lanes added up through memory (GCC 12's _mm512_reduce_* draw false uninitialised warnings).
+  alignas(64) std::uint64_t lanes[4][8];
+  _mm512_store_si512(lanes[0], sums.diff);
+  _mm512_store_si512(lanes[1], sums.cnt);
+  _mm512_store_si512(lanes[2], sums.cov);
+  _mm512_store_si512(lanes[3], sums.h);
+  std::uint64_t diff = 0, cnt = 0, cov = 0, h = 0;
+  for (int k = 0; k < 8; ++k) diff |= lanes[0][k], cnt += lanes[1][k], cov += lanes[2][k], h += lanes[3][k];
+  return {diff != 0, static_cast<std::size_t>(cnt), static_cast<std::size_t>(cov), finish_hash(h)};
+}
 #endif
-  return child_stats_body(c, p, s, n, [](std::uint64_t v) { return static_cast<std::size_t>(std::popcount(v)); });
+
+ChildStats child_stats(const std::uint64_t* c, const std::uint64_t* p, const std::uint64_t* s, std::size_t a,
+                       std::size_t b) {
+#ifdef TILT_BEAM_AVX512
+  if (has_avx512()) return child_stats_avx512(c, p, s, a, b);
+#endif
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (detail::has_popcnt()) return child_stats_hw(c, p, s, a, b);
+#endif
+  return child_stats_body(c, p, s, a, b, [](std::uint64_t v) { return static_cast<std::size_t>(std::popcount(v)); });
+}
+
+// The span [a, b) narrowed to the words that are non-zero.
+Span trimmed(const std::uint64_t* c, std::size_t a, std::size_t b) {
+  while (a < b && c[a] == 0) ++a;
+  while (b > a && c[b - 1] == 0) --b;
+  return {a, b};
 }
 
 
@@ -269,13 +380,16 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   if (halted()) return finish(Status::LimitReached, halt_reason(), why("while choosing the seeds"));
   // width x grid/8 bytes of single-cell sets (100 MB on a 512 x 512 grid): filled in
   // pieces, with the clock read between them.
+  // Slot i of `cur` holds a set on the words of cur_span[i] and zeros elsewhere.
   std::vector<std::uint64_t> cur;
+  std::vector<Span> cur_span;
   cur.reserve(seeds.size() * W);
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     if ((i & 63) == 63 && halted()) return finish(Status::LimitReached, halt_reason(), why("while setting up the seeds"));
     const auto c = static_cast<std::size_t>(seeds[i]);
     cur.insert(cur.end(), W, 0);
     cur[i * W + (c >> 6)] |= std::uint64_t{1} << (c & 63);
+    cur_span.push_back({c >> 6, (c >> 6) + 1});
   }
   std::size_t cur_count = seeds.size();
 
@@ -289,6 +403,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   std::vector<std::uint32_t> table;  // open addressing over child indices (+1; 0 = empty)
   std::vector<std::uint64_t> hashes;
   std::vector<Link> links;
+  std::vector<Span> spans;  // of the children in `next` (exact: first and last words non-zero)
   std::vector<std::size_t> covered, sizes, order;
   const std::uint64_t* s = start.words();
 
@@ -319,6 +434,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     while (tsize < 2 * cap) tsize <<= 1;
     table.assign(tsize, 0);
     hashes.resize(cap);
+    spans.resize(cap);
     links.resize(cap);
     covered.resize(cap);
     sizes.resize(cap);
@@ -335,17 +451,23 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       const std::uint64_t* parent = cur.data() + p * W;
       for (auto d : dirs) {
         std::uint64_t* child = next.data() + made * W;
-        pre.apply(parent, d, child);
-        const auto st = child_stats(child, parent, s, W);
-        if (!st.changed) continue;
+        // Only the words of the child's span are computed and read (the rest of its slot is stale).
+        const Span to = pre.apply(parent, cur_span[p], d, child);
+        if (to.lo >= to.hi) continue;  // empty
+        const auto st = child_stats(child, parent, s, to.lo, to.hi);
+        // A maximal move's span may miss some of the parent's words, which then differ.
+        const bool changed = st.changed || cur_span[p].lo < to.lo || cur_span[p].hi > to.hi;
+        if (!changed) continue;
         const std::size_t size = st.size;
         if (size == 0) continue;
         const auto h = st.hash;
+        const Span span = trimmed(child, to.lo, to.hi);
         std::size_t slot = static_cast<std::size_t>(h) & (tsize - 1);
         bool dup = false;
         while (table[slot]) {
           const auto other = table[slot] - 1;
-          if (hashes[other] == h && std::memcmp(next.data() + other * W, child, W * 8) == 0) {
+          if (hashes[other] == h && spans[other] == span &&
+              std::memcmp(next.data() + other * W + span.lo, child + span.lo, (span.hi - span.lo) * 8) == 0) {
             dup = true;
             break;
           }
@@ -354,6 +476,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
         if (dup) continue;
         table[slot] = static_cast<std::uint32_t>(made + 1);
         hashes[made] = h;
+        spans[made] = span;
         links[made] = {static_cast<std::uint32_t>(p), static_cast<std::uint8_t>(d)};
         covered[made] = st.covered;
         sizes[made] = size;
@@ -405,10 +528,22 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     }
     std::sort(order.begin(), order.end(), better);
     std::vector<Link> kept(order.size());
-    cur.resize(order.size() * W);
+    if (cur_span.size() < order.size()) {  // more sets than seeds: new zero slots
+      cur.resize(order.size() * W, 0);
+      cur_span.resize(order.size());
+    }
     for (std::size_t i = 0; i < order.size(); ++i) {
       kept[i] = links[order[i]];
-      std::memcpy(cur.data() + i * W, next.data() + order[i] * W, W * 8);
+      // Zero what the slot's old span holds outside the new one, then copy the new span.
+      const Span was = cur_span[i], now = spans[order[i]];
+      std::uint64_t* slot = cur.data() + i * W;
+      if (was.lo < now.lo) std::memset(slot + was.lo, 0, (std::min(was.hi, now.lo) - was.lo) * 8);
+      if (was.hi > now.hi) {
+        const std::size_t from = std::max(was.lo, now.hi);
+        std::memset(slot + from, 0, (was.hi - from) * 8);
+      }
+      std::memcpy(slot + now.lo, next.data() + order[i] * W + now.lo, (now.hi - now.lo) * 8);
+      cur_span[i] = now;
     }
     cur_count = order.size();
     for (auto i : order) best_cover = std::max(best_cover, covered[i]);

@@ -48,30 +48,68 @@ Cells to_cells(const Bitset& b) {
   return out;
 }
 
-// One command on a sorted list. Discrete moves shift every movable cell by the same grid
-// offset and leave the blocked ones: two sorted runs, merged in linear time. Maximal moves
-// (slides) do not keep the order: sort.
-void step_cells(const Engine& engine, Cells& c, Direction d, Cells& moved) {
+// Buffers of the list steps, reused from step to step.
+struct StepScratch {
+  Cells moved, merged;
+};
+
+// One command on a sorted list. Discrete moves shift every movable cell (the engine's
+// bitset, 1 bit per grid cell, where the neighbour tables take 4 bytes) by the same grid
+// offset and leave the blocked ones: two sorted runs, merged in one linear pass that also
+// drops the cells two particles now share (std::inplace_merge and std::unique before:
+// 83 % of the fast heuristic's time on leafBWbig, most of it in the merge's buffer handling).
+// Maximal moves (slides) do not keep the order: sort.
+void step_cells(const Engine& engine, Cells& c, Direction d, StepScratch& scratch) {
   if (engine.model().maximal()) {
     for (auto& x : c) x = engine.slide(x, d);
     std::sort(c.begin(), c.end());
-  } else {
-    const World& w = engine.world();
-    moved.clear();
-    std::size_t kept = 0;
-    for (auto x : c) {
-      const auto j = w.neighbour(x, d);
-      if (j == no_cell)
-        c[kept++] = x;
-      else
-        moved.push_back(j);
-    }
-    c.resize(kept);
-    const auto mid = c.size();
-    c.insert(c.end(), moved.begin(), moved.end());
-    std::inplace_merge(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(mid), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    return;
   }
-  c.erase(std::unique(c.begin(), c.end()), c.end());
+  const std::uint64_t* movable = engine.movable(d).words();
+  const auto shift = static_cast<std::int32_t>(engine.shift(d));
+  // Branch-free: whether a cell moves is a coin toss for the branch predictor.
+  if (shift == 1 || shift == -1) {
+    // A step along the grid's rows keeps the order (cells move by at most one index), and
+    // two cells that now share one are neighbours in the list: one pass, in place.
+    std::size_t n = 0;
+    std::int32_t prev = -1;  // cells are >= 0
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const auto u = static_cast<std::size_t>(c[k]);
+      const auto y = c[k] + static_cast<std::int32_t>((movable[u >> 6] >> (u & 63)) & 1u) * shift;
+      c[n] = y;
+      n += y != prev;
+      prev = y;
+    }
+    c.resize(n);
+    return;
+  }
+  auto& moved = scratch.moved;
+  moved.resize(c.size());
+  std::size_t kept = 0, nm = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto x = c[k];
+    const auto u = static_cast<std::size_t>(x);
+    const auto go = static_cast<std::size_t>((movable[u >> 6] >> (u & 63)) & 1u);
+    moved[nm] = x + shift;
+    c[kept] = x;
+    nm += go;
+    kept += go ^ 1u;
+  }
+  moved.resize(nm);
+  auto& out = scratch.merged;
+  out.resize(kept + moved.size());
+  std::size_t i = 0, j = 0, n = 0;
+  while (i < kept && j < moved.size()) {
+    const auto a = c[i], b = moved[j];
+    out[n++] = a < b ? a : b;
+    i += a <= b;
+    j += b <= a;
+  }
+  while (i < kept) out[n++] = c[i++];
+  while (j < moved.size()) out[n++] = moved[j++];
+  out.resize(n);
+  c.swap(out);
 }
 
 // Dense form above this many cells per 64-bit word (on the leaf 0.5 to 8 all cost the
@@ -95,7 +133,7 @@ class Config {
   /// Rough cost of one step, for the deadline watch.
   std::size_t work() const { return dense_ ? bits_.word_count() : count_; }
   /// Applies one command; switches to the list form once sparse.
-  void step(const Engine& engine, Direction d, Cells& scratch) {
+  void step(const Engine& engine, Direction d, StepScratch& scratch) {
     if (!dense_) {
       step_cells(engine, cells_, d, scratch);
       count_ = cells_.size();
@@ -176,24 +214,34 @@ void show(const ShortenOptions& options, std::size_t pass, std::size_t i, std::s
 Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const ShortenOptions& options,
                    Watch& watch, ShortenReport& report) {
   std::vector<Config> prefix;
-  Cells scratch;
+  StepScratch scratch;
   // The world's sticky targets absorb particles in the engine but not in the list steps
   // (which follow the original lists' semantics): keep the list form there.
   const bool may_be_dense =
       !engine.sticky() && dense_enough(start.count(), start.word_count());
-  // Recomputes the configurations after step i; false when the deadline stopped it (the
-  // prefixes are then incomplete and the caller must return the plan as it is).
+  // prefix[0, built) are the configurations after the first 0, 1, ... steps of the plan; the
+  // later ones are computed only when a trial reaches them. A deletion at step i makes only
+  // those after i stale: recomputing the whole rest of the plan after each deletion (as
+  // before) cost deletions x plan length steps — most of the post-optimisation's time on
+  // the 10^5-cell worlds — for the same configurations.
+  std::size_t built = 0;
   const auto rebuild_from = [&](std::size_t i) {
     prefix.resize(plan.size() + 1);
     if (i == 0) prefix[0] = Config(start, may_be_dense);
-    for (std::size_t j = i; j < plan.size(); ++j) {
-      if (watch.tick(prefix[j].work())) return false;
-      prefix[j + 1] = prefix[j];
-      prefix[j + 1].step(engine, plan[j], scratch);
+    built = std::min(built, i + 1);
+    built = std::max<std::size_t>(built, 1);
+  };
+  // Makes prefix[0, k] valid; false when the deadline stopped it (the caller must then return
+  // the plan as it is, which collects).
+  const auto ensure = [&](std::size_t k) {
+    for (; built <= k; ++built) {
+      if (watch.tick(prefix[built - 1].work())) return false;
+      prefix[built] = prefix[built - 1];
+      prefix[built].step(engine, plan[built - 1], scratch);
     }
     return true;
   };
-  if (!rebuild_from(0)) return plan;
+  rebuild_from(0);
   Config t;
   for (std::size_t pass = 0; pass < options.max_passes; ++pass) {
     ++report.passes;
@@ -201,6 +249,8 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
     for (std::size_t i = 0; i < plan.size(); ++i) {
       if (watch.expired()) return plan;
       if ((i & 15) == 0) show(options, pass, i, plan.size());
+      // A trial at i reads prefix[i] .. prefix[i + max_segment + window] at most.
+      if (!ensure(std::min(plan.size(), i + options.max_segment + options.window))) return plan;
       for (std::size_t len = std::min(options.max_segment, plan.size() - i); len >= 1; --len) {
         // Try plan' = plan[0, i) + plan[i + len, L): proved when the shortened run's
         // configuration is a subset of the original one at the same suffix.
@@ -225,7 +275,8 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
         if (ok) {
           plan.erase(plan.begin() + static_cast<std::ptrdiff_t>(i), plan.begin() + static_cast<std::ptrdiff_t>(i + len));
           report.deleted += len;
-          if (!rebuild_from(i)) return plan;  // the shortened plan is proved; only the prefixes are stale
+          rebuild_from(i);  // the shortened plan is proved; only the prefixes after i are stale
+          if (!ensure(std::min(plan.size(), i + options.max_segment + options.window))) return plan;
           improved = true;
           len = std::min(options.max_segment, plan.size() - i) + 1;  // retry at i
           if (len == 1) break;
@@ -236,7 +287,7 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
       const auto before = plan.size();
       if (replace_two_cell_tail(engine, *options.pairs, start, plan)) {
         report.deleted += before - plan.size();
-        if (!rebuild_from(0)) return plan;
+        rebuild_from(0);
         improved = true;
       }
     }
