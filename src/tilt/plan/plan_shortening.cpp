@@ -1,6 +1,8 @@
 #include "tilt/plan/plan_shortening.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <vector>
 
 #include "tilt/plan/merge_words.hpp"
 
@@ -147,6 +149,8 @@ class Config {
       dense_ = false;
     }
   }
+  bool dense() const { return dense_; }
+  const Cells& cells() const { return cells_; }
   /// Whether `t` is a subset of this configuration.
   bool contains(const Config& t) const {
     if (t.count_ > count_) return false;
@@ -165,12 +169,74 @@ class Config {
     if (t.dense_) return false;  // |t| > dense bound >= |this|: cannot happen after the count test
     return std::includes(cells_.begin(), cells_.end(), t.cells_.begin(), t.cells_.end());
   }
+  /// Whether cell x is occupied.
+  bool test(std::int32_t x) const {
+    return dense_ ? bits_.test(static_cast<std::size_t>(x)) : std::binary_search(cells_.begin(), cells_.end(), x);
+  }
+  /// out = the cells of this configuration that `other` does not hold, sorted.
+  void minus(const Config& other, Cells& out) const {
+    out.clear();
+    if (!dense_ && !other.dense_) {
+      std::set_difference(cells_.begin(), cells_.end(), other.cells_.begin(), other.cells_.end(), std::back_inserter(out));
+    } else if (!dense_) {
+      for (auto x : cells_)
+        if (!other.test(x)) out.push_back(x);
+    } else {
+      bits_.for_each([&](std::size_t i) {
+        if (!other.test(static_cast<std::int32_t>(i))) out.push_back(static_cast<std::int32_t>(i));
+      });
+    }
+  }
 
  private:
   bool dense_ = false;
   std::size_t count_ = 0;
   Bitset bits_;
   Cells cells_;
+};
+
+// Membership in the sparse configurations that trials compare against, bit-parallel: a
+// ring of grid bitsets, one per prefix index in use (a trial reads at most max_segment +
+// window + 1 consecutive ones), each filled from the list when first asked for and
+// cleared over the words it used when its slot is reused or the configuration is rebuilt.
+class Membership {
+ public:
+  Membership(std::size_t grid, std::size_t slots) : grid_(grid), slots_(slots), of_(slots, none), span_(slots) {}
+  /// Whether cell x is in `c`, the configuration prefix[j].
+  bool test(std::size_t j, const Config& c, std::int32_t x) {
+    if (c.dense()) return c.test(x);
+    const std::size_t k = j % slots_;
+    if (of_[k] != j) fill(k, j, c);
+    const auto u = static_cast<std::size_t>(x);
+    return (bits_[k].words()[u >> 6] >> (u & 63)) & 1u;
+  }
+  /// Forgets the configurations after prefix index i (they are being rebuilt).
+  void forget_after(std::size_t i) {
+    for (std::size_t k = 0; k < of_.size(); ++k)
+      if (of_[k] != none && of_[k] > i) clear(k);
+  }
+
+ private:
+  static constexpr std::size_t none = static_cast<std::size_t>(-1);
+  void clear(std::size_t k) {
+    if (of_[k] != none && span_[k].second > span_[k].first)
+      std::fill(bits_[k].words() + span_[k].first, bits_[k].words() + span_[k].second, std::uint64_t{0});
+    of_[k] = none;
+  }
+  void fill(std::size_t k, std::size_t j, const Config& c) {
+    if (bits_.empty()) bits_.assign(slots_, Bitset(grid_));  // allocated when first needed
+    clear(k);
+    const auto& cells = c.cells();
+    for (auto x : cells) bits_[k].set(static_cast<std::size_t>(x));
+    span_[k] = cells.empty() ? std::pair<std::size_t, std::size_t>{0, 0}
+                             : std::pair<std::size_t, std::size_t>{static_cast<std::size_t>(cells.front()) >> 6,
+                                                                    (static_cast<std::size_t>(cells.back()) >> 6) + 1};
+    of_[k] = j;
+  }
+  std::size_t grid_, slots_;
+  std::vector<Bitset> bits_;
+  std::vector<std::size_t> of_;
+  std::vector<std::pair<std::size_t, std::size_t>> span_;
 };
 
 // Reads the deadline (and the stop flag) only after about `every` units of work (cells
@@ -225,7 +291,9 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
   // before) cost deletions x plan length steps — most of the post-optimisation's time on
   // the 10^5-cell worlds — for the same configurations.
   std::size_t built = 0;
+  Membership member(start.size(), options.max_segment + options.window + 2);
   const auto rebuild_from = [&](std::size_t i) {
+    member.forget_after(i);
     prefix.resize(plan.size() + 1);
     if (i == 0) prefix[0] = Config(start, may_be_dense);
     built = std::min(built, i + 1);
@@ -242,6 +310,7 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
     return true;
   };
   rebuild_from(0);
+  Cells excess;
   Config t;
   for (std::size_t pass = 0; pass < options.max_passes; ++pass) {
     ++report.passes;
@@ -253,24 +322,58 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
       if (!ensure(std::min(plan.size(), i + options.max_segment + options.window))) return plan;
       for (std::size_t len = std::min(options.max_segment, plan.size() - i); len >= 1; --len) {
         // Try plan' = plan[0, i) + plan[i + len, L): proved when the shortened run's
-        // configuration is a subset of the original one at the same suffix.
+        // configuration t is a subset of the original one at the same suffix. Only the cells
+        // of t outside the original configuration are followed (`excess`): motion is
+        // pointwise, so a cell inside prefix[j] stays inside prefix[j'] for every later j'.
+        // The trial therefore costs the excess cells, not the whole swarm (leafBWbig and
+        // maze512: most of the fast heuristic's time went into stepping swarms of 10^3-10^4
+        // cells of which a few differed). `inside`: some cell of t lay inside (t then has
+        // one there for good, besides any excess cell).
         bool ok = false;
         std::size_t spent = 0;
-        t = prefix[i];
         std::size_t j = i + len;
-        for (std::size_t steps = 0;; ++steps) {
-          if (watch.tick(t.work())) return plan;
-          if (prefix[j].contains(t)) {
-            ok = true;
-            break;
+        // A dense swarm, or a sparse one of which more than half lies outside: stepped whole
+        // (dense: one word-parallel step), compared with an early exit at the first cell
+        // outside (a failing comparison usually stops early). Measured on leafBWbig and
+        // maze512 (whole process, CPU s): always whole 7.8 and 17.2, excess-only for every
+        // sparse swarm 9.9 and 14.1, this rule 7.9 and 14.5 (same plans).
+        if (prefix[i].dense()) excess.clear();
+        else prefix[i].minus(prefix[j], excess);
+        if (prefix[i].dense() || 2 * excess.size() > prefix[i].size()) {
+          t = prefix[i];
+          for (std::size_t steps = 0;; ++steps) {
+            if (watch.tick(t.work())) return plan;
+            if (prefix[j].contains(t)) {
+              ok = true;
+              break;
+            }
+            if (j == plan.size()) {
+              ok = t.size() <= 1;
+              break;
+            }
+            if (steps >= options.window) break;
+            if (options.max_trial_work && (spent += t.work()) > options.max_trial_work) break;
+            t.step(engine, plan[j++], scratch);
           }
-          if (j == plan.size()) {
-            ok = t.size() <= 1;
-            break;
+        } else {
+          bool inside = excess.size() < prefix[i].size();
+          for (std::size_t steps = 0;; ++steps) {
+            if (watch.tick(excess.size())) return plan;
+            if (excess.empty()) {
+              ok = true;
+              break;
+            }
+            if (j == plan.size()) {  // t collects iff it is one cell
+              ok = !inside && excess.size() <= 1;
+              break;
+            }
+            if (steps >= options.window) break;
+            if (options.max_trial_work && (spent += excess.size()) > options.max_trial_work) break;
+            step_cells(engine, excess, plan[j++], scratch);
+            const auto before = excess.size();
+            std::erase_if(excess, [&](std::int32_t x) { return member.test(j, prefix[j], x); });
+            inside = inside || excess.size() < before;
           }
-          if (steps >= options.window) break;
-          if (options.max_trial_work && (spent += t.work()) > options.max_trial_work) break;
-          t.step(engine, plan[j++], scratch);
         }
         if (ok) {
           plan.erase(plan.begin() + static_cast<std::ptrdiff_t>(i), plan.begin() + static_cast<std::ptrdiff_t>(i + len));
