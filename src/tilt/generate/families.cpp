@@ -200,42 +200,68 @@ World vascular(int size, std::uint64_t seed) {
   const double step = 2.0, kill = 2.5, influence = std::max(6.0, s / 4);
   std::vector<P> nodes{{(s - 1) / 2, s - 1}};
   std::vector<int> parent{-1};
-  // node lookup buckets of side `influence`
-  const int nb = static_cast<int>(std::ceil(s / influence)) + 1;
-  std::vector<std::vector<int>> bucket(static_cast<std::size_t>(nb) * nb);
-  auto bucket_of = [&](const P& p) {
-    const int bx = std::clamp(static_cast<int>(p.x / influence), 0, nb - 1);
-    const int by = std::clamp(static_cast<int>(p.y / influence), 0, nb - 1);
-    return std::pair{bx, by};
-  };
   auto add_node = [&](P p, int par) {
-    const auto [bx, by] = bucket_of(p);
-    bucket[static_cast<std::size_t>(bx) + static_cast<std::size_t>(nb) * by].push_back(static_cast<int>(nodes.size()));
     nodes.push_back(p);
     parent.push_back(par);
   };
-  bucket[static_cast<std::size_t>(bucket_of(nodes[0]).first) + static_cast<std::size_t>(nb) * bucket_of(nodes[0]).second].push_back(0);
   std::unordered_set<std::uint64_t> node_cells;
   auto cell_key = [](const P& p) {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::lround(p.x))) << 32) |
            static_cast<std::uint32_t>(std::lround(p.y));
   };
   node_cells.insert(cell_key(nodes[0]));
+  // Nearest node of each attractor within `influence` (ties: the smaller index), found
+  // incrementally: nodes are only ever added, so the nearest one so far is remembered per
+  // attractor and each round compares only the nodes added in the round before ("fresh",
+  // bucketed on a fine grid) within the remembered distance. The same nodes, pulls and
+  // kills as the search over the 3 x 3 influence-sized buckets of every node each round,
+  // which cost attractors x nodes per round (vascular(512) took ~20 CPU s, 1024 minutes).
+  const double fine = 8.0;
+  const int nf = static_cast<int>(std::ceil(s / fine)) + 1;
+  std::vector<std::vector<int>> fresh_bucket(static_cast<std::size_t>(nf) * nf);
+  std::vector<std::size_t> used;  // buckets holding fresh nodes
+  std::vector<int> fresh;
+  auto fine_of = [&](double v) { return std::clamp(static_cast<int>(std::floor(v / fine)), 0, nf - 1); };
+  auto set_fresh = [&](std::size_t from) {
+    for (auto u : used) fresh_bucket[u].clear();
+    used.clear();
+    fresh.clear();
+    for (std::size_t k = from; k < nodes.size(); ++k) {
+      const auto u = static_cast<std::size_t>(fine_of(nodes[k].x)) + static_cast<std::size_t>(nf) * fine_of(nodes[k].y);
+      if (fresh_bucket[u].empty()) used.push_back(u);
+      fresh_bucket[u].push_back(static_cast<int>(k));
+      fresh.push_back(static_cast<int>(k));
+    }
+  };
+  // Calls f(k) for every fresh node that may lie within distance r of p (a superset).
+  auto for_fresh_near = [&](const P& p, double r, auto&& f) {
+    const int x0 = fine_of(p.x - r), x1 = fine_of(p.x + r), y0 = fine_of(p.y - r), y1 = fine_of(p.y + r);
+    if (static_cast<std::size_t>(x1 - x0 + 1) * static_cast<std::size_t>(y1 - y0 + 1) >= fresh.size()) {
+      for (int k : fresh) f(k);
+      return;
+    }
+    for (int yy = y0; yy <= y1; ++yy)
+      for (int xx = x0; xx <= x1; ++xx)
+        for (int k : fresh_bucket[static_cast<std::size_t>(xx) + static_cast<std::size_t>(nf) * yy]) f(k);
+  };
+  std::vector<int> near_node(attractors.size(), -1);
+  std::vector<double> near_d(attractors.size(), influence * influence);
+  set_fresh(0);
   for (int round = 0; round < 8 * size && !attractors.empty(); ++round) {
     std::vector<P> pull(nodes.size(), P{0, 0});
     std::vector<int> count(nodes.size(), 0);
     bool any = false;
-    for (const auto& a : attractors) {
-      const auto [bx, by] = bucket_of(a);
-      int best = -1;
-      double bd = influence * influence;
-      for (int yy = std::max(0, by - 1); yy <= std::min(nb - 1, by + 1); ++yy)
-        for (int xx = std::max(0, bx - 1); xx <= std::min(nb - 1, bx + 1); ++xx)
-          for (int k : bucket[static_cast<std::size_t>(xx) + static_cast<std::size_t>(nb) * yy]) {
-            const double d = (nodes[static_cast<std::size_t>(k)].x - a.x) * (nodes[static_cast<std::size_t>(k)].x - a.x) +
-                             (nodes[static_cast<std::size_t>(k)].y - a.y) * (nodes[static_cast<std::size_t>(k)].y - a.y);
-            if (d < bd || (d == bd && k < best)) bd = d, best = k;
-          }
+    for (std::size_t i = 0; i < attractors.size(); ++i) {
+      const P& a = attractors[i];
+      int best = near_node[i];
+      double bd = near_d[i];
+      for_fresh_near(a, std::sqrt(bd), [&](int k) {
+        const double d = (nodes[static_cast<std::size_t>(k)].x - a.x) * (nodes[static_cast<std::size_t>(k)].x - a.x) +
+                         (nodes[static_cast<std::size_t>(k)].y - a.y) * (nodes[static_cast<std::size_t>(k)].y - a.y);
+        if (d < bd || (d == bd && k < best)) bd = d, best = k;
+      });
+      near_node[i] = best;
+      near_d[i] = bd;
       if (best < 0) continue;
       const double len = std::sqrt(bd);
       if (len > 0) {
@@ -263,16 +289,26 @@ World vascular(int size, std::uint64_t seed) {
         add_node(q, static_cast<int>(k));
       }
     }
-    // remove attractors that a node has reached
+    // remove attractors that a node added in this round has reached
+    set_fresh(before);
     std::vector<P> left;
-    for (const auto& a : attractors) {
+    std::vector<int> left_node;
+    std::vector<double> left_d;
+    for (std::size_t i = 0; i < attractors.size(); ++i) {
+      const P& a = attractors[i];
       bool reached = false;
-      for (std::size_t k = before; k < nodes.size() && !reached; ++k)
-        reached = std::hypot(nodes[k].x - a.x, nodes[k].y - a.y) < kill;
-      if (!reached) left.push_back(a);
+      for_fresh_near(a, kill, [&](int k) {
+        reached = reached || std::hypot(nodes[static_cast<std::size_t>(k)].x - a.x, nodes[static_cast<std::size_t>(k)].y - a.y) < kill;
+      });
+      if (reached) continue;
+      left.push_back(a);
+      left_node.push_back(near_node[i]);
+      left_d.push_back(near_d[i]);
     }
     if (nodes.size() == before) break;  // no growth possible any more
     attractors.swap(left);
+    near_node.swap(left_node);
+    near_d.swap(left_d);
   }
   GridBuilder b(size, size);
   for (std::size_t k = 0; k < nodes.size(); ++k) {
