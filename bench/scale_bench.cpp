@@ -1,6 +1,9 @@
 // Growth at scale (issue 22): the scale planner (tilt/plan/scale_planner.hpp) and the
 // theory-first analysis over one family at growing sizes.
 //   BM_ScaleVascular/<size>/<endgame>/<shorten>  scale_collect on generate::vascular(size, seed 1)
+//   BM_GreedyVascular/<size>  plan::collect with --algorithm greedy (what `collect` runs at
+//                             scale: the width-12 backward beam, its light post-optimisation
+//                             and the front door's validator replay) on the same worlds
 //   BM_AnalyzeVascular/<size> analysis::analyze (theory first) on the same worlds
 //   BM_ScaleWorld/<k>         scale_collect (defaults, 60 s limit) on leafBW_8493, leafBWbig,
 //                             maze512-1-0, bootybay (../shared/worlds; skipped when absent)
@@ -31,6 +34,7 @@
 #include "tilt/core/engine.hpp"
 #include "tilt/generate/families.hpp"
 #include "tilt/io/world_io.hpp"
+#include "tilt/plan/collect.hpp"
 #include "tilt/plan/scale_planner.hpp"
 #include "tilt/render/plot.hpp"
 
@@ -116,10 +120,26 @@ void BM_ScaleVascular(benchmark::State& state) {
   measure(state, family, w, [&] { return plan::scale_collect(e, e.start(), Limits{}, so); });
 }
 BENCHMARK(BM_ScaleVascular)
-    ->ArgsProduct({{64, 128, 256, 512}, {0}, {0}})
+    ->ArgsProduct({{64, 128, 256, 512, 1024, 2048}, {0}, {0}})
     ->ArgsProduct({{64, 128, 256}, {12}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// The fast planner as `tiltlab collect --algorithm greedy` runs it (sizes 64 .. 2048: about
+// 900 to 10^6 free cells). The front door validates the plan itself (the reference
+// simulator, compacting every 32 commands), inside `seconds`.
+void BM_GreedyVascular(benchmark::State& state) {
+  const World w = generate::vascular(static_cast<int>(state.range(0)), 1);
+  plan::CollectRequest q;
+  q.algorithm = plan::Algorithm::Greedy;
+  q.progress = false;
+  measure(state, "greedy (collect)", w, [&] {
+    plan::CollectResult r = plan::collect(w, small_discrete, q, Budget{});
+    if (!r.verified.value_or(false)) state.SkipWithError("collect returned no verified plan");
+    return static_cast<plan::PlanResult>(std::move(r));
+  });
+}
+BENCHMARK(BM_GreedyVascular)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_AnalyzeVascular(benchmark::State& state) {
   const World w = generate::vascular(static_cast<int>(state.range(0)), 1);
@@ -131,7 +151,7 @@ void BM_AnalyzeVascular(benchmark::State& state) {
     return r;
   });
 }
-BENCHMARK(BM_AnalyzeVascular)->RangeMultiplier(2)->Range(64, 1024)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AnalyzeVascular)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 const char* named_worlds[] = {"leaf/leafBW_8493.map", "leaf/leafBWbig.png", "movingai/maze512-1-0.map",
                               "movingai/bootybay.map"};

@@ -12,8 +12,9 @@
 // score. On the 8,493-cell leaf it finds plans of 836 moves with width 100, 764 with
 // 1,000 and 731 with 3,000 (6 CPU s; docs/benchmarks.md). Both directions need no pair
 // graph. A plan found here is always re-checked forwards with the Engine. Each expansion
-// is two passes over the grid's words: the preimage, then its size, covered start cells,
-// change flag and hash together.
+// is two passes over the words the set spans (plus the shift; a set grown from one cell
+// spans few words for a long time): the preimage, then its size, covered start cells,
+// change flag and hash together — compiled for AVX-512 too, chosen at run time.
 #include <atomic>
 #include <cstddef>
 #include <optional>
