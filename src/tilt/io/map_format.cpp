@@ -2,6 +2,8 @@
 // `height H`, `width W` (either order), `map`, then H rows of exactly W characters.
 // `.` `G` free; `@` `O` `T` blocked; `S` (swamp) `W` (water) free unless the reader is
 // told otherwise. CRLF accepted. Every free cell holds a particle (the paper's setting).
+#include <algorithm>
+
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/parse_util.hpp"
 #include "tilt/io/world_io.hpp"
@@ -61,7 +63,10 @@ World parse_map(std::string_view text, const std::string& name, bool swamp_water
   if (at(3) != "map") throw InputError(name, 4, 1, "bad .map header: expected the line 'map'");
   detail::check_grid_size(width, height, 1, name, 2, 1);
 
-  std::vector<CellKind> kinds(static_cast<std::size_t>(width * height), CellKind::Obstacle);
+  // The cells grow row by row with the data present: a 42-byte file declaring 20,000,615 x 3
+  // cells allocated 60 MB before it was found to hold no row (fuzz_map, 2026-12-24).
+  std::vector<CellKind> kinds;
+  kinds.reserve(static_cast<std::size_t>(std::min<std::int64_t>(width * height, static_cast<std::int64_t>(text.size()))));
   std::int64_t free_cells = 0;
   for (std::int64_t y = 0; y < height; ++y) {
     const int ln = static_cast<int>(5 + y);
@@ -69,6 +74,7 @@ World parse_map(std::string_view text, const std::string& name, bool swamp_water
     // A missing row, or an empty last line (the file ends with a blank line), is a short map.
     if (!cursor.next(line) || (cursor.done() && line.text.empty()))
       throw InputError(name, ln, 1, "truncated map: expected " + detail::count_of(height, "row") + ", found " + std::to_string(y));
+    kinds.resize(kinds.size() + static_cast<std::size_t>(width), CellKind::Obstacle);
     const auto row = line.text;
     for (std::size_t x = 0; x < row.size() && static_cast<std::int64_t>(x) < width; ++x) {
       const char c = row[x];
