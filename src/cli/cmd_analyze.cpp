@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "tilt/analysis/decide.hpp"
+#include "tilt/core/cell_text.hpp"
 
 namespace tilt::cli {
 namespace {
@@ -22,14 +23,6 @@ struct AnalyzeOptions {
   bool full_regions = false;
   GoalOptions goal;
 };
-
-std::string cell_words(const World& w, std::int32_t i) {
-  const Cell c = w.cell(i);
-  std::string s = std::to_string(c.x);
-  s.append(",").append(std::to_string(c.y));
-  if (w.dimensions() == 3) s.append(",").append(std::to_string(c.z));
-  return s;
-}
 
 int analyze_command(const AnalyzeOptions& o) {
   // From the start: reading the world counts against the limits (memory: the default when none is given).
@@ -61,14 +54,14 @@ int analyze_command(const AnalyzeOptions& o) {
             << "\n";
   if (!a.witness_cells.empty()) {
     std::cout << "witness_cells:";
-    for (auto c : a.witness_cells) std::cout << " " << cell_words(w, c);
+    for (auto c : a.witness_cells) std::cout << " " << coordinates(w, c);
     std::cout << "\n";
   }
   constexpr std::size_t shown = 40;
   for (std::size_t r = 0; r < a.witness_regions.size(); ++r) {
     const auto& reg = a.witness_regions[r];
     std::cout << "witness_region " << r + 1 << " (" << reg.size() << " cells):";
-    for (std::size_t k = 0; k < reg.size() && (o.full_regions || k < shown); ++k) std::cout << " " << cell_words(w, reg[k]);
+    for (std::size_t k = 0; k < reg.size() && (o.full_regions || k < shown); ++k) std::cout << " " << coordinates(w, reg[k]);
     if (!o.full_regions && reg.size() > shown) std::cout << " ... (--full-regions lists all)";
     std::cout << "\n";
   }

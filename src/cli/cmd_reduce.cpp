@@ -17,6 +17,7 @@
 #include "reductions/dimacs.hpp"
 #include "reductions/sat_to_tilt.hpp"
 #include "reductions/world_search.hpp"
+#include "tilt/core/cell_text.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/io/world_io.hpp"
 #include "tilt/render/world_picture.hpp"
@@ -39,11 +40,6 @@ struct ReduceOptions {
 };
 
 const Model kModel{MoveKind::Maximal, ParticleSize::Large, false};
-
-std::string cell_text(const World& w, std::int32_t i) {
-  const Cell c = w.cell(i);
-  return std::to_string(c.x) + "," + std::to_string(c.y);
-}
 
 void write_plan(const std::string& path, const Plan& plan) {
   std::ofstream out(path);
@@ -98,7 +94,7 @@ int run_reduce(const ReduceOptions& o) {
                 << j["occurrences"].get<std::int64_t>() << " literal occurrences)\n"
                 << "world: " << o.out << " (" << r.world.width() << " x " << r.world.height() << ", "
                 << r.world.free_count() << " free cells, " << r.world.particles().size() << " particles)\n"
-                << "designated: " << cell_text(r.world, r.designated) << "  target: " << cell_text(r.world, r.target) << "\n";
+                << "designated: " << coordinates(r.world, r.designated) << "  target: " << coordinates(r.world, r.target) << "\n";
       if (o.has_assignment) std::cout << "assignment: " << to_string(a) << "\nsatisfied: " << (satisfies(f, a) ? "true" : "false") << "\n";
       std::cout << plan_note;
     }

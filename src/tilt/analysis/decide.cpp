@@ -5,6 +5,7 @@
 
 #include "checkers/plan_validator.hpp"
 #include "tilt/analysis/constrained_search.hpp"
+#include "tilt/core/cell_text.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/outcome_json.hpp"
@@ -22,13 +23,6 @@ const char* answer_word(Verdict v) {
 
 namespace {
 
-std::string cell_words(const World& w, std::int32_t i) {
-  const Cell c = w.cell(i);
-  std::string s = "(" + std::to_string(c.x) + "," + std::to_string(c.y);
-  if (w.dimensions() == 3) s += "," + std::to_string(c.z);
-  return s + ")";
-}
-
 // Exits or sensitive cells: an unmergeable pair, else the constrained search.
 Analysis analyze_constrained(const World& world, const Model& model, const Limits& limits, const Goal& goal) {
   const Deadline clock(0);
@@ -41,7 +35,7 @@ Analysis analyze_constrained(const World& world, const Model& model, const Limit
     a.verdict = Verdict::NotCollectable;
     a.reason = Reason::UnmergeablePair;
     a.witness_cells = {pair->first, pair->second};
-    a.explanation = "the particles at " + cell_words(world, pair->first) + " and " + cell_words(world, pair->second) +
+    a.explanation = "the particles at " + cell_text(world, pair->first) + " and " + cell_text(world, pair->second) +
                     " cannot merge by commands that lose neither of them" +
                     (avoid ? " and leave neither on a sensitive cell" : "") +
                     " (no loss allowed), so the swarm cannot be collected";

@@ -13,6 +13,7 @@
 
 #include "tilt/analysis/pair_graph.hpp"
 #include "tilt/analysis/transition_graph.hpp"
+#include "tilt/core/cell_text.hpp"
 #include "tilt/core/components.hpp"
 #include "tilt/core/config_bfs.hpp"
 #include "tilt/core/engine.hpp"
@@ -63,17 +64,6 @@ std::string_view source(Reason r) {
 }
 
 namespace {
-
-std::string cell_text(const World& w, std::int32_t i) {
-  const Cell c = w.cell(i);
-  std::string s;
-  s.push_back('(');
-  s.append(std::to_string(c.x)).push_back(',');
-  s.append(std::to_string(c.y));
-  if (w.dimensions() == 3) s.append(",").append(std::to_string(c.z));
-  s.push_back(')');
-  return s;
-}
 
 std::vector<std::int32_t> component_cells(const World& w, const Components& comp, std::int32_t id) {
   std::vector<std::int32_t> out;

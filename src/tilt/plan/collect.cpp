@@ -1,5 +1,6 @@
 // The collection question's front door (collect.hpp): request checks, the `auto` policy,
 // fall-backs, one budget divided in Budget::stage, the lower bound at hand, validation.
+#include "tilt/core/cell_text.hpp"
 #include "tilt/plan/collect.hpp"
 
 #include <algorithm>
@@ -299,11 +300,6 @@ PlanResult run_small_greedy(const Run& run, std::string& note) {
     r = std::move(e);
   }
   return r;
-}
-
-std::string cell_text(const World& w, std::int32_t i) {
-  const Cell c = w.cell(i);
-  return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + (w.dimensions() == 3 ? "," + std::to_string(c.z) : "") + ")";
 }
 
 // The theory before any search, in linear time however large the world (analyze's

@@ -2,6 +2,7 @@
 #include "tilt/smt/question.hpp"
 
 #include "checkers/plan_validator.hpp"
+#include "tilt/core/cell_text.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
 #include "tilt/core/limit_ranges.hpp"
@@ -13,11 +14,6 @@ namespace {
 std::string size_text(const World& w) {
   return std::to_string(w.width()) + " x " + std::to_string(w.height()) +
          (w.layers() > 1 ? " x " + std::to_string(w.layers()) : std::string());
-}
-
-std::string cell_text(const World& w, std::int32_t i) {
-  const Cell c = w.cell(i);
-  return std::to_string(c.x) + "," + std::to_string(c.y) + (w.dimensions() == 3 ? "," + std::to_string(c.z) : "");
 }
 
 Goal checked_goal(World& w, const SmtRequest& q, const std::string& world_name) {
@@ -38,7 +34,7 @@ Goal checked_goal(World& w, const SmtRequest& q, const std::string& world_name) 
   if (q.particle) {
     if (q.goal != GoalKind::Deliver) throw InputError("--particle", 0, 0, "--particle applies to --goal deliver");
     if (!w.initial().test(static_cast<std::size_t>(*q.particle)))
-      throw InputError("--particle", 0, 0, "cell " + cell_text(w, *q.particle) + " holds no particle");
+      throw InputError("--particle", 0, 0, "cell " + coordinates(w, *q.particle) + " holds no particle");
     w.set_designated(*q.particle);
   }
   if (q.goal == GoalKind::Deliver) {
