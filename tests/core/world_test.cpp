@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "tilt/core/engine.hpp"
 #include "tilt/core/input_error.hpp"
+#include "tilt/core/limits.hpp"
 #include "tilt/core/world.hpp"
 
 namespace tilt {
@@ -15,6 +18,37 @@ World small_world() {
   std::vector<CellKind> k(12, CellKind::Free);
   k[5] = CellKind::Obstacle;
   return World(4, 3, 1, k);
+}
+
+// Building a world and its motion tables is linear in the grid but seconds on the largest
+// worlds (a 4000 x 4000 square: ~5 s), so both poll the question's budget (issue 24): under
+// a budget whose stop flag is raised they end with LimitReached; outside any budget the
+// same world is built.
+TEST(World, BuildingPollsTheBudgetInScope) {
+  const std::vector<CellKind> kinds(std::size_t{1} << 21, CellKind::Free);  // 2048 x 1024
+  const std::atomic<bool> stop{true};
+  const Budget stopped({}, &stop);
+  {
+    const Budget::Scope scope(stopped);
+    try {
+      const World w(2048, 1024, 1, kinds);
+      ADD_FAILURE() << "the world was built although the budget had ended";
+    } catch (const LimitReached& e) {
+      EXPECT_EQ(e.reason, StopReason::Stopped);
+    }
+  }
+  const World w(2048, 1024, 1, kinds);
+  {
+    const Budget::Scope scope(stopped);
+    try {
+      const Engine e(w, Model{});
+      ADD_FAILURE() << "the motion tables were built although the budget had ended";
+    } catch (const LimitReached& e) {
+      EXPECT_EQ(e.reason, StopReason::Stopped);
+    }
+  }
+  const Engine e(w, Model{});
+  EXPECT_EQ(e.start().count(), w.free_count());
 }
 
 TEST(World, DenseIndexAndNeighbours) {

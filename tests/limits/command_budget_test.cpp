@@ -14,16 +14,18 @@
 namespace tilt::test::limits {
 namespace {
 
-// An open n x n square (every cell free and holding a particle) in the scratch folder.
-std::string open_square(int n) {
-  const auto p = (scratch() / ("open" + std::to_string(n) + ".tilt")).string();
+// An open w x h rectangle (every cell free and holding a particle) in the scratch folder.
+std::string open_rectangle(int w, int h) {
+  const auto p = (scratch() / ("open" + std::to_string(w) + "x" + std::to_string(h) + ".tilt")).string();
   if (!std::filesystem::exists(p)) {
     std::ofstream out(p);
-    const std::string row = std::string(static_cast<std::size_t>(n), '.') + "\n";
-    for (int y = 0; y < n; ++y) out << row;
+    const std::string row = std::string(static_cast<std::size_t>(w), '.') + "\n";
+    for (int y = 0; y < h; ++y) out << row;
   }
   return p;
 }
+
+std::string open_square(int n) { return open_rectangle(n, n); }
 
 // A collection that ends within its time limit: with a verified plan (found in time, or
 // the best one when the limit came), or without one and "limit reached".
@@ -123,13 +125,36 @@ TEST(CommandBudget, InfoLimitsBoundTheDiameter) {
     EXPECT_LE(j["diameter"].get<long>(), 2 * 3999);
     EXPECT_EQ(j["components"], 1);
     EXPECT_GE(j["diameter_upper"].get<long>(), 2 * 3999);
-    // iFUB needs thousands of searches on an open square: far more than a second.
-    const auto t = tiltlab({"info", square, "--max-bfs-visits", "0", "--max-seconds", "1", "--json"}, 60);
     std::filesystem::remove(square);
+  }
+  {
+    // iFUB needs thousands of searches on a long open rectangle (more than two minutes
+    // here), which reads and builds in a small part of a second (the time limit covers
+    // building the world too, so a world that takes longer than 1 s to read stops there).
+    const auto rectangle = open_rectangle(400, 2400);
+    const auto t = tiltlab({"info", rectangle, "--max-bfs-visits", "0", "--max-seconds", "1", "--json"}, 60);
+    std::filesystem::remove(rectangle);
     expect_stopped_by_itself(t);
     ASSERT_EQ(t.exit_code, 0) << t.err;
     EXPECT_EQ(json_of(t)["stop_reason"], "time");
   }
+}
+
+// info's memory limit (issue 24: it had none): the reader refuses a world that alone
+// exceeds it; a world that fits but leaves no room for the summary's tables is refused
+// before they are built; with room enough the answer comes as usual.
+TEST(CommandBudget, InfoRefusesWhatDoesNotFitItsMemoryLimit) {
+  const auto square = open_square(2000);  // the world ~118 MiB built, the summary ~92 MiB more
+  const auto world_too_big = tiltlab({"info", square, "--max-memory-mb", "64", "--json"}, 60);
+  expect_limit_reached_while_reading(world_too_big, "memory");
+  const auto no_room = tiltlab({"info", square, "--max-memory-mb", "150", "--json"}, 60);
+  expect_limit_reached_while_reading(no_room, "memory");
+  EXPECT_NE(no_room.err.find("the summary's tables"), std::string::npos) << no_room.err;
+  const auto fits = tiltlab({"info", square, "--max-memory-mb", "400", "--max-bfs-visits", "1000", "--json"}, 60);
+  std::filesystem::remove(square);
+  expect_stopped_by_itself(fits);
+  ASSERT_EQ(fits.exit_code, 0) << fits.err;
+  EXPECT_EQ(json_of(fits)["free_cells"], 4'000'000);
 }
 
 TEST(CommandBudget, InfoDefaultsFinishOnAnOpen8000Square) {

@@ -1,5 +1,7 @@
 #include "tilt/core/engine.hpp"
 
+#include "tilt/core/limits.hpp"
+
 #include <algorithm>
 #include <bit>
 
@@ -133,10 +135,14 @@ std::uint64_t engine_bytes(const World& world) {
 }
 
 Engine::Engine(const World& world, Model model) : world_(&world), model_(model), has_exits_(!world.exits().empty()) {
-  if (!model_.large() || world.targets().empty()) model_.sticky = false;
+  model_.sticky = sticky_targets(world, model);
   const auto n = static_cast<std::size_t>(world.grid_size());
   const std::int64_t w = world.width(), plane = std::int64_t{world.width()} * world.height();
   shift_ = {-w, w, -1, 1, -plane, plane};
+  // Linear in the grid, but seconds on the largest worlds: the question's deadline is
+  // polled every 2^20 cells walked (a no-op outside a scope; small engines never poll, so
+  // one built to finish an answer after the deadline is built).
+  std::size_t walked = 0;
   for (auto d : all_directions) {
     const auto k = static_cast<std::size_t>(d);
     movable_[k] = Bitset(n);
@@ -152,6 +158,7 @@ Engine::Engine(const World& world, Model model) : world_(&world), model_(model),
       // A slide stops at the first exit on its way (the particle is lost there).
       std::int32_t stop = i;
       for (std::int32_t c = i; c != no_cell; c = world.neighbour(c, opposite(d))) {
+        if ((++walked & 0xFFFFF) == 0) check_budget_in_scope("building the motion tables");
         seg_cells_[k].push_back(c);
         seg_of_[k][static_cast<std::size_t>(c)] = id;
         if (world.is_exit(c)) stop = c;

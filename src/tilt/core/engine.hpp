@@ -30,6 +30,12 @@ std::int32_t lone_move(const World& world, MoveKind move, std::int32_t c, Direct
 /// segment tables per grid cell, the segments' cells), known before it is built.
 std::uint64_t engine_bytes(const World& world);
 
+/// Whether target cells absorb particles under `model` in `world` (what Engine::sticky
+/// says, without building the engine): large particles, sticky asked, targets present.
+inline bool sticky_targets(const World& world, const Model& model) {
+  return model.sticky && model.large() && !world.targets().empty();
+}
+
 /// Applies commands under one motion model in one world. Cheap to copy-free share; immutable.
 class Engine {
  public:

@@ -1,5 +1,7 @@
 #include "tilt/core/world.hpp"
 
+#include "tilt/core/limits.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -47,7 +49,12 @@ void World::build() {
   target_mask_ = Bitset(n);
   exit_mask_ = Bitset(n);
   sensitive_mask_ = Bitset(n);
+  // Building is linear in the grid but seconds on the largest worlds: it polls the
+  // question's deadline like the readers do, every 2^20 grid cells (a no-op outside any
+  // Budget::Scope; worlds under 2^20 cells never poll).
+  constexpr std::size_t poll_every = std::size_t{1} << 20;
   for (std::size_t i = 0; i < n; ++i) {
+    if ((i & (poll_every - 1)) == poll_every - 1) check_budget_in_scope("building the world");
     if (kinds_[i] == CellKind::Obstacle) continue;
     dense_[i] = static_cast<std::int32_t>(free_.size());
     free_.push_back(static_cast<std::int32_t>(i));

@@ -214,6 +214,11 @@ std::int64_t count_holes(const World& w) {
 
 }  // namespace
 
+std::uint64_t summary_bytes(const World& world) {
+  // dist_, stamp_, queue_ (12 bytes), dist_r1 (4), by_level and level (8) per free cell.
+  return 24 * static_cast<std::uint64_t>(world.free_count()) + static_cast<std::uint64_t>(world.grid_size()) / 8;
+}
+
 WorldSummary summarize(const World& world, std::int64_t max_bfs_visits) {
   WorldSummary s;
   FreeGraph g(world, max_bfs_visits);

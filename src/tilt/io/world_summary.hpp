@@ -38,6 +38,11 @@ struct WorldSummary {
 /// bounds. Components and holes are one linear pass each.
 WorldSummary summarize(const World& world, std::int64_t max_bfs_visits = 0);
 
+/// The summary's own tables for `world` at their largest, beside the World itself (the
+/// BFS arrays, the 4-sweep's saved distances, the cells by level, the holes' bits): what
+/// a memory limit weighs before `summarize` runs.
+std::uint64_t summary_bytes(const World& world);
+
 /// Plain BFS diameter (all-pairs, O(n^2)): the oracle for tests on small worlds.
 std::int64_t diameter_all_pairs(const World& world);
 

@@ -487,25 +487,34 @@ CollectResult collect(const World& world, const Model& model, const CollectReque
   // they alone exceed it. A deadline already passed (reading took it all) leaves no time to
   // build them.
   const std::uint64_t mb = budget.limits().max_memory_mb, need = world.memory_bytes() + engine_bytes(world);
-  if ((mb && need > (mb << 20)) || budget.expired()) {
+  const auto stopped_before_search = [&](StopReason why, const std::string& remark) {
     CollectResult out;
     out.algorithm = std::string(to_string(request.algorithm));
     out.status = Status::LimitReached;
-    out.stop_reason = budget.expired() ? budget.reason_for(StopReason::Time) : StopReason::Memory;
-    if (out.stop_reason == StopReason::Memory) {
-      out.peak_memory_mb = (need + (1 << 20) - 1) >> 20;
-      out.remark("the world and its motion tables take " + std::to_string(out.peak_memory_mb) +
-                 " MiB, more than the memory limit of " + std::to_string(mb) + " MiB, which covers them too");
-    } else {
-      out.remark("no time was left after reading the world");
-    }
+    out.stop_reason = why;
+    if (why == StopReason::Memory) out.peak_memory_mb = (need + (1 << 20) - 1) >> 20;
+    out.remark(remark);
     out.requested = request.algorithm;
     out.model = model;
     out.free_cells = world.free_count();
     out.particle_count = world.particles().size();
     return out;
+  };
+  if (mb && need > (mb << 20))
+    return stopped_before_search(StopReason::Memory, "the world and its motion tables take " +
+                                                         std::to_string((need + (1 << 20) - 1) >> 20) +
+                                                         " MiB, more than the memory limit of " + std::to_string(mb) +
+                                                         " MiB, which covers them too");
+  if (budget.expired())
+    return stopped_before_search(budget.reason_for(StopReason::Time), "no time was left after reading the world");
+  // The motion tables poll the deadline while they are built (seconds on the largest worlds).
+  std::optional<Run> built;
+  try {
+    built.emplace(world, model, request, budget);
+  } catch (const LimitReached& e) {
+    return stopped_before_search(e.reason, "no time was left after building the motion tables");
   }
-  const Run run(world, model, request, budget);
+  const Run& run = *built;
   check_request(run);
   if (request.cell && !world.is_free(*request.cell)) throw InputError("--cell", 0, 0, "the cell is an obstacle");
 

@@ -141,7 +141,7 @@ std::string_view to_string(SmtStatus s) {
 SmtAnswer solve_bounded(const World& world, const SmtOptions& o) {
   // Exits with sticky targets (lost or delivered: the count of each is not encoded) and a
   // tracked particle that may be lost are refused, never guessed.
-  if (!world.exits().empty() && Engine(world, o.model).sticky())
+  if (!world.exits().empty() && sticky_targets(world, o.model))
     throw InputError("the SMT encodings do not model sticky targets together with exit cells; use collect or analyze");
   if (!world.exits().empty() && o.goal.kind == GoalKind::Deliver)
     throw InputError("the SMT encodings do not model delivery in a world with exit cells; use collect or analyze");

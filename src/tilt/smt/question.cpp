@@ -86,7 +86,7 @@ SmtResult solve(World w, const Model& model, const SmtRequest& q, const Budget& 
   r.answer = solve_bounded(w, so);
   r.goal = q.goal;
   r.model = model;
-  r.sticky = Engine(w, model).sticky();
+  r.sticky = sticky_targets(w, model);
   r.particle_count = w.particles().size();
   r.max_horizon = q.max_horizon;
   const SmtAnswer& a = r.answer;
