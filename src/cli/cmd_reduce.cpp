@@ -55,7 +55,7 @@ int run_reduce(const ReduceOptions& o) {
   const Cnf f = read_dimacs(o.path);
   Assignment a;
   if (o.has_assignment) a = parse_assignment(o.assignment, f.variables);
-  const Reduction r = reduce(f);
+  const Reduction r = reduce(f, o.path);
   nlohmann::json j = checkers::reduction_json(r, o.path);
   if (!o.out.empty()) {
     io::write_world(r.world, o.out, io::Format::Tilt);

@@ -85,7 +85,7 @@ TEST(ReaderLimits, FormulasTooLargeForAWorldAreBadInput) {
     const auto path = write_file("units" + std::to_string(n) + ".cnf", cnf);
     const auto r = tiltlab({"reduce", path, "-o", (scratch() / "u.tilt").string()});
     EXPECT_EQ(r.exit_code, 1) << n << ": " << r.err;
-    EXPECT_NE(r.err.find("formula too large for a world"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.rfind(path + ": formula too large for a world", 0), 0u) << r.err;  // the file named
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   std::string cnf = "p cnf 1 1\n";
