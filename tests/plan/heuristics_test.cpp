@@ -12,6 +12,7 @@
 #include <string>
 
 #include "checkers/plan_validator.hpp"
+#include "checkers/reference_simulator.hpp"
 #include "support/test_support.hpp"
 #include "tilt/analysis/pair_graph.hpp"
 #include "tilt/core/components.hpp"
@@ -337,6 +338,63 @@ TEST(BeamSpans, WideGridsCollectUnderBothMoveKinds) {
     }
   }
   EXPECT_GT(plans, 25u);
+}
+
+// A beam that stalls (no kept set scores higher for stall_depths depths) stops with the
+// word of its best set; the fast heuristic applies that word forwards and starts a new beam
+// (beam_collect_shortened, restarts). Width 1 on tiny worlds stalls often. Checked against
+// the independent reference simulator and the BFS optimum: the word gathers the cells the
+// set covers (at most start - covered + 1 cells remain), every plan of the restarted
+// heuristic collects and is never shorter than the optimum, and one without a plan says it
+// died out.
+TEST(BeamStall, BestWordGathersItsCellsAndRestartsCollect) {
+  std::size_t stalls = 0, restarted_plans = 0, no_plan = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    const Model& model = seed % 3 == 0 ? small_maximal : small_discrete;
+    SCOPED_TRACE("seed " + std::to_string(seed) + " model " + std::string(to_string(model.move)));
+    std::mt19937_64 rng(seed * 104729);
+    test::RandomWorldOptions o;
+    o.max_width = 6;
+    o.max_height = 6;
+    o.connected = true;
+    o.particle_density = seed % 2 ? 1.0 : 0.6;
+    const World w = test::random_world(rng, o);
+    const Engine e(w, model);
+    const auto best = optimum(e);
+    plan::BeamOptions bo;
+    bo.width = 1;
+    bo.stall_depths = 1;
+    plan::BeamPartial part;
+    bo.partial = &part;
+    const auto r = plan::beam_collect(e, e.start(), Limits{}, bo);
+    if (!r.has_plan && r.stop_reason == StopReason::DiedOut && part.covered > 0) {
+      if (r.note.find("stalled") != std::string::npos) ++stalls;
+      checkers::ReferenceSimulator sim(w, model);
+      sim.apply(part.word);
+      EXPECT_LE(sim.occupied_cells().size() + part.covered, e.start().count() + 1)
+          << "the best set's word " << to_string(part.word) << " does not gather the " << part.covered << " cells";
+    }
+    plan::BeamOptions fo;
+    fo.width = 1;
+    fo.fast = true;
+    fo.stall_depths = 1;
+    const auto f = plan::beam_collect_shortened(e, e.start(), Limits{}, fo);
+    EXPECT_NE(f.status, plan::Status::Infeasible);
+    if (f.has_plan) {
+      expect_collects(w, model, f.plan, "restarted beam");
+      ASSERT_TRUE(best);
+      EXPECT_GE(f.plan.size(), *best);
+      if (f.note.find("round 2") != std::string::npos) ++restarted_plans;
+    } else {
+      // Without a plan only when a round gathered fewer than two cells (the front door then
+      // falls back to pair merging or the scale planner).
+      EXPECT_EQ(f.stop_reason, StopReason::DiedOut) << f.note;
+      ++no_plan;
+    }
+  }
+  EXPECT_GT(stalls, 10u);
+  EXPECT_GT(restarted_plans, 5u);
+  EXPECT_LT(no_plan, 30u);
 }
 
 TEST(PlanShortening, RandomCollectingPlansStayCollecting) {

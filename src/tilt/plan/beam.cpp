@@ -412,6 +412,28 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
                " sets expanded)");
   };
   std::size_t best_cover = 0;  // most start cells covered by a kept set so far
+  // Where that set was kept (level, index).
+  std::size_t best_level = 0, best_index = 0;
+  // The best score of a kept set so far and the depth where it was reached (stall_depths).
+  double best_score = -1;
+  std::size_t improved_at = 0;
+  // The word of the set kept at levels[level][index]: its letters from the deepest step up.
+  const auto word_of = [&](std::size_t level, std::size_t idx) {
+    Plan plan;
+    for (std::size_t l = level + 1; l-- > 0;) {
+      plan.push_back(static_cast<Direction>(levels[l][idx].letter));
+      idx = levels[l][idx].parent;
+    }
+    return plan;
+  };
+  // A search ending without a plan (died out, stalled, max_depth) leaves the best set's word.
+  const auto give_up = [&](std::string_view note) {
+    if (options.partial && best_cover > 0) {
+      options.partial->word = word_of(best_level, best_index);
+      options.partial->covered = best_cover;
+    }
+    return finish(Status::LimitReached, StopReason::DiedOut, note);
+  };
   const auto show = [&](std::size_t depth) {
     if (!options.progress) return;
     ProgressState st;
@@ -508,7 +530,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
                                                       (next.capacity() + cur.capacity()) * 8 >> 20);
       return finish(Status::Found, StopReason::None, "");
     }
-    if (made == 0) return finish(Status::LimitReached, StopReason::DiedOut, "the beam died out (every preimage empty or unchanged)");
+    if (made == 0) return give_up("the beam died out (every preimage empty or unchanged)");
     // Selecting and copying the kept sets moves width x grid/8 bytes: not after the deadline.
     if (halted()) return finish(Status::LimitReached, halt_reason(), stopped_at(depth, cur_count));
     // Keep the best `width`: largest |P| + cover_weight * |P & start|, then most covered, then first made.
@@ -546,13 +568,80 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       cur_span[i] = now;
     }
     cur_count = order.size();
-    for (auto i : order) best_cover = std::max(best_cover, covered[i]);
+    for (std::size_t i = 0; i < order.size(); ++i)
+      if (covered[order[i]] > best_cover) {
+        best_cover = covered[order[i]];
+        best_level = levels.size();
+        best_index = i;
+      }
+    if (const double top = static_cast<double>(sizes[order[0]]) + wgt * static_cast<double>(covered[order[0]]);
+        top > best_score) {
+      best_score = top;
+      improved_at = depth;
+    }
     levels.push_back(std::move(kept));
+    if (options.stall_depths && depth - improved_at >= std::max(options.stall_depths, improved_at / 4))
+      return give_up("the beam stalled: no kept set scored higher for " + std::to_string(depth - improved_at) +
+                     " depths (the best covers " + std::to_string(best_cover) + " of the " + std::to_string(need) +
+                     " start cells)");
     result.peak_memory_mb = std::max<std::uint64_t>(
         result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + levels.size() * width * sizeof(Link)) >> 20);
   }
-  return finish(Status::LimitReached, StopReason::DiedOut, "depth limit reached");
+  return give_up("depth limit reached");
 }
+
+namespace {
+
+// The fast heuristic stops a beam whose best cover has not grown for this many depths (or a
+// quarter of the depth where it last grew): on the leaf, leafBWbig, maze512 and vascular
+// 256/512 the longest such run of a successful beam is 1-6 depths.
+constexpr std::size_t fast_stall_depths = 64;
+
+// The fast heuristic's beam with restarts: a beam that stalls or dies out leaves the word
+// of its best set (BeamPartial); applied forwards, that word gathers the start cells the
+// set covers on one cell, and a new beam starts from the configuration reached — until a
+// beam finds a plan (the words before it are its prefix) or a round gathers fewer than two
+// cells. Every round removes at least one occupied cell, so it ends.
+PlanResult restarting_beam(const Engine& engine, const Bitset& start, const Limits& limits, const BeamOptions& options) {
+  const Deadline clock(0);
+  Bitset config = start;
+  Plan prefix;
+  std::string rounds;
+  std::uint64_t nodes = 0, peak = 0;
+  for (std::size_t round = 1;; ++round) {
+    Limits l = limits;
+    if (limits.max_seconds > 0) l.max_seconds = std::max(0.01, limits.max_seconds - clock.elapsed());
+    if (limits.max_nodes) l.max_nodes = limits.max_nodes > nodes ? limits.max_nodes - nodes : 1;
+    if (limits.max_horizon) l.max_horizon = limits.max_horizon > prefix.size() ? limits.max_horizon - static_cast<std::uint32_t>(prefix.size()) : 1;
+    BeamPartial part;
+    BeamOptions o = options;
+    if (!o.stall_depths) o.stall_depths = fast_stall_depths;
+    o.partial = &part;
+    PlanResult r = beam_collect(engine, config, l, o);
+    nodes += r.nodes_expanded;
+    peak = std::max(peak, r.peak_memory_mb);
+    const bool again = !r.has_plan && r.status == Status::LimitReached && r.stop_reason == StopReason::DiedOut &&
+                       part.covered >= 2 && !(limits.max_seconds > 0 && clock.elapsed() >= limits.max_seconds);
+    if (!again) {
+      if (r.has_plan) r.plan.insert(r.plan.begin(), prefix.begin(), prefix.end());
+      r.nodes_expanded = nodes;
+      r.peak_memory_mb = peak;
+      if (round > 1) r.note = rounds + "; round " + std::to_string(round) + ": " + (r.has_plan ? "plan found" : r.note);
+      r.seconds = clock.elapsed();
+      return r;
+    }
+    const std::size_t before = config.count();
+    engine.apply(config, part.word);
+    const std::size_t after = config.count();
+    if (after + part.covered > before + 1) throw std::logic_error("beam_collect: the best set's word does not gather its cells");
+    prefix.insert(prefix.end(), part.word.begin(), part.word.end());
+    rounds += (rounds.empty() ? "" : "; ") + ("round " + std::to_string(round) + ": " + r.note + "; its best set's word (" +
+                                               std::to_string(part.word.size()) + " moves) applied: " +
+                                               std::to_string(before) + " -> " + std::to_string(after) + " cells");
+  }
+}
+
+}  // namespace
 
 std::size_t greedy_width(const World& world) {
   const auto words = std::max<std::size_t>(1, (static_cast<std::size_t>(world.grid_size()) + 63) / 64);
@@ -602,7 +691,8 @@ PlanResult beam_collect_shortened(const Engine& engine, const Bitset& start, con
     r = std::move(quick);
   } else {
     // With a fallback in hand, keep a tenth of the time for post-optimising it.
-    r = beam_collect(engine, start, until(quick.has_plan ? 0.9 : 1.0), options);
+    r = narrow ? restarting_beam(engine, start, until(1.0), options)
+               : beam_collect(engine, start, until(quick.has_plan ? 0.9 : 1.0), options);
     r.nodes_expanded += quick.nodes_expanded;
     r.peak_memory_mb = std::max(r.peak_memory_mb, quick.peak_memory_mb);
     if (quick.has_plan && (!r.has_plan || quick.plan.size() < r.plan.size())) {

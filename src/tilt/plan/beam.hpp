@@ -27,6 +27,14 @@
 
 namespace tilt::plan {
 
+/// What a beam that ends without a plan leaves behind (BeamOptions::partial): the word of
+/// the kept set that covered the most start cells. That set is the preimage of one cell
+/// under `word`, so applying `word` forwards gathers those `covered` start cells on one cell.
+struct BeamPartial {
+  Plan word;
+  std::size_t covered = 0;
+};
+
 /// Options of beam_collect().
 struct BeamOptions {
   std::size_t width = 1000;          ///< sets kept per depth
@@ -44,6 +52,15 @@ struct BeamOptions {
   std::optional<bool> fast;
   /// Polled wherever the clock is read: once true, the search stops as at a time limit.
   const std::atomic<bool>* stop = nullptr;
+  /// Stop (LimitReached, DiedOut, "stalled") once no kept set has covered more start cells
+  /// than the best so far for max(stall_depths, depth of that best / 4) depths; 0: never.
+  /// The beam can reach a plateau it never leaves (vascular(1024): from depth ~20,000 its
+  /// 12 sets all hold 247,468 of the 247,747 cells, each preimage the same size or smaller,
+  /// until the depth limit ~10^6 depths and 455 s later).
+  std::size_t stall_depths = 0;
+  /// When set and the search ends without a plan because it died out, stalled or reached
+  /// max_depth: receives the word of the best kept set (BeamPartial).
+  BeamPartial* partial = nullptr;
 };
 
 /// Backward beam search (see above) for small particles, discrete or maximal moves.

@@ -289,9 +289,23 @@ PlanResult run_small_greedy(const Run& run, std::string& note) {
   }
   const Limits l = run.budget.stage();
   PlanResult r = staged(run.greedy_backward(l), run.budget, l);
-  // The backward search can die out (maximal moves); pair merging decides collectability.
-  if (!r.has_plan && r.status == Status::LimitReached && r.stop_reason == StopReason::DiedOut && !q.cell &&
-      q.strategy.empty() && !run.budget.expired()) {
+  // The backward search can die out (maximal moves, or every restart gathering fewer than
+  // two cells). Discrete moves on a world too large for a pair table: the scale planner's
+  // merge and CollectAB steps, linear in the world, which always end with a plan here
+  // (dispatch checked that the particles share one component; Theorem 1). Otherwise pair
+  // merging, which also decides collectability.
+  const bool died = !r.has_plan && r.status == Status::LimitReached && r.stop_reason == StopReason::DiedOut && !q.cell &&
+                    q.strategy.empty() && !run.budget.expired();
+  if (died && !run.model.maximal() && run.world.free_count() > pair_bound_cells) {
+    note = "the backward search died out; fell back to the scale planner's merge and CollectAB steps";
+    const Limits rest = run.budget.stage();
+    ScaleOptions so;
+    so.endgame_width = 0;
+    PlanResult e = staged(scale_collect(run.engine, run.start, without_horizon(rest), so), run.budget, rest);
+    carry_bounds(e, r);
+    e.nodes_expanded += r.nodes_expanded;
+    r = std::move(e);
+  } else if (died) {
     note = "the backward search died out; fell back to Eppstein's greedy";
     const Limits rest = run.budget.stage();
     PlanResult e = staged(run.pair_greedy(rest, GreedyRule::Eppstein), run.budget, rest);
