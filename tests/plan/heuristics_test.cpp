@@ -342,13 +342,14 @@ TEST(BeamSpans, WideGridsCollectUnderBothMoveKinds) {
 
 // A beam that stalls (no kept set scores higher for stall_depths depths) stops with the
 // word of its best set; the fast heuristic applies that word forwards and starts a new beam
-// (beam_collect_shortened, restarts). Width 1 on tiny worlds stalls often. Checked against
+// (beam_collect_shortened, restarts; with few cells left under discrete moves the scale
+// planner's steps finish instead). Width 1 on tiny worlds stalls often. Checked against
 // the independent reference simulator and the BFS optimum: the word gathers the cells the
 // set covers (at most start - covered + 1 cells remain), every plan of the restarted
 // heuristic collects and is never shorter than the optimum, and one without a plan says it
 // died out.
 TEST(BeamStall, BestWordGathersItsCellsAndRestartsCollect) {
-  std::size_t stalls = 0, restarted_plans = 0, no_plan = 0;
+  std::size_t stalls = 0, restarted_plans = 0, scale_finished = 0, no_plan = 0;
   for (std::uint64_t seed = 1; seed <= 120; ++seed) {
     const Model& model = seed % 3 == 0 ? small_maximal : small_discrete;
     SCOPED_TRACE("seed " + std::to_string(seed) + " model " + std::string(to_string(model.move)));
@@ -385,6 +386,7 @@ TEST(BeamStall, BestWordGathersItsCellsAndRestartsCollect) {
       ASSERT_TRUE(best);
       EXPECT_GE(f.plan.size(), *best);
       if (f.note.find("round 2") != std::string::npos) ++restarted_plans;
+      if (f.note.find("scale planner's steps") != std::string::npos) ++scale_finished;
     } else {
       // Without a plan only when a round gathered fewer than two cells (the front door then
       // falls back to pair merging or the scale planner).
@@ -394,6 +396,8 @@ TEST(BeamStall, BestWordGathersItsCellsAndRestartsCollect) {
   }
   EXPECT_GT(stalls, 10u);
   EXPECT_GT(restarted_plans, 5u);
+  EXPECT_GT(scale_finished, 2u);                   // few cells left (discrete moves)
+  EXPECT_GT(restarted_plans, scale_finished);      // a new beam (maximal moves)
   EXPECT_LT(no_plan, 30u);
 }
 

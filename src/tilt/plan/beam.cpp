@@ -14,6 +14,7 @@
 #include "tilt/plan/fast_popcount.hpp"
 #include "tilt/plan/merge_words.hpp"
 #include "tilt/plan/plan_shortening.hpp"
+#include "tilt/plan/scale_planner.hpp"
 
 namespace tilt::plan {
 namespace {
@@ -580,7 +581,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       improved_at = depth;
     }
     levels.push_back(std::move(kept));
-    if (options.stall_depths && depth - improved_at >= std::max(options.stall_depths, improved_at / 4))
+    if (options.stall_depths && depth - improved_at >= std::max(options.stall_depths, improved_at / 16))
       return give_up("the beam stalled: no kept set scored higher for " + std::to_string(depth - improved_at) +
                      " depths (the best covers " + std::to_string(best_cover) + " of the " + std::to_string(need) +
                      " start cells)");
@@ -592,16 +593,23 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
 
 namespace {
 
-// The fast heuristic stops a beam whose best cover has not grown for this many depths (or a
-// quarter of the depth where it last grew): on the leaf, leafBWbig, maze512 and vascular
-// 256/512 the longest such run of a successful beam is 1-6 depths.
+// The fast heuristic stops a beam whose best score has not grown for this many depths (or a
+// sixteenth of the depth where it last grew): on the leaf, leafBWbig, maze512, den312d and
+// vascular 256/512 the longest such run of a successful beam is 0-6 depths.
 constexpr std::size_t fast_stall_depths = 64;
+// After a stall, at most this many cells are merged by the scale planner's steps instead of
+// a new beam. vascular(1024): the stall leaves 2 cells 1,152 depths later; a new beam
+// merged them in 11,812 moves (18,240 after post-optimisation, 22.4 CPU s), CollectAB in
+// 3 rounds of 1,175 moves (16,352, 18.9 CPU s).
+constexpr std::size_t few_cells = 64;
 
 // The fast heuristic's beam with restarts: a beam that stalls or dies out leaves the word
 // of its best set (BeamPartial); applied forwards, that word gathers the start cells the
 // set covers on one cell, and a new beam starts from the configuration reached — until a
 // beam finds a plan (the words before it are its prefix) or a round gathers fewer than two
-// cells. Every round removes at least one occupied cell, so it ends.
+// cells. Every round removes at least one occupied cell, so it ends. When at most
+// few_cells cells are left (discrete moves, no requested cell) scale_collect's merge and
+// CollectAB steps finish instead (linear work per round; Theorem 1: they always do).
 PlanResult restarting_beam(const Engine& engine, const Bitset& start, const Limits& limits, const BeamOptions& options) {
   const Deadline clock(0);
   Bitset config = start;
@@ -613,6 +621,21 @@ PlanResult restarting_beam(const Engine& engine, const Bitset& start, const Limi
     if (limits.max_seconds > 0) l.max_seconds = std::max(0.01, limits.max_seconds - clock.elapsed());
     if (limits.max_nodes) l.max_nodes = limits.max_nodes > nodes ? limits.max_nodes - nodes : 1;
     if (limits.max_horizon) l.max_horizon = limits.max_horizon > prefix.size() ? limits.max_horizon - static_cast<std::uint32_t>(prefix.size()) : 1;
+    if (round > 1 && config.count() <= few_cells && !options.cell && !engine.model().maximal()) {
+      // Few cells left after a stall: the scale planner's merge and CollectAB steps.
+      ScaleOptions so;
+      so.endgame_width = 0;
+      so.shorten = false;
+      so.lower_bound = false;
+      PlanResult r = scale_collect(engine, config, l, so);
+      if (r.has_plan) r.plan.insert(r.plan.begin(), prefix.begin(), prefix.end());
+      r.note = rounds + "; round " + std::to_string(round) + ": the scale planner's steps, " + r.note;
+      r.nodes_expanded += nodes;
+      r.peak_memory_mb = std::max(peak, r.peak_memory_mb);
+      r.seconds = clock.elapsed();
+      r.algorithm = "beam";
+      return r;
+    }
     BeamPartial part;
     BeamOptions o = options;
     if (!o.stall_depths) o.stall_depths = fast_stall_depths;

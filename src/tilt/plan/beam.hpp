@@ -52,8 +52,8 @@ struct BeamOptions {
   std::optional<bool> fast;
   /// Polled wherever the clock is read: once true, the search stops as at a time limit.
   const std::atomic<bool>* stop = nullptr;
-  /// Stop (LimitReached, DiedOut, "stalled") once no kept set has covered more start cells
-  /// than the best so far for max(stall_depths, depth of that best / 4) depths; 0: never.
+  /// Stop (LimitReached, DiedOut, "stalled") once no kept set has scored higher
+  /// than the best so far for max(stall_depths, depth of that best / 16) depths; 0: never.
   /// The beam can reach a plateau it never leaves (vascular(1024): from depth ~20,000 its
   /// 12 sets all hold 247,468 of the 247,747 cells, each preimage the same size or smaller,
   /// until the depth limit ~10^6 depths and 455 s later).
@@ -89,7 +89,11 @@ inline constexpr std::size_t thorough_beam_width = 3000;
 
 /// beam_collect followed by shorten_plan (skipped when options.cell is set); the limits
 /// cover the whole run. The fast heuristic (BeamOptions::fast): algorithm "greedy",
-/// strategy "backward", a light post-optimisation (window 96, 2 passes, segments up to 3).
+/// strategy "backward", restarts (a beam that stalls — stall_depths 64 unless set — or dies
+/// out leaves its best set's word, which is applied forwards before a new beam starts from
+/// the configuration reached; at most 64 cells left under discrete moves: scale_collect's
+/// merge and CollectAB steps finish), a light post-optimisation (window 96, 2 passes,
+/// segments up to 3).
 /// The thorough one ("beam"): first the width-greedy_beam_width beam, whose plan is the
 /// fallback (used when a limit stops the wide search, which then gets 90 % of the time
 /// left, or when it is shorter), then the wide beam and the full post-optimisation. Under
