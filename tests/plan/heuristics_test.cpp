@@ -430,6 +430,11 @@ TEST(PlanShortening, RandomCollectingPlansStayCollecting) {
     const bool collects = e.collected(end);
     const auto s = plan::shorten_plan(e, e.start(), noisy, Limits{});
     EXPECT_LE(s.size(), noisy.size());
+    // Freeing the configurations behind the trial position (a budget of 0 bytes: always)
+    // proves the same deletions.
+    plan::ShortenOptions lean;
+    lean.max_prefix_bytes = 0;
+    EXPECT_EQ(plan::shorten_plan(e, e.start(), noisy, Limits{}, lean), s);
     if (collects) {
       Goal g;
       EXPECT_TRUE(checkers::validate(w, model, s, g).ok) << to_string(noisy) << " -> " << to_string(s);

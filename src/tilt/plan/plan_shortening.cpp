@@ -132,6 +132,8 @@ class Config {
       cells_ = to_cells(b);
   }
   std::size_t size() const { return count_; }
+  /// Bytes held (the bitset's words or the list's cells).
+  std::size_t bytes() const { return bits_.word_count() * 8 + cells_.capacity() * sizeof(std::int32_t); }
   /// Rough cost of one step, for the deadline watch.
   std::size_t work() const { return dense_ ? bits_.word_count() : count_; }
   /// Applies one command; switches to the list form once sparse.
@@ -292,10 +294,21 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
   // the 10^5-cell worlds — for the same configurations.
   std::size_t built = 0;
   Membership member(start.size(), options.max_segment + options.window + 2);
+  // Bytes the configurations hold. Above options.max_prefix_bytes the ones behind the trial
+  // position are freed (a trial never reads them) and every pass rebuilds them from the
+  // start: the same plan, one more replay per pass.
+  std::size_t held = 0;
+  bool free_behind = false;
+  const auto put = [&](std::size_t j, Config c) {
+    held -= prefix[j].bytes();
+    prefix[j] = std::move(c);
+    held += prefix[j].bytes();
+  };
   const auto rebuild_from = [&](std::size_t i) {
     member.forget_after(i);
+    for (std::size_t j = plan.size() + 1; j < prefix.size(); ++j) held -= prefix[j].bytes();
     prefix.resize(plan.size() + 1);
-    if (i == 0) prefix[0] = Config(start, may_be_dense);
+    if (i == 0) put(0, Config(start, may_be_dense));
     built = std::min(built, i + 1);
     built = std::max<std::size_t>(built, 1);
   };
@@ -304,8 +317,9 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
   const auto ensure = [&](std::size_t k) {
     for (; built <= k; ++built) {
       if (watch.tick(prefix[built - 1].work())) return false;
-      prefix[built] = prefix[built - 1];
-      prefix[built].step(engine, plan[built - 1], scratch);
+      Config c = prefix[built - 1];
+      c.step(engine, plan[built - 1], scratch);
+      put(built, std::move(c));
     }
     return true;
   };
@@ -314,10 +328,19 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
   Config t;
   for (std::size_t pass = 0; pass < options.max_passes; ++pass) {
     ++report.passes;
+    if (free_behind && pass > 0) {
+      rebuild_from(0);  // prefix[0] was freed: rebuilt, and the rest lazily from it
+    }
     bool improved = false;
     for (std::size_t i = 0; i < plan.size(); ++i) {
       if (watch.expired()) return plan;
       if ((i & 15) == 0) show(options, pass, i, plan.size());
+      // Trials from here on read prefix[i] and later only.
+      if (!free_behind && held > options.max_prefix_bytes) {
+        free_behind = true;
+        for (std::size_t j = 0; j < i; ++j) put(j, Config());
+      }
+      if (free_behind && i > 0) put(i - 1, Config());
       // A trial at i reads prefix[i] .. prefix[i + max_segment + window] at most.
       if (!ensure(std::min(plan.size(), i + options.max_segment + options.window))) return plan;
       for (std::size_t len = std::min(options.max_segment, plan.size() - i); len >= 1; --len) {

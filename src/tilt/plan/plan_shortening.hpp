@@ -30,6 +30,10 @@ struct ShortenOptions {
   /// dense configuration counts its words), so long plans over big swarms do not pay the
   /// whole window at every position (0 = no limit).
   std::size_t max_trial_work = 0;
+  /// Small particles: once the configurations of the plan's steps hold more than this many
+  /// bytes, those behind the trial position are freed and each pass rebuilds them (same
+  /// result; the whole plan's cell lists took ~0.9 GB on vascular(2048), ~100 MB on leafBWbig).
+  std::size_t max_prefix_bytes = std::size_t{256} << 20;
   const analysis::PairGraph* pairs = nullptr;  ///< enables the two-cell tail replacement
   Progress* progress = nullptr;  ///< optional live line: pass, position, current length
   /// Polled with the clock: once true, it stops as at a time limit (stopped_by_limit).
