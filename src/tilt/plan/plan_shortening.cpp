@@ -317,9 +317,10 @@ Plan shorten_small(const Engine& engine, const Bitset& start, Plan plan, const S
   const auto ensure = [&](std::size_t k) {
     for (; built <= k; ++built) {
       if (watch.tick(prefix[built - 1].work())) return false;
-      Config c = prefix[built - 1];
-      c.step(engine, plan[built - 1], scratch);
-      put(built, std::move(c));
+      held -= prefix[built].bytes();
+      prefix[built] = prefix[built - 1];  // into the old storage: no allocation per step
+      prefix[built].step(engine, plan[built - 1], scratch);
+      held += prefix[built].bytes();
     }
     return true;
   };
