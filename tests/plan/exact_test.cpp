@@ -243,6 +243,81 @@ TEST(ExactSearch, FourthListsAgreeWithTheQuadrupleTable) {
             -1);
 }
 
+// The merge distance of every set of at most four cells by a fixpoint over those sets
+// (D(S) = 1 + min over commands of D(image), D(one cell) = 0), with images from the
+// reference simulator; keys are sorted grid cells. 255 = never merges.
+std::map<std::vector<std::int32_t>, int> small_set_distances(const World& world, const Model& model) {
+  const auto& free = world.free_cells();
+  std::vector<std::vector<std::int32_t>> sets;
+  const auto n = static_cast<std::int32_t>(free.size());
+  for (std::int32_t a = 0; a < n; ++a) {
+    sets.push_back({free[a]});
+    for (std::int32_t b = a + 1; b < n; ++b) {
+      sets.push_back({free[a], free[b]});
+      for (std::int32_t c = b + 1; c < n; ++c) {
+        sets.push_back({free[a], free[b], free[c]});
+        for (std::int32_t d = c + 1; d < n; ++d) sets.push_back({free[a], free[b], free[c], free[d]});
+      }
+    }
+  }
+  for (auto& s : sets) std::sort(s.begin(), s.end());
+  std::map<std::vector<std::int32_t>, std::vector<std::vector<std::int32_t>>> images;
+  for (const auto& s : sets)
+    for (auto dir : world.directions()) {
+      Config c;
+      for (auto g : s) c.insert(world.cell(g));
+      std::vector<std::int32_t> img;
+      for (const auto& x : ref_step(world, model, c, dir)) img.push_back(world.index(x));
+      std::sort(img.begin(), img.end());
+      images[s].push_back(img);
+    }
+  std::map<std::vector<std::int32_t>, int> dist;
+  for (const auto& s : sets) dist[s] = s.size() == 1 ? 0 : 255;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& s : sets)
+      for (const auto& img : images[s]) {
+        const int v = dist.at(img);
+        if (v < 255 && v + 1 < dist[s]) {
+          dist[s] = v + 1;
+          changed = true;
+        }
+      }
+  }
+  return dist;
+}
+
+TEST(ExactSearch, QuadrupleTableMatchesAFixpointOverSmallSets) {
+  // The table built level by level on the build threads (a level found by scanning the
+  // table, entries lowered by compare-and-swap) against the plain fixpoint, entry by entry.
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const World w = generate::random_polyomino(seed <= 2 ? 14 : 18, seed);
+    for (auto mk : {MoveKind::Discrete, MoveKind::Maximal}) {
+      const Model model{mk, ParticleSize::Small, false};
+      const auto table = plan::detail::quadruple_table(Engine(w, model));
+      ASSERT_FALSE(table.empty());
+      const auto dist = small_set_distances(w, model);
+      const auto& free = w.free_cells();
+      const auto n = static_cast<std::int32_t>(free.size());
+      std::size_t idx = 0;
+      long errors = 0;
+      for (std::int32_t l = 3; l < n; ++l)
+        for (std::int32_t k = 2; k < l; ++k)
+          for (std::int32_t j = 1; j < k; ++j)
+            for (std::int32_t i = 0; i < j; ++i, ++idx) {
+              std::vector<std::int32_t> key = {free[i], free[j], free[k], free[l]};
+              std::sort(key.begin(), key.end());
+              if (table.at(idx) != dist.at(key)) ++errors;
+            }
+      EXPECT_EQ(idx, table.size());
+      EXPECT_EQ(errors, 0) << "seed " << seed << (mk == MoveKind::Discrete ? " discrete" : " maximal");
+      checked += static_cast<int>(idx);
+    }
+  }
+  EXPECT_GT(checked, 5000);
+}
+
 TEST(ExactSearch, MatchesBruteForceWithoutAxisBounds) {
   // The plain merge-distance bounds alone (the axis letter counts are on everywhere else).
   const Case cs = discrete_full(60, 5);

@@ -31,7 +31,7 @@ struct ExactOptions {
   /// width guided by the search's bounds (0 = none).
   std::size_t forward_beam_width = 1000;
   /// Small particles: also tabulate quadruple merge distances (a stronger lower bound)
-  /// when the table fits half the memory limit (n <= 317 free cells).
+  /// when the table fits half the memory limit (n <= 404 free cells).
   bool quadruples = true;
   /// Nodes expanded with the triple bound before the quadruple table is built and the
   /// search restarts with it; 0 builds it first. Unset: max(10000, C(n,4)/2000) (a

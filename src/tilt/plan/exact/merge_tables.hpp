@@ -83,26 +83,30 @@ struct alignas(128) Fourths {
 };
 static_assert(sizeof(Fourths) == 128);
 
-// Largest quadruple table (entries = bytes): n <= 317 free cells, built in tens of seconds.
-constexpr std::uint64_t max_quadruples = 400'000'000;
+// Largest quadruple table (entries = bytes): n <= 404 free cells. The build holds only the
+// table (it finds each BFS level by scanning the table), so 300 cells take 330 MB and 400
+// cells 1.05 GB.
+constexpr std::uint64_t max_quadruples = 1'100'000'000;
 
-// Quadruple merge distances (same encoding as triples), index b4[l] + tri3(k) + tri2(j) + i,
-// with the fourth-cell lists.
+// Quadruple merge distances (same encoding as triples), one byte per quadruple at index
+// b4[l] + tri3(k) + tri2(j) + i, with the fourth-cell lists. The bytes are stored in 64-bit
+// words: the build's threads update them by compare-and-swap on whole words.
 struct Quadruples {
-  HugeVector<std::uint8_t> table;
+  HugeVector<std::uint64_t> words;
   std::vector<std::uint64_t> b4;
   bool built = false;
   bool saturated = false;
   HugeVector<Fourths> fourths;
 
+  const std::uint8_t* table() const { return reinterpret_cast<const std::uint8_t*>(words.data()); }
   std::uint32_t q4(std::int32_t a, std::int32_t b, std::int32_t c, std::int32_t d) const {  // distinct
     if (a > b) std::swap(a, b);
     if (c > d) std::swap(c, d);
     if (a > c) std::swap(a, c);
     if (b > d) std::swap(b, d);
     if (b > c) std::swap(b, c);
-    return table[b4[static_cast<std::size_t>(d)] + tri3(static_cast<std::uint64_t>(c)) +
-                 tri2(static_cast<std::uint64_t>(b)) + static_cast<std::size_t>(a)];
+    return table()[b4[static_cast<std::size_t>(d)] + tri3(static_cast<std::uint64_t>(c)) +
+                   tri2(static_cast<std::uint64_t>(b)) + static_cast<std::size_t>(a)];
   }
   const Fourths& fourths_of(const std::int32_t* t) const {  // t[0] < t[1] < t[2]
     return fourths[tri3(static_cast<std::uint64_t>(t[2])) + tri2(static_cast<std::uint64_t>(t[1])) +
@@ -110,7 +114,7 @@ struct Quadruples {
   }
   std::uint32_t dead() const { return saturated ? 256 : 255; }  // values at or above never merge
   std::uint64_t memory_bytes() const {
-    return table.capacity() + b4.capacity() * 8 + fourths.capacity() * sizeof(Fourths);
+    return words.capacity() * 8 + b4.capacity() * 8 + fourths.capacity() * sizeof(Fourths);
   }
 };
 

@@ -1,7 +1,9 @@
 // The quadruple merge-distance table and the fourth-cell lists (see merge_tables.hpp),
 // built on up to four threads.
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <bit>
 #include <thread>
 
 #include "tilt/plan/exact/merge_tables.hpp"
@@ -57,56 +59,51 @@ class BuildDeadline {
   std::atomic<bool> late_{false};
 };
 
-using Buckets = std::vector<std::vector<std::uint64_t>>;
-
-std::uint64_t bytes_of(const Buckets& lists) {
-  std::uint64_t b = 0;
-  for (const auto& v : lists) b += v.capacity() * 8;
-  return b;
-}
-std::uint64_t pack4(std::uint64_t i, std::uint64_t j, std::uint64_t k, std::uint64_t l) {
-  return i | (j << 16) | (k << 32) | (l << 48);
-}
-void unpack4(std::uint64_t pk, std::int32_t* y) {
-  for (int x = 0; x < 4; ++x) y[x] = static_cast<std::int32_t>((pk >> (16 * x)) & 0xFFFF);
+// The byte of entry `index` inside its 64-bit word.
+constexpr unsigned byte_shift(std::size_t index) {
+  return std::endian::native == std::endian::little ? 8u * (index & 7) : 8u * (7 - (index & 7));
 }
 
 // One build of the quadruple table (see build_quads): the seeds, then one BFS level at a
-// time, each split over the build threads.
+// time, each split over the build threads. A level is not kept in a list: its entries are
+// found by scanning the table for their value, so the build holds nothing but the table
+// (the lists of the levels took about 10 bytes per quadruple, ten times the table).
 class QuadBuild {
  public:
   QuadBuild(const Automaton& A, Tables& T, const Deadline& clock, double seconds, std::uint64_t& held)
       : A_(A), T_(T), Q_(T.quad), deadline_(clock, seconds), held_(held), base_(held_bytes(A, T)),
-        threads_(build_threads()), next_local_(threads_) {}
+        threads_(build_threads()) {}
 
   // Whether the table was completed (else it is dropped).
   bool run() {
     const auto n = static_cast<std::uint64_t>(A_.n);
     Q_.b4.resize(n + 1);
     for (std::uint64_t k = 0; k <= n; ++k) Q_.b4[k] = k >= 4 ? k * (k - 1) * (k - 2) * (k - 3) / 24 : 0;
-    Q_.table.assign(n * (n - 1) * (n - 2) * (n - 3) / 24, 255);
-    Buckets bucket = seed();
-    if (deadline_.past()) return drop();
+    Q_.words.assign((Q_.b4[n] + 7) / 8, ~std::uint64_t{0});  // every entry (and the padding) 255
+    held_ = std::max(held_, base_ + Q_.words.capacity() * 8);
+    seed();
     for (std::uint32_t d = 1; d < 254; ++d) {
       if (deadline_.past()) return drop();
-      level(bucket, d);
-      if (deadline_.past()) return drop();
-      std::vector<std::uint64_t>().swap(bucket[d]);
+      std::uint64_t left = 0;  // entries at d or above that are still to be expanded
+      for (std::uint32_t e = d; e < 254; ++e) left += count_[e];
+      if (left == 0) break;
+      if (count_[d]) level(d);
     }
-    if (!bucket[254].empty()) {
+    if (deadline_.past()) return drop();
+    if (count_[254]) {
       Q_.saturated = true;
-      for (auto& v : Q_.table)
-        if (v == 255) v = 254;
+      auto* bytes = reinterpret_cast<std::uint8_t*>(Q_.words.data());
+      for (std::uint64_t x = 0; x < Q_.b4[n]; ++x)
+        if (bytes[x] == 255) bytes[x] = 254;
     }
     return Q_.built = true;
   }
 
  private:
   bool drop() {
-    decltype(Q_.table)().swap(Q_.table);
+    decltype(Q_.words)().swap(Q_.words);
     return false;
   }
-  void note_held(std::uint64_t list_bytes) { held_ = std::max(held_, base_ + Q_.table.capacity() + list_bytes); }
   std::size_t index(const std::int32_t* y) const {  // y ascending
     return Q_.b4[static_cast<std::size_t>(y[3])] + tri3(static_cast<std::uint64_t>(y[2])) +
            tri2(static_cast<std::uint64_t>(y[1])) + static_cast<std::size_t>(y[0]);
@@ -134,10 +131,12 @@ class QuadBuild {
     return best;
   }
   // Seeds: thread t takes the largest cells l with l % threads == t (interleaved, so the
-  // slices are about equal), each into its own buckets; then merged.
-  Buckets seed() {
-    std::vector<Buckets> local(threads_, Buckets(256));
+  // slices are about equal) and writes only their entries; the counts per value are summed.
+  void seed() {
+    std::vector<std::array<std::uint64_t, 256>> local(threads_);
+    auto* bytes = reinterpret_cast<std::uint8_t*>(Q_.words.data());
     run_build_threads(threads_, [&](unsigned t) {
+      local[t].fill(0);
       for (std::int32_t l = 3 + static_cast<std::int32_t>(t); l < A_.n; l += static_cast<std::int32_t>(threads_)) {
         std::size_t idx = Q_.b4[static_cast<std::size_t>(l)];
         for (std::int32_t k = 2; k < l; ++k) {
@@ -147,83 +146,112 @@ class QuadBuild {
               std::uint32_t best = seed_value(i, j, k, l);
               if (best >= inf16) continue;
               if (best > 254) best = 254;
-              Q_.table[idx] = static_cast<std::uint8_t>(best);
-              local[t][best].push_back(pack4(i, j, k, l));
+              bytes[idx] = static_cast<std::uint8_t>(best);
+              ++local[t][best];
             }
         }
       }
     });
-    std::uint64_t b = 0;
-    for (const auto& lb : local) b += bytes_of(lb);
-    note_held(b);
-    Buckets bucket(256);
-    if (deadline_.stopped()) return bucket;
-    for (auto& lb : local)
-      for (std::size_t d = 0; d < 256; ++d) {
-        bucket[d].insert(bucket[d].end(), lb[d].begin(), lb[d].end());
-        std::vector<std::uint64_t>().swap(lb[d]);
-      }
-    return bucket;
+    for (const auto& c : local)
+      for (std::size_t d = 0; d < 256; ++d) count_[d] += c[d];
   }
-  // The preimages of the entries of bucket[d] that are still at d go to bucket[d + 1].
-  void level(Buckets& bucket, std::uint32_t d) {
-    const auto& cur = bucket[d];
-    const std::size_t per = (cur.size() + threads_ - 1) / threads_;
+  // Level d: every entry at d lowers its preimages above d + 1 to d + 1. Thread t scans the
+  // blocks of the largest cells l with l % threads == t.
+  void level(std::uint32_t d) {
+    std::vector<std::uint64_t> lowered(threads_, 0);
     run_build_threads(threads_, [&](unsigned t) {
-      const std::size_t lo = std::min(cur.size(), t * per), hi = std::min(cur.size(), lo + per);
-      level_slice(cur, lo, hi, d, next_local_[t]);
-    });
-    note_held(bytes_of(bucket) + bytes_of(next_local_));
-    if (deadline_.stopped()) return;
-    for (auto& v : next_local_) {
-      bucket[d + 1].insert(bucket[d + 1].end(), v.begin(), v.end());
-      v.clear();
-    }
-  }
-  // Chunks with software prefetching: the table is far larger than the caches and every
-  // step is a random access, so the loads of a chunk are issued together. The updates
-  // are relaxed atomic byte stores (two threads lowering the same entry both write d + 1,
-  // at worst queueing it twice).
-  void level_slice(const std::vector<std::uint64_t>& cur, std::size_t lo, std::size_t hi, std::uint32_t d,
-                   std::vector<std::uint64_t>& out) {
-    constexpr std::size_t chunk = 64;
-    const auto n = static_cast<std::size_t>(A_.n);
-    std::vector<std::pair<std::size_t, std::uint64_t>> pending;
-    std::size_t own[chunk];
-    for (std::size_t e0 = lo; e0 < hi; e0 += chunk) {
-      if (deadline_.past()) return;
-      const std::size_t e1 = std::min(hi, e0 + chunk);
-      for (std::size_t e = e0; e < e1; ++e) {
-        std::int32_t y[4];
-        unpack4(cur[e], y);
-        own[e - e0] = index(y);
-        __builtin_prefetch(Q_.table.data() + own[e - e0]);
+      Expander ex(*this, d);
+      for (std::int32_t l = 3 + static_cast<std::int32_t>(t); l < A_.n; l += static_cast<std::int32_t>(threads_)) {
+        if (deadline_.past()) return;
+        scan_block(l, d, ex);
       }
+      ex.flush();
+      lowered[t] = ex.lowered;
+    });
+    for (auto c : lowered) count_[d + 1] += c;
+  }
+  // The entries of one BFS level, expanded in chunks with software prefetching: the table
+  // is far larger than the caches and every preimage is a random access, so the loads of a
+  // chunk are issued together. The updates are relaxed compare-and-swaps of the entry's
+  // 64-bit word (threads lower entries of each other's blocks, each only to d + 1).
+  struct Expander {
+    static constexpr std::size_t chunk = 64;
+    QuadBuild& b;
+    const std::uint32_t d;
+    std::uint64_t lowered = 0;
+    std::int32_t y[chunk][4];
+    std::size_t size = 0;
+    std::vector<std::size_t> pending;
+    Expander(QuadBuild& build, std::uint32_t level) : b(build), d(level) {}
+    void add(std::int32_t i, std::int32_t j, std::int32_t k, std::int32_t l) {
+      y[size][0] = i;
+      y[size][1] = j;
+      y[size][2] = k;
+      y[size][3] = l;
+      if (++size == chunk) flush();
+    }
+    void flush() {
+      const auto n = static_cast<std::size_t>(b.A_.n);
+      const auto& A = b.A_;
       pending.clear();
-      for (std::size_t e = e0; e < e1; ++e) {
-        if (std::atomic_ref<std::uint8_t>(Q_.table[own[e - e0]]).load(std::memory_order_relaxed) != d) continue;
-        std::int32_t c[4];
-        unpack4(cur[e], c);
-        for (int a = 0; a < A_.letters; ++a) {
-          const std::size_t base = static_cast<std::size_t>(a) * n;
-          const auto* pb = A_.pre_begin.data() + base;
+      for (std::size_t e = 0; e < size; ++e) {
+        const std::int32_t* c = y[e];
+        for (int a = 0; a < A.letters; ++a) {
+          const auto* pb = A.pre_begin.data() + static_cast<std::size_t>(a) * n;
           for (auto p = pb[c[0]]; p < pb[c[0] + 1]; ++p)
             for (auto q = pb[c[1]]; q < pb[c[1] + 1]; ++q)
               for (auto r = pb[c[2]]; r < pb[c[2] + 1]; ++r)
                 for (auto s = pb[c[3]]; s < pb[c[3] + 1]; ++s) {
-                  std::int32_t y[4] = {A_.pre[p], A_.pre[q], A_.pre[r], A_.pre[s]};
-                  sort4(y);
-                  const std::size_t qi = index(y);
-                  __builtin_prefetch(Q_.table.data() + qi, 1);
-                  pending.emplace_back(qi, pack4(y[0], y[1], y[2], y[3]));
+                  std::int32_t z[4] = {A.pre[p], A.pre[q], A.pre[r], A.pre[s]};
+                  sort4(z);
+                  const std::size_t qi = b.index(z);
+                  __builtin_prefetch(b.Q_.words.data() + (qi >> 3), 1);
+                  pending.push_back(qi);
                 }
         }
       }
-      for (const auto& [qi, pk] : pending) {
-        std::atomic_ref<std::uint8_t> slot(Q_.table[qi]);
-        if (slot.load(std::memory_order_relaxed) <= d + 1) continue;
-        slot.store(static_cast<std::uint8_t>(d + 1), std::memory_order_relaxed);
-        out.push_back(pk);
+      size = 0;
+      for (const std::size_t qi : pending) {
+        std::atomic_ref<std::uint64_t> word(b.Q_.words[qi >> 3]);
+        const unsigned sh = byte_shift(qi);
+        std::uint64_t cur = word.load(std::memory_order_relaxed);
+        while (((cur >> sh) & 0xFF) > d + 1) {
+          const std::uint64_t next = (cur & ~(std::uint64_t{0xFF} << sh)) | (std::uint64_t{d + 1} << sh);
+          if (word.compare_exchange_weak(cur, next, std::memory_order_relaxed)) {
+            ++lowered;
+            break;
+          }
+        }
+      }
+    }
+  };
+  // The entries at d of cell l's block (the quadruples i < j < k < l), found eight at a
+  // time: a byte of x ^ (d * 0x01..01) is zero where x has d.
+  void scan_block(std::int32_t l, std::uint32_t d, Expander& ex) {
+    const std::size_t lo = Q_.b4[static_cast<std::size_t>(l)], hi = Q_.b4[static_cast<std::size_t>(l) + 1];
+    constexpr std::uint64_t ones = 0x0101010101010101ull, low7 = 0x7F7F7F7F7F7F7F7Full;
+    const std::uint64_t pattern = ones * d;
+    std::int32_t k = 2, j = 1;  // the row (k, j) of the last entry found: entries come in order
+    std::size_t row = lo;       // the index of entry (0, j, k, l)
+    for (std::size_t w = lo >> 3; w <= (hi - 1) >> 3; ++w) {
+      if ((w & 4095) == 0 && deadline_.past()) return;
+      const std::uint64_t x = std::atomic_ref<std::uint64_t>(Q_.words[w]).load(std::memory_order_relaxed) ^ pattern;
+      std::uint64_t zero = ~(((x & low7) + low7) | x | low7);  // 0x80 in each zero byte
+      while (zero) {
+        const unsigned bit = static_cast<unsigned>(std::countr_zero(zero));
+        zero &= zero - 1;
+        const unsigned in_word = std::endian::native == std::endian::little ? bit >> 3 : 7 - (bit >> 3);
+        const std::size_t idx = (w << 3) + in_word;
+        if (idx < lo || idx >= hi) continue;
+        // Advance the row to the entry: rows (j, k) have j entries each.
+        while (idx >= row + static_cast<std::size_t>(j)) {
+          row += static_cast<std::size_t>(j);
+          if (++j == k) {
+            j = 1;
+            ++k;
+          }
+        }
+        ex.add(static_cast<std::int32_t>(idx - row), j, k, l);
       }
     }
   }
@@ -235,26 +263,25 @@ class QuadBuild {
   std::uint64_t& held_;
   const std::uint64_t base_;  // what the automaton and tables held before
   const unsigned threads_;
-  Buckets next_local_;  // per thread, kept between levels
+  std::array<std::uint64_t, 256> count_{};  // entries set to each value (a race may count one twice)
 };
 
 // Quadruple merge distances, built like the triples (seeds: quadruples that one command
-// maps onto at most three cells; then a bucketed backward BFS over preimages). Only for
-// worlds where the table and its buckets fit the memory budget. Both the seeding and
-// each BFS level are split over the machine's cores (up to four threads): each thread
-// seeds its own slice of the table, and the BFS updates are relaxed atomic byte stores
-// (two threads lowering the same entry both write d + 1, at worst queueing it twice).
+// maps onto at most three cells; then a backward BFS over preimages, level by level).
+// Only for worlds where the table fits the memory budget. Both the seeding and each BFS
+// level are split over the machine's cores (up to four threads): each thread seeds its own
+// slice of the table, and the BFS updates are relaxed compare-and-swaps.
 // `seconds`: absolute deadline on `clock` (0 = none), checked with `clock` itself
-// (build_over) by every thread every 64 entries (a level of a 300-cell table takes
-// seconds); an unfinished table is dropped.
-// `held`: raised to the most bytes the build held at once (the table and its buckets),
-// so that the caller's peak includes a table that was dropped.
+// (build_over) by every thread every 4096 words scanned and per seeded cell pair; an
+// unfinished table is dropped.
+// `held`: raised to the most bytes the build held at once, so that the caller's peak
+// includes a table that was dropped.
 void build_quads(const Automaton& A, Tables& T, std::uint64_t memory_limit, const Deadline& clock, double seconds,
                  std::uint64_t& held) {
   if (!T.all.has_triples || A.n < 4) return;
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t count = n * (n - 1) * (n - 2) * (n - 3) / 24;
-  const std::uint64_t bytes = count * (1 + 10);  // table + bucket entries (estimate)
+  const std::uint64_t bytes = count + (std::uint64_t{1} << 20);  // the table and the threads' chunks
   if (count > max_quadruples || (memory_limit && held_bytes(A, T) + bytes > memory_limit)) return;
   QuadBuild(A, T, clock, seconds, held).run();
 }
@@ -273,15 +300,15 @@ void fourth_values(const Automaton& A, const Quadruples& Q, std::uint64_t ub, st
     if (x == ub || x == uc) continue;
     std::uint8_t* out = val.data() + x;
     if (x > uc) {
-      const std::uint8_t* q = Q.table.data() + Q.b4[x] + tri3(uc) + tri2(ub);
+      const std::uint8_t* q = Q.table() + Q.b4[x] + tri3(uc) + tri2(ub);
       for (std::uint64_t a = 0; a < ub; ++a) out[a * n] = q[a];
     } else if (x > ub) {
-      const std::uint8_t* q = Q.table.data() + Q.b4[uc] + tri3(x) + tri2(ub);
+      const std::uint8_t* q = Q.table() + Q.b4[uc] + tri3(x) + tri2(ub);
       for (std::uint64_t a = 0; a < ub; ++a) out[a * n] = q[a];
     } else {  // x < b: (x, a, b, c) for a > x, (a, x, b, c) for a < x
       const std::uint64_t top = Q.b4[uc] + tri3(ub);
-      for (std::uint64_t a = 0; a < x; ++a) out[a * n] = Q.table[top + tri2(x) + a];
-      for (std::uint64_t a = x + 1; a < ub; ++a) out[a * n] = Q.table[top + tri2(a) + x];
+      for (std::uint64_t a = 0; a < x; ++a) out[a * n] = Q.table()[top + tri2(x) + a];
+      for (std::uint64_t a = x + 1; a < ub; ++a) out[a * n] = Q.table()[top + tri2(a) + x];
     }
   }
 }
@@ -420,6 +447,21 @@ long fourth_list_errors(const Engine& engine, int fourth_cells) {
         errors += list_errors(A, T.quad, t, fourth_cells);
       }
   return errors;
+}
+
+std::vector<std::uint8_t> quadruple_table(const Engine& engine) {
+  using namespace exact;
+  if (engine.model().size != ParticleSize::Small) return {};
+  const Automaton A = build_automaton(engine);
+  Tables T;
+  T.all.cost_mask = (1u << A.letters) - 1;
+  const Deadline clock(0);
+  build_pairs(A, T.all, 0, clock);
+  build_triples(A, T.all, 0, clock, 0);
+  std::uint64_t held = 0;
+  build_quadruple_bounds(A, T, [] { return std::uint64_t{0}; }, clock, 0, held, 0);
+  if (!T.quad.built) return {};
+  return std::vector<std::uint8_t>(T.quad.table(), T.quad.table() + T.quad.b4[static_cast<std::size_t>(A.n)]);
 }
 
 }  // namespace tilt::plan::detail

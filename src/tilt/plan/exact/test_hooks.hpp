@@ -1,5 +1,8 @@
 #pragma once
 // Internal to the exact solver: what the tests look into (not part of exact_search.hpp).
+#include <cstdint>
+#include <vector>
+
 #include "tilt/core/engine.hpp"
 
 namespace tilt::plan::detail {
@@ -11,5 +14,11 @@ namespace tilt::plan::detail {
 /// before the last one); -1 when no lists were built (large particles, fewer than 8 free
 /// cells).
 long fourth_list_errors(const Engine& engine, int fourth_cells);
+
+/// Small particles: the quadruple merge-distance table of the engine's world as the
+/// search builds it (on the build threads), one byte per quadruple of dense cells i < j <
+/// k < l in the order l, k, j, i (outermost first); 255 = never merges. Empty when no
+/// table was built.
+std::vector<std::uint8_t> quadruple_table(const Engine& engine);
 
 }  // namespace tilt::plan::detail
