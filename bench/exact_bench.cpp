@@ -3,6 +3,7 @@
 //                          queue), generated (list length e), paper_nodes, length
 //   BM_Exact/<map>         exact_search on the 21 paper maps (every cell full)
 //   BM_ExactPolyomino/<cells>/<seed>   exact_search on tilt::generate::random_polyomino
+//                          (100, 150, 200, 300, 400 cells; seeds 1-5)
 // Each run is one iteration (the searches are deterministic). Limits for the polyomino
 // runs come from the environment: TILT_EXACT_SECONDS (default 300), TILT_EXACT_MEMORY_MB
 // (default 4096), TILT_EXACT_QUADS_AFTER (ExactOptions::quadruples_after; unset = automatic).
@@ -147,7 +148,7 @@ void paper_open_maps(benchmark::internal::Benchmark* b) {
   for (int id : {4, 11, 12, 13}) b->Arg(id);
 }
 void polyominoes(benchmark::internal::Benchmark* b) {
-  for (int cells : {100, 150, 200, 300})
+  for (int cells : {100, 150, 200, 300, 400})
     for (int seed = 1; seed <= 5; ++seed) b->Args({cells, seed});
 }
 

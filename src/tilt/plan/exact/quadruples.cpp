@@ -130,25 +130,56 @@ class QuadBuild {
     }
     return best;
   }
+  // Whether one command maps two of the cells j, k, l onto one.
+  bool collide(std::int32_t j, std::int32_t k, std::int32_t l) const {
+    for (int a = 0; a < A_.letters; ++a) {
+      const std::int32_t x = A_.step(a, j), y = A_.step(a, k), z = A_.step(a, l);
+      if (x == y || x == z || y == z) return true;
+    }
+    return false;
+  }
   // Seeds: thread t takes the largest cells l with l % threads == t (interleaved, so the
   // slices are about equal) and writes only their entries; the counts per value are summed.
+  // When no command maps two of j < k < l onto one, only the cells i that some command
+  // maps onto the image of j, k or l can make (i, j, k, l) a seed: the preimages of those
+  // images (one or two cells each under discrete moves) instead of every i < j.
   void seed() {
     std::vector<std::array<std::uint64_t, 256>> local(threads_);
     auto* bytes = reinterpret_cast<std::uint8_t*>(Q_.words.data());
+    const auto n = static_cast<std::size_t>(A_.n);
     run_build_threads(threads_, [&](unsigned t) {
       local[t].fill(0);
+      std::vector<std::int32_t> cand;
+      auto take = [&](std::int32_t i, std::int32_t j, std::int32_t k, std::int32_t l, std::size_t idx) {
+        std::uint32_t best = seed_value(i, j, k, l);
+        if (best >= inf16) return;
+        if (best > 254) best = 254;
+        bytes[idx] = static_cast<std::uint8_t>(best);
+        ++local[t][best];
+      };
       for (std::int32_t l = 3 + static_cast<std::int32_t>(t); l < A_.n; l += static_cast<std::int32_t>(threads_)) {
-        std::size_t idx = Q_.b4[static_cast<std::size_t>(l)];
         for (std::int32_t k = 2; k < l; ++k) {
           if (deadline_.past()) return;  // a cell l takes up to l^3 / 6 entries: poll per k
-          for (std::int32_t j = 1; j < k; ++j)
-            for (std::int32_t i = 0; i < j; ++i, ++idx) {
-              std::uint32_t best = seed_value(i, j, k, l);
-              if (best >= inf16) continue;
-              if (best > 254) best = 254;
-              bytes[idx] = static_cast<std::uint8_t>(best);
-              ++local[t][best];
+          for (std::int32_t j = 1; j < k; ++j) {
+            const std::size_t row = Q_.b4[static_cast<std::size_t>(l)] + tri3(static_cast<std::uint64_t>(k)) +
+                                    tri2(static_cast<std::uint64_t>(j));  // entry (0, j, k, l)
+            if (collide(j, k, l)) {
+              for (std::int32_t i = 0; i < j; ++i) take(i, j, k, l, row + static_cast<std::size_t>(i));
+              continue;
             }
+            cand.clear();
+            for (int a = 0; a < A_.letters; ++a) {
+              const auto* pb = A_.pre_begin.data() + static_cast<std::size_t>(a) * n;
+              for (const std::int32_t c : {j, k, l}) {
+                const std::int32_t target = A_.step(a, c);
+                for (auto p = pb[target]; p < pb[target + 1]; ++p)
+                  if (A_.pre[p] < j) cand.push_back(A_.pre[p]);
+              }
+            }
+            std::sort(cand.begin(), cand.end());
+            cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+            for (const std::int32_t i : cand) take(i, j, k, l, row + static_cast<std::size_t>(i));
+          }
         }
       }
     });
