@@ -210,6 +210,20 @@ TEST(ExactSearch, MatchesBruteForceFromAPoorUpperBound) {
   EXPECT_GT(used, cs.count / 2);
 }
 
+TEST(ExactSearch, MatchesBruteForceWithTheSubSwarmBound) {
+  // Without the quadruple table (as on worlds of more than 404 cells) the start's bound is
+  // raised to the exact distance of a few chosen particles; the only upper bound is the
+  // padded optimum, so a bound above the optimum would make the search miss it.
+  const Case cs = discrete_full(60, 6);
+  plan::ExactOptions eo;
+  eo.quadruples = false;
+  eo.greedy_incumbent = false;
+  int raised = 0;
+  run_differential(cs, 43, false, eo, "+sub-swarm", &raised, use_padded_optimum);
+  ::testing::Test::RecordProperty("raised", raised);
+  EXPECT_GT(raised, 0);  // the sub-swarm bound was above the triple and axis bounds
+}
+
 TEST(ExactSearch, MatchesBruteForceWithShortOrNoFourthLists) {
   // The local search over quadruples reads each triple's best fourth cells from a list and
   // falls back to the table when none of them is in the configuration: lists of two cells

@@ -117,6 +117,7 @@ bool SmallSearch::prepare() {
   }
   if (!root_bound()) return false;
   upper_bounds();
+  if (!sub_swarm_bound()) return false;
   if (!meets_root()) return false;
   if (options_.quadruples && T_.all.has_triples && !T_.quad.built && A_.n >= 4) {
     const auto n = static_cast<std::uint64_t>(A_.n);
@@ -200,6 +201,72 @@ bool SmallSearch::root_bound() {
   h0_ = b.h == inf16 ? inf16 : std::max(b.h, hl0_);
   if (h0_ == inf16) return stop(Status::Infeasible, "two particles can never be merged (pair graph)");
   r_.lower_bound = h0_;
+  return true;
+}
+
+// Where no quadruple table can be built, the bound of a large start is the worst pair or
+// triple (and the axis sum), far below the distance of a few particles far apart: on a
+// 666-cell maze the worst pair needs 107 commands, four chosen particles 122. So the
+// start's bound is raised to the exact distance of sub-swarms of 4, 5, ... particles,
+// chosen greedily (the worst pair, then the particle farthest from those chosen, by the
+// sum of pair distances), each solved by a nested search (without this step) within an
+// eighth of the time left; the next size is tried only when one was proven. The nested
+// lower bound holds whether or not it was proven. False when that answers the question.
+bool SmallSearch::sub_swarm_bound() {
+  const auto n = static_cast<std::uint64_t>(A_.n);
+  const bool quads_possible = options_.quadruples && n * (n - 1) * (n - 2) * (n - 3) / 24 <= max_quadruples;
+  const std::size_t most = std::min(options_.sub_swarm, cells0_.size() - 1);
+  if (quads_possible || most < 4 || limits_.max_seconds <= 0 || !T_.all.has_pairs) return true;
+  std::vector<std::int32_t> chosen;
+  std::uint32_t worst = 0;
+  for (std::size_t x = 0; x < cells0_.size(); ++x)
+    for (std::size_t y = x + 1; y < cells0_.size(); ++y)
+      if (const std::uint32_t v = T_.all.d(cells0_[x], cells0_[y]); chosen.empty() || v > worst) {
+        worst = v;
+        chosen = {cells0_[x], cells0_[y]};
+      }
+  const World& world = engine_.world();
+  std::uint64_t best = 0;
+  for (std::size_t k = 3; k <= most; ++k) {
+    std::int32_t far = -1;
+    std::uint64_t far_sum = 0;
+    for (const std::int32_t c : cells0_) {
+      if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
+      std::uint64_t sum = 0;
+      for (const std::int32_t x : chosen) sum += T_.all.d(c, x);
+      if (far < 0 || sum > far_sum) {
+        far = c;
+        far_sum = sum;
+      }
+    }
+    chosen.push_back(far);
+    if (k < 4) continue;
+    Limits sub = limits_;
+    sub.max_nodes = 0;
+    sub.max_seconds = (limits_.max_seconds - clock_.elapsed()) / 8;
+    sub.max_memory_mb = limits_.max_memory_mb / 4;
+    if (sub.max_seconds < 0.01 || clock_.expired()) break;
+    ExactOptions o = options_;
+    o.incumbent.reset();
+    o.sub_swarm = 0;
+    o.progress = nullptr;
+    Bitset part(start_.size());
+    for (const std::int32_t c : chosen) part.set(static_cast<std::size_t>(world.free_cells()[static_cast<std::size_t>(c)]));
+    const PlanResult pr = exact_search(engine_, part, sub, o);
+    if (pr.status == Status::Infeasible)
+      return stop(Status::Infeasible, "a sub-swarm of " + std::to_string(k) + " particles can never be collected");
+    if (pr.lower_bound > best) {
+      best = pr.lower_bound;
+      sub_note_ = "; start bound raised by a " + std::to_string(k) + "-particle sub-swarm to " + std::to_string(best) +
+                  (pr.optimal ? " (its optimum)" : " (its lower bound)");
+    }
+    if (!pr.optimal) break;
+  }
+  if (best > h0_ && best < inf16) {
+    h0_ = static_cast<std::uint32_t>(best);
+    r_.lower_bound = std::max<std::uint64_t>(r_.lower_bound, best);
+    r_.strategy += "+sub-swarm";
+  }
   return true;
 }
 
@@ -592,7 +659,7 @@ bool SmallSearch::stop(Status st, const std::string& remark) {
     r_.plan = inc_.plan;
     r_.has_plan = true;
   }
-  r_.note = inc_.tried.empty() ? "" : "upper bounds: " + inc_.tried;
+  r_.note = (inc_.tried.empty() ? "" : "upper bounds: " + inc_.tried) + sub_note_;
   r_.peak_memory_mb = mib(peak_);
   done_ = finished(r_, st, remark, clock_.elapsed());
   return false;

@@ -103,6 +103,7 @@ class SmallSearch {
   void start_bits();
   void name_strategy();
   bool root_bound();
+  bool sub_swarm_bound();
   void upper_bounds();
   void backward_beam();
   void forward_beams();
@@ -144,6 +145,7 @@ class SmallSearch {
   std::int32_t w0_[4] = {-1, -1, -1, -1};
   std::optional<std::vector<int>> greedy_;  // greedy pair merging's letters (see build_tables)
   Incumbent inc_;
+  std::string sub_note_;  // what the sub-swarm bound found, for the result's note
   std::uint64_t ub_ = no_bound;  // the search looks for plans shorter than ub_
   // Whether a node was cut only because of the horizon / 16-bit cap (then an exhausted
   // open list proves nothing about longer plans).
