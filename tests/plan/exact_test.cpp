@@ -211,16 +211,41 @@ TEST(ExactSearch, MatchesBruteForceFromAPoorUpperBound) {
 }
 
 TEST(ExactSearch, MatchesBruteForceWithTheSubSwarmBound) {
-  // Without the quadruple table (as on worlds of more than 404 cells) the start's bound is
-  // raised to the exact distance of a few chosen particles; the only upper bound is the
-  // padded optimum, so a bound above the optimum would make the search miss it.
+  // On worlds too large for the quadruple table the start's bound is raised to the exact
+  // distance of a few chosen particles; here (through the test hook) on small worlds,
+  // without the table and with the padded optimum as the only upper bound, so a bound
+  // above the optimum would make the search miss it.
   const Case cs = discrete_full(60, 6);
-  plan::ExactOptions eo;
-  eo.quadruples = false;
-  eo.greedy_incumbent = false;
-  int raised = 0;
-  run_differential(cs, 43, false, eo, "+sub-swarm", &raised, use_padded_optimum);
+  std::mt19937_64 rng;
+  int found = 0, raised = 0;
+  for (int k = 0; k < cs.count; ++k) {
+    const std::uint64_t seed = 43000 + static_cast<std::uint64_t>(k);
+    rng.seed(seed);
+    World w = test::random_world(rng, cs.opt);
+    Engine e(w, cs.model);
+    const std::string ctx = "seed " + std::to_string(seed) + "\n" + describe(w);
+    const auto want = oracle(w, cs.model);
+    plan::ExactOptions eo;
+    eo.quadruples = false;
+    eo.greedy_incumbent = false;
+    use_padded_optimum(e, eo);
+    Limits lim;
+    lim.max_seconds = 20;
+    const auto r = plan::detail::exact_search_sub_swarm_anywhere(e, e.start(), lim, eo);
+    if (r.strategy.find("+sub-swarm") != std::string::npos) ++raised;
+    if (!want) {
+      EXPECT_EQ(r.status, plan::Status::Infeasible) << ctx << r.note;
+      continue;
+    }
+    ++found;
+    ASSERT_EQ(r.status, plan::Status::Found) << ctx << r.note;
+    EXPECT_TRUE(r.optimal) << ctx;
+    EXPECT_EQ(r.plan.size(), *want) << ctx << "plan " << to_string(r.plan);
+    EXPECT_EQ(r.lower_bound, *want) << ctx;
+    expect_valid(w, cs.model, r, std::nullopt, ctx);
+  }
   ::testing::Test::RecordProperty("raised", raised);
+  EXPECT_GT(found, cs.count / 4);
   EXPECT_GT(raised, 0);  // the sub-swarm bound was above the triple and axis bounds
 }
 

@@ -5,6 +5,7 @@
 
 #include "tilt/plan/exact/large_search.hpp"
 #include "tilt/plan/exact/small_search.hpp"
+#include "tilt/plan/exact/test_hooks.hpp"
 
 namespace tilt::plan {
 
@@ -14,4 +15,13 @@ PlanResult exact_search(const Engine& engine, const Bitset& start, const Limits&
   return exact::SmallSearch(engine, start, limits, options, clock).run();
 }
 
+namespace detail {
+
+PlanResult exact_search_sub_swarm_anywhere(const Engine& engine, const Bitset& start, const Limits& limits,
+                                          const ExactOptions& options) {
+  Deadline clock(limits.max_seconds);
+  return exact::SmallSearch(engine, start, limits, options, clock, true).run();
+}
+
+}  // namespace detail
 }  // namespace tilt::plan

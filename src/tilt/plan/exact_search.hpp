@@ -44,8 +44,8 @@ struct ExactOptions {
   /// Small particles: also bound by the axis letter counts (the fewest u/d, l/r (f/b)
   /// commands that merge each pair and triple, summed over the axes).
   bool axis_bounds = true;
-  /// Small particles, on worlds without the quadruple table (more than 404 free cells, or
-  /// `quadruples` off) and with a time limit: the start's bound is raised to the exact
+  /// Small particles, on worlds too large for the quadruple table (more than 404 free
+  /// cells) and with a time limit: the start's bound is raised to the exact
   /// distance of a sub-swarm of the start (a collecting plan collects every part of the
   /// swarm) — 4, 5, ... up to `sub_swarm` particles far apart by pair distance, each solved
   /// by a nested exact search within an eighth of the time left, while they are proven.

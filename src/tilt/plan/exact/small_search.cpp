@@ -84,9 +84,9 @@ void ChildBatch::reset(std::size_t kids, std::size_t words) {
 }
 
 SmallSearch::SmallSearch(const Engine& engine, const Bitset& start, const Limits& limits, const ExactOptions& options,
-                         Deadline& clock)
+                         Deadline& clock, bool sub_swarm_anywhere)
     : engine_(engine), start_(start), limits_(limits), options_(options), clock_(clock),
-      memory_limit_(limits.max_memory_mb * 1024 * 1024) {
+      memory_limit_(limits.max_memory_mb * 1024 * 1024), sub_swarm_anywhere_(sub_swarm_anywhere) {
   r_.algorithm = "exact";
   r_.strategy = "astar-pairs";
 }
@@ -204,7 +204,7 @@ bool SmallSearch::root_bound() {
   return true;
 }
 
-// Where no quadruple table can be built, the bound of a large start is the worst pair or
+// Where no quadruple table can be built (more than 404 cells), the bound of a large start is the worst pair or
 // triple (and the axis sum), far below the distance of a few particles far apart: on a
 // 666-cell maze the worst pair needs 107 commands, four chosen particles 122. So the
 // start's bound is raised to the exact distance of sub-swarms of 4, 5, ... particles,
@@ -214,9 +214,9 @@ bool SmallSearch::root_bound() {
 // lower bound holds whether or not it was proven. False when that answers the question.
 bool SmallSearch::sub_swarm_bound() {
   const auto n = static_cast<std::uint64_t>(A_.n);
-  const bool quads_possible = options_.quadruples && n * (n - 1) * (n - 2) * (n - 3) / 24 <= max_quadruples;
+  const bool table_fits = n * (n - 1) * (n - 2) * (n - 3) / 24 <= max_quadruples;
   const std::size_t most = std::min(options_.sub_swarm, cells0_.size() - 1);
-  if (quads_possible || most < 4 || limits_.max_seconds <= 0 || !T_.all.has_pairs) return true;
+  if ((table_fits && !sub_swarm_anywhere_) || most < 4 || limits_.max_seconds <= 0 || !T_.all.has_pairs) return true;
   std::vector<std::int32_t> chosen;
   std::uint32_t worst = 0;
   for (std::size_t x = 0; x < cells0_.size(); ++x)
@@ -253,6 +253,7 @@ bool SmallSearch::sub_swarm_bound() {
     Bitset part(start_.size());
     for (const std::int32_t c : chosen) part.set(static_cast<std::size_t>(world.free_cells()[static_cast<std::size_t>(c)]));
     const PlanResult pr = exact_search(engine_, part, sub, o);
+    peak_ = std::max(peak_, held_bytes(A_, T_) + (pr.peak_memory_mb << 20));  // both held at once
     if (pr.status == Status::Infeasible)
       return stop(Status::Infeasible, "a sub-swarm of " + std::to_string(k) + " particles can never be collected");
     if (pr.lower_bound > best) {

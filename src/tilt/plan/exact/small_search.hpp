@@ -85,8 +85,10 @@ struct ChildBatch {
 /// The small-particle search: one run from construction to run().
 class SmallSearch {
  public:
+  /// `sub_swarm_anywhere`: the sub-swarm bound also where the quadruple table fits (for
+  /// the tests, whose worlds are all small).
   SmallSearch(const Engine& engine, const Bitset& start, const Limits& limits, const ExactOptions& options,
-              Deadline& clock);
+              Deadline& clock, bool sub_swarm_anywhere = false);
   PlanResult run();
 
  private:
@@ -133,6 +135,7 @@ class SmallSearch {
   const ExactOptions& options_;
   Deadline& clock_;
   const std::uint64_t memory_limit_;
+  const bool sub_swarm_anywhere_;
   PlanResult r_;
   std::optional<PlanResult> done_;
   Automaton A_;

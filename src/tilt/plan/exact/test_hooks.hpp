@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "tilt/core/engine.hpp"
+#include "tilt/plan/exact_search.hpp"
 
 namespace tilt::plan::detail {
 
@@ -20,5 +21,10 @@ long fourth_list_errors(const Engine& engine, int fourth_cells);
 /// k < l in the order l, k, j, i (outermost first); 255 = never merges. Empty when no
 /// table was built.
 std::vector<std::uint8_t> quadruple_table(const Engine& engine);
+
+/// exact_search (small particles) with the sub-swarm bound of ExactOptions::sub_swarm also
+/// on worlds small enough for the quadruple table.
+PlanResult exact_search_sub_swarm_anywhere(const Engine& engine, const Bitset& start, const Limits& limits,
+                                          const ExactOptions& options);
 
 }  // namespace tilt::plan::detail
