@@ -4,6 +4,9 @@
 //   BM_Exact/<map>         exact_search on the 21 paper maps (every cell full)
 //   BM_ExactPolyomino/<cells>/<seed>   exact_search on tilt::generate::random_polyomino
 //                          (100, 150, 200, 300, 400 cells; seeds 1-5)
+//   BM_ExactQuadrupleTable/<cells>/<seed>   the pair, triple and quadruple merge-distance
+//                          tables of that polyomino (the quadruple build on its threads);
+//                          counters: quad_seconds (the quadruple table alone), quad_mb
 // Each run is one iteration (the searches are deterministic). Limits for the polyomino
 // runs come from the environment: TILT_EXACT_SECONDS (default 300), TILT_EXACT_MEMORY_MB
 // (default 4096), TILT_EXACT_QUADS_AFTER (ExactOptions::quadruples_after; unset = automatic).
@@ -20,6 +23,8 @@
 #include "tilt/core/engine.hpp"
 #include "tilt/generate/polyomino.hpp"
 #include "tilt/plan/bfs.hpp"
+#include "tilt/plan/exact/automaton.hpp"
+#include "tilt/plan/exact/merge_tables.hpp"
 #include "tilt/plan/exact_search.hpp"
 
 namespace {
@@ -136,6 +141,35 @@ void BM_ExactPolyomino(benchmark::State& state) {
   report(state, r, w.free_count());
 }
 
+// The exact solver's tables on their own (internal headers: what the search builds before
+// it restarts with the quadruple bound).
+void BM_ExactQuadrupleTable(benchmark::State& state) {
+  using namespace tilt::plan::exact;
+  World w = generate::random_polyomino(static_cast<int>(state.range(0)), static_cast<std::uint64_t>(state.range(1)));
+  Engine e(w, Model{});
+  double quad_seconds = 0;
+  std::uint64_t bytes = 0;
+  bool built = false;
+  for (auto _ : state) {
+    const Automaton A = build_automaton(e);
+    Tables T;
+    T.all.cost_mask = (1u << A.letters) - 1;
+    const Deadline clock(0);
+    build_pairs(A, T.all, 0, clock);
+    build_triples(A, T.all, 0, clock, 0);
+    std::uint64_t held = 0;
+    const Deadline quad_clock(0);
+    build_quadruple_bounds(A, T, [] { return std::uint64_t{0}; }, quad_clock, 0, held, 0);
+    quad_seconds = quad_clock.elapsed();
+    bytes = held;
+    built = T.quad.built;
+  }
+  state.counters["cells"] = w.free_count();
+  state.counters["quad_seconds"] = quad_seconds;
+  state.counters["quad_mb"] = static_cast<double>(bytes >> 20);
+  state.counters["built"] = built ? 1 : 0;
+}
+
 void paper_maps(benchmark::internal::Benchmark* b) {
   for (int id = 1; id <= 21; ++id) b->Arg(id);
 }
@@ -156,6 +190,7 @@ BENCHMARK(BM_PaperBfs)->Apply(paper_solved_maps)->Iterations(1)->Unit(benchmark:
 BENCHMARK(BM_PaperBfs)->Name("BM_PaperBfsOpen")->Apply(paper_open_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact)->Apply(paper_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactPolyomino)->Apply(polyominoes)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactQuadrupleTable)->Apply(polyominoes)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
