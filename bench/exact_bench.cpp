@@ -6,7 +6,7 @@
 //                          (100, 150, 200, 300, 400 cells; seeds 1-5)
 //   BM_ExactQuadrupleTable/<cells>/<seed>   the pair, triple and quadruple merge-distance
 //                          tables of that polyomino (the quadruple build on its threads);
-//                          counters: quad_seconds (the quadruple table alone), quad_mb
+//                          counters: tables_mb (the most bytes held at once), built
 // Each run is one iteration (the searches are deterministic). Limits for the polyomino
 // runs come from the environment: TILT_EXACT_SECONDS (default 300), TILT_EXACT_MEMORY_MB
 // (default 4096), TILT_EXACT_QUADS_AFTER (ExactOptions::quadruples_after; unset = automatic).
@@ -144,29 +144,18 @@ void BM_ExactPolyomino(benchmark::State& state) {
 // The exact solver's tables on their own (internal headers: what the search builds before
 // it restarts with the quadruple bound).
 void BM_ExactQuadrupleTable(benchmark::State& state) {
-  using namespace tilt::plan::exact;
   World w = generate::random_polyomino(static_cast<int>(state.range(0)), static_cast<std::uint64_t>(state.range(1)));
   Engine e(w, Model{});
-  double quad_seconds = 0;
   std::uint64_t bytes = 0;
   bool built = false;
   for (auto _ : state) {
-    const Automaton A = build_automaton(e);
-    Tables T;
-    T.all.cost_mask = (1u << A.letters) - 1;
-    const Deadline clock(0);
-    build_pairs(A, T.all, 0, clock);
-    build_triples(A, T.all, 0, clock, 0);
-    std::uint64_t held = 0;
-    const Deadline quad_clock(0);
-    build_quadruple_bounds(A, T, [] { return std::uint64_t{0}; }, quad_clock, 0, held, 0);
-    quad_seconds = quad_clock.elapsed();
-    bytes = held;
+    const plan::exact::Automaton A = plan::exact::build_automaton(e);
+    plan::exact::Tables T;
+    bytes = plan::exact::build_plain_tables(A, T, 0);
     built = T.quad.built;
   }
   state.counters["cells"] = w.free_count();
-  state.counters["quad_seconds"] = quad_seconds;
-  state.counters["quad_mb"] = static_cast<double>(bytes >> 20);
+  state.counters["tables_mb"] = static_cast<double>(bytes >> 20);
   state.counters["built"] = built ? 1 : 0;
 }
 

@@ -101,10 +101,13 @@ struct Case {
   int count;
 };
 
-// adjust (optional): changes the options for one world before its search.
+// adjust (optional): changes the options for one world before its search; search: the
+// solver's entry (exact_search unless a test hook is asked for).
+using Search = plan::PlanResult (*)(const Engine&, const Bitset&, const Limits&, const plan::ExactOptions&);
 void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, const plan::ExactOptions& eo = {},
                       const std::string& strategy_word = "", int* with_word_out = nullptr,
-                      const std::function<void(const Engine&, plan::ExactOptions&)>& adjust = {}) {
+                      const std::function<void(const Engine&, plan::ExactOptions&)>& adjust = {},
+                      Search search = plan::exact_search) {
   std::mt19937_64 rng(seed0);
   int found = 0, infeasible = 0, with_word = 0;
   for (int k = 0; k < cs.count; ++k) {
@@ -118,7 +121,7 @@ void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, con
     lim.max_seconds = 20;
     plan::ExactOptions options = eo;
     if (adjust) adjust(e, options);
-    auto r = plan::exact_search(e, e.start(), lim, options);
+    auto r = search(e, e.start(), lim, options);
     if (!strategy_word.empty() && r.strategy.find(strategy_word) != std::string::npos) ++with_word;
     if (with_word_out) *with_word_out = with_word;
     if (want) {
@@ -216,36 +219,13 @@ TEST(ExactSearch, MatchesBruteForceWithTheSubSwarmBound) {
   // without the table and with the padded optimum as the only upper bound, so a bound
   // above the optimum would make the search miss it.
   const Case cs = discrete_full(60, 6);
-  std::mt19937_64 rng;
-  int found = 0, raised = 0;
-  for (int k = 0; k < cs.count; ++k) {
-    const std::uint64_t seed = 43000 + static_cast<std::uint64_t>(k);
-    rng.seed(seed);
-    World w = test::random_world(rng, cs.opt);
-    Engine e(w, cs.model);
-    const std::string ctx = "seed " + std::to_string(seed) + "\n" + describe(w);
-    const auto want = oracle(w, cs.model);
-    plan::ExactOptions eo;
-    eo.quadruples = false;
-    eo.greedy_incumbent = false;
-    use_padded_optimum(e, eo);
-    Limits lim;
-    lim.max_seconds = 20;
-    const auto r = plan::detail::exact_search_sub_swarm_anywhere(e, e.start(), lim, eo);
-    if (r.strategy.find("+sub-swarm") != std::string::npos) ++raised;
-    if (!want) {
-      EXPECT_EQ(r.status, plan::Status::Infeasible) << ctx << r.note;
-      continue;
-    }
-    ++found;
-    ASSERT_EQ(r.status, plan::Status::Found) << ctx << r.note;
-    EXPECT_TRUE(r.optimal) << ctx;
-    EXPECT_EQ(r.plan.size(), *want) << ctx << "plan " << to_string(r.plan);
-    EXPECT_EQ(r.lower_bound, *want) << ctx;
-    expect_valid(w, cs.model, r, std::nullopt, ctx);
-  }
+  plan::ExactOptions eo;
+  eo.quadruples = false;
+  eo.greedy_incumbent = false;
+  int raised = 0;
+  run_differential(cs, 43, false, eo, "+sub-swarm", &raised, use_padded_optimum,
+                   plan::detail::exact_search_sub_swarm_anywhere);
   ::testing::Test::RecordProperty("raised", raised);
-  EXPECT_GT(found, cs.count / 4);
   EXPECT_GT(raised, 0);  // the sub-swarm bound was above the triple and axis bounds
 }
 

@@ -158,4 +158,8 @@ void build_axes(const Automaton& A, Tables& T, std::uint64_t memory_limit, const
 void build_quadruple_bounds(const Automaton& A, Tables& T, const std::function<std::uint64_t()>& budget,
                             const Deadline& clock, double seconds, std::uint64_t& held, int fourth_cells);
 
+/// The plain tables without limits (pairs, triples, the quadruples and their lists of
+/// `fourth_cells`), for the tests and benchmarks; the most bytes held at once.
+std::uint64_t build_plain_tables(const Automaton& A, Tables& T, int fourth_cells);
+
 }  // namespace tilt::plan::exact

@@ -454,6 +454,16 @@ void build_quadruple_bounds(const Automaton& A, Tables& T, const std::function<s
   build_fourths(A, T, budget(), clock, seconds, fourth_cells);
 }
 
+std::uint64_t build_plain_tables(const Automaton& A, Tables& T, int fourth_cells) {
+  T.all.cost_mask = (1u << A.letters) - 1;
+  const Deadline clock(0);
+  build_pairs(A, T.all, 0, clock);
+  build_triples(A, T.all, 0, clock, 0);
+  std::uint64_t held = 0;
+  build_quadruple_bounds(A, T, [] { return std::uint64_t{0}; }, clock, 0, held, fourth_cells);
+  return std::max(held, held_bytes(A, T));
+}
+
 }  // namespace tilt::plan::exact
 
 namespace tilt::plan::detail {
@@ -463,12 +473,7 @@ long fourth_list_errors(const Engine& engine, int fourth_cells) {
   if (engine.model().size != ParticleSize::Small) return -1;
   const Automaton A = build_automaton(engine);
   Tables T;
-  T.all.cost_mask = (1u << A.letters) - 1;
-  const Deadline clock(0);
-  build_pairs(A, T.all, 0, clock);
-  build_triples(A, T.all, 0, clock, 0);
-  std::uint64_t held = 0;
-  build_quadruple_bounds(A, T, [] { return std::uint64_t{0}; }, clock, 0, held, fourth_cells);
+  build_plain_tables(A, T, fourth_cells);
   if (T.quad.fourths.empty()) return -1;
   long errors = 0;
   for (std::int32_t c = 2; c < A.n; ++c)
@@ -485,12 +490,7 @@ std::vector<std::uint8_t> quadruple_table(const Engine& engine) {
   if (engine.model().size != ParticleSize::Small) return {};
   const Automaton A = build_automaton(engine);
   Tables T;
-  T.all.cost_mask = (1u << A.letters) - 1;
-  const Deadline clock(0);
-  build_pairs(A, T.all, 0, clock);
-  build_triples(A, T.all, 0, clock, 0);
-  std::uint64_t held = 0;
-  build_quadruple_bounds(A, T, [] { return std::uint64_t{0}; }, clock, 0, held, 0);
+  build_plain_tables(A, T, 0);
   if (!T.quad.built) return {};
   return std::vector<std::uint8_t>(T.quad.table(), T.quad.table() + T.quad.b4[static_cast<std::size_t>(A.n)]);
 }
