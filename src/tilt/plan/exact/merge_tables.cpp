@@ -200,7 +200,7 @@ void build_triples(const Automaton& A, MergeTables& T, std::uint64_t budget, con
   const auto n = static_cast<std::uint64_t>(A.n);
   const std::uint64_t count = n * (n - 1) * (n - 2) / 6;
   const std::uint64_t bytes = count * (1 + 16);  // table + bucket entries (estimate)
-  if (count > 20'000'000 || (budget && bytes > budget)) return;
+  if (count > 140'000'000 || (budget && bytes > budget)) return;
   T.triple.assign(count, 255);
   Buckets bucket(256);
   if (!seed_triples(A, T, bucket, clock, seconds) || !spread_triples(A, T, bucket, clock, seconds)) {

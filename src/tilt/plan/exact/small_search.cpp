@@ -84,9 +84,13 @@ void ChildBatch::reset(std::size_t kids, std::size_t words) {
 }
 
 SmallSearch::SmallSearch(const Engine& engine, const Bitset& start, const Limits& limits, const ExactOptions& options,
-                         Deadline& clock, bool sub_swarm_anywhere)
+                         Deadline& clock, bool sub_swarm_anywhere, const Tables* shared)
     : engine_(engine), start_(start), limits_(limits), options_(options), clock_(clock),
-      memory_limit_(limits.max_memory_mb * 1024 * 1024), sub_swarm_anywhere_(sub_swarm_anywhere) {
+      memory_limit_(limits.max_memory_mb * 1024 * 1024), sub_swarm_anywhere_(sub_swarm_anywhere),
+      shared_tables_(shared != nullptr),
+      // A shared table is only read: build_tables() builds nothing into it, and such a
+      // search never restarts with quadruples (see sub_swarm_bound).
+      T_(shared ? const_cast<Tables&>(*shared) : own_tables_) {
   r_.algorithm = "exact";
   r_.strategy = "astar-pairs";
 }
@@ -119,7 +123,7 @@ bool SmallSearch::prepare() {
   upper_bounds();
   if (!sub_swarm_bound()) return false;
   if (!meets_root()) return false;
-  if (options_.quadruples && T_.all.has_triples && !T_.quad.built && A_.n >= 4) {
+  if (!shared_tables_ && options_.quadruples && T_.all.has_triples && !T_.quad.built && A_.n >= 4) {
     const auto n = static_cast<std::uint64_t>(A_.n);
     const std::uint64_t quads = n * (n - 1) * (n - 2) * (n - 3) / 24;
     if (quads <= max_quadruples)
@@ -144,8 +148,10 @@ void SmallSearch::build_tables() {
   auto budget_left = [&]() -> std::uint64_t {
     return memory_limit_ ? std::max<std::uint64_t>(1, memory_limit_ - std::min(memory_limit_, held_bytes(A_, T_))) : 0;
   };
-  T_.all.cost_mask = (1u << A_.letters) - 1;
-  build_pairs(A_, T_.all, budget_left(), clock_);
+  if (!shared_tables_) {
+    T_.all.cost_mask = (1u << A_.letters) - 1;
+    build_pairs(A_, T_.all, budget_left(), clock_);
+  }
   if (options_.cell) {
     const std::int32_t dc = engine_.world().dense(*options_.cell);
     if (dc == no_cell) {
@@ -161,10 +167,12 @@ void SmallSearch::build_tables() {
   // stop flag raised during them still leaves its plan.
   if (options_.greedy_incumbent && T_.all.has_pairs)
     greedy_ = greedy_letters(A_, T_, s_.data(), clock_, limits_.max_seconds);  // until the overall deadline
-  build_triples(A_, T_.all, budget_left(), clock_, limits_.max_seconds > 0 ? limits_.max_seconds / 4 : 0);
-  if (options_.axis_bounds) build_axes(A_, T_, memory_limit_, clock_);
+  if (!shared_tables_) {
+    build_triples(A_, T_.all, budget_left(), clock_, limits_.max_seconds > 0 ? limits_.max_seconds / 4 : 0);
+    if (options_.axis_bounds) build_axes(A_, T_, memory_limit_, clock_);
+  }
   nb_ = T_.axes.size();
-  if (options_.quadruples && options_.quadruples_after && *options_.quadruples_after == 0) {
+  if (!shared_tables_ && options_.quadruples && options_.quadruples_after && *options_.quadruples_after == 0) {
     build_quadruple_bounds(
         A_, T_, [&] { return memory_limit_ ? (memory_limit_ - std::min(memory_limit_, held_bytes(A_, T_))) / 2 : 0; },
         clock_, limits_.max_seconds > 0 ? limits_.max_seconds / 2 : 0, peak_, options_.fourth_cells);
@@ -209,8 +217,8 @@ bool SmallSearch::root_bound() {
 // 666-cell maze the worst pair needs 107 commands, four chosen particles 122. So the
 // start's bound is raised to the exact distance of sub-swarms of 4, 5, ... particles,
 // chosen greedily (the worst pair, then the particle farthest from those chosen, by the
-// sum of pair distances), each solved by a nested search (without this step) within an
-// eighth of the time left; the next size is tried only when one was proven. The nested
+// sum of pair distances), each solved by a nested search (without this step, on this
+// search's tables) within an eighth of the time left; the next size is tried only when one was proven. The nested
 // lower bound holds whether or not it was proven. False when that answers the question.
 bool SmallSearch::sub_swarm_bound() {
   const auto n = static_cast<std::uint64_t>(A_.n);
@@ -241,19 +249,21 @@ bool SmallSearch::sub_swarm_bound() {
     }
     chosen.push_back(far);
     if (k < 4) continue;
+    // The nested search reads this search's tables and counts them in its own memory.
     Limits sub = limits_;
     sub.max_nodes = 0;
     sub.max_seconds = (limits_.max_seconds - clock_.elapsed()) / 8;
-    sub.max_memory_mb = limits_.max_memory_mb / 4;
     if (sub.max_seconds < 0.01 || clock_.expired()) break;
     ExactOptions o = options_;
     o.incumbent.reset();
     o.sub_swarm = 0;
+    o.quadruples = false;
     o.progress = nullptr;
     Bitset part(start_.size());
     for (const std::int32_t c : chosen) part.set(static_cast<std::size_t>(world.free_cells()[static_cast<std::size_t>(c)]));
-    const PlanResult pr = exact_search(engine_, part, sub, o);
-    peak_ = std::max(peak_, held_bytes(A_, T_) + (pr.peak_memory_mb << 20));  // both held at once
+    Deadline sub_clock(sub.max_seconds);
+    const PlanResult pr = SmallSearch(engine_, part, sub, o, sub_clock, false, &T_).run();
+    peak_ = std::max(peak_, pr.peak_memory_mb << 20);
     if (pr.status == Status::Infeasible)
       return stop(Status::Infeasible, "a sub-swarm of " + std::to_string(k) + " particles can never be collected");
     if (pr.lower_bound > best) {

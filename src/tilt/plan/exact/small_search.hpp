@@ -86,9 +86,10 @@ struct ChildBatch {
 class SmallSearch {
  public:
   /// `sub_swarm_anywhere`: the sub-swarm bound also where the quadruple table fits (for
-  /// the tests, whose worlds are all small).
+  /// the tests, whose worlds are all small). `shared`: the merge tables of another search
+  /// of the same world (they do not depend on the start), read and never built or changed.
   SmallSearch(const Engine& engine, const Bitset& start, const Limits& limits, const ExactOptions& options,
-              Deadline& clock, bool sub_swarm_anywhere = false);
+              Deadline& clock, bool sub_swarm_anywhere = false, const Tables* shared = nullptr);
   PlanResult run();
 
  private:
@@ -139,7 +140,9 @@ class SmallSearch {
   PlanResult r_;
   std::optional<PlanResult> done_;
   Automaton A_;
-  Tables T_;
+  Tables own_tables_;
+  const bool shared_tables_;
+  Tables& T_;  // own_tables_, or a caller's (see the constructor)
   std::size_t words_ = 1, nb_ = 0, letters_ = 0;
   std::vector<std::uint64_t> s_;        // the start over dense indices
   std::vector<std::int32_t> cells0_;    // its cells
