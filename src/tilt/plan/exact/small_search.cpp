@@ -212,64 +212,34 @@ bool SmallSearch::root_bound() {
   return true;
 }
 
-// Where no quadruple table can be built (more than 404 cells), the bound of a large start is the worst pair or
-// triple (and the axis sum), far below the distance of a few particles far apart: on a
-// 666-cell maze the worst pair needs 107 commands, four chosen particles 122. So the
-// start's bound is raised to the exact distance of sub-swarms of 4, 5, ... particles,
-// chosen greedily (the worst pair, then the particle farthest from those chosen, by the
-// sum of pair distances), each solved by a nested search (without this step, on this
-// search's tables) within an eighth of the time left; the next size is tried only when one was proven. The nested
-// lower bound holds whether or not it was proven. False when that answers the question.
+// Where no quadruple table can be built (more than 404 cells), the bound of a large start
+// is the worst pair or triple (and the axis sum), far below the distance of a few
+// particles far apart: on a 666-cell maze the worst pair needs 107 commands, four chosen
+// particles 122. So the start's bound is raised to the exact distance of sub-swarms of 4,
+// 5, ... particles (see add_far_particle), each solved by a nested search (without this
+// step, on this search's tables) within an eighth of the time left; the next size is
+// tried only when one was proven. A nested lower bound holds whether or not it was
+// proven. False when that answers the question.
 bool SmallSearch::sub_swarm_bound() {
   const auto n = static_cast<std::uint64_t>(A_.n);
   const bool table_fits = n * (n - 1) * (n - 2) * (n - 3) / 24 <= max_quadruples;
   const std::size_t most = std::min(options_.sub_swarm, cells0_.size() - 1);
   if ((table_fits && !sub_swarm_anywhere_) || most < 4 || limits_.max_seconds <= 0 || !T_.all.has_pairs) return true;
   std::vector<std::int32_t> chosen;
-  std::uint32_t worst = 0;
-  for (std::size_t x = 0; x < cells0_.size(); ++x)
-    for (std::size_t y = x + 1; y < cells0_.size(); ++y)
-      if (const std::uint32_t v = T_.all.d(cells0_[x], cells0_[y]); chosen.empty() || v > worst) {
-        worst = v;
-        chosen = {cells0_[x], cells0_[y]};
-      }
-  const World& world = engine_.world();
+  while (chosen.size() < 3) add_far_particle(chosen);
   std::uint64_t best = 0;
-  for (std::size_t k = 3; k <= most; ++k) {
-    std::int32_t far = -1;
-    std::uint64_t far_sum = 0;
-    for (const std::int32_t c : cells0_) {
-      if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
-      std::uint64_t sum = 0;
-      for (const std::int32_t x : chosen) sum += T_.all.d(c, x);
-      if (far < 0 || sum > far_sum) {
-        far = c;
-        far_sum = sum;
-      }
-    }
-    chosen.push_back(far);
-    if (k < 4) continue;
-    // The nested search reads this search's tables and counts them in its own memory.
-    Limits sub = limits_;
-    sub.max_nodes = 0;
-    sub.max_seconds = (limits_.max_seconds - clock_.elapsed()) / 8;
-    if (sub.max_seconds < 0.01 || clock_.expired()) break;
-    ExactOptions o = options_;
-    o.incumbent.reset();
-    o.sub_swarm = 0;
-    o.quadruples = false;
-    o.progress = nullptr;
-    Bitset part(start_.size());
-    for (const std::int32_t c : chosen) part.set(static_cast<std::size_t>(world.free_cells()[static_cast<std::size_t>(c)]));
-    Deadline sub_clock(sub.max_seconds);
-    const PlanResult pr = SmallSearch(engine_, part, sub, o, sub_clock, false, &T_).run();
-    peak_ = std::max(peak_, pr.peak_memory_mb << 20);
+  std::string found;
+  while (chosen.size() < most && !clock_.expired()) {
+    add_far_particle(chosen);
+    const double seconds = (limits_.max_seconds - clock_.elapsed()) / 8;
+    if (seconds < 0.01) break;
+    const PlanResult pr = solve_sub_swarm(chosen, seconds);
     if (pr.status == Status::Infeasible)
-      return stop(Status::Infeasible, "a sub-swarm of " + std::to_string(k) + " particles can never be collected");
+      return stop(Status::Infeasible, "a sub-swarm of " + std::to_string(chosen.size()) + " particles can never be collected");
     if (pr.lower_bound > best) {
       best = pr.lower_bound;
-      sub_note_ = "; start bound raised by a " + std::to_string(k) + "-particle sub-swarm to " + std::to_string(best) +
-                  (pr.optimal ? " (its optimum)" : " (its lower bound)");
+      found = std::to_string(chosen.size()) + "-particle sub-swarm to " + std::to_string(best) +
+              (pr.optimal ? " (its optimum)" : " (its lower bound)");
     }
     if (!pr.optimal) break;
   }
@@ -277,8 +247,56 @@ bool SmallSearch::sub_swarm_bound() {
     h0_ = static_cast<std::uint32_t>(best);
     r_.lower_bound = std::max<std::uint64_t>(r_.lower_bound, best);
     r_.strategy += "+sub-swarm";
+    sub_note_ = "; start bound raised by a " + found;
   }
   return true;
+}
+
+// The sub-swarm grows greedily: first the worst pair of the start, then each time the
+// particle with the largest sum of pair distances to those chosen.
+void SmallSearch::add_far_particle(std::vector<std::int32_t>& chosen) const {
+  if (chosen.empty()) {
+    std::uint32_t worst = 0;
+    for (std::size_t x = 0; x < cells0_.size(); ++x)
+      for (std::size_t y = x + 1; y < cells0_.size(); ++y)
+        if (const std::uint32_t v = T_.all.d(cells0_[x], cells0_[y]); chosen.empty() || v > worst) {
+          worst = v;
+          chosen = {cells0_[x], cells0_[y]};
+        }
+    return;
+  }
+  std::int32_t far = -1;
+  std::uint64_t far_sum = 0;
+  for (const std::int32_t c : cells0_) {
+    if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
+    std::uint64_t sum = 0;
+    for (const std::int32_t x : chosen) sum += T_.all.d(c, x);
+    if (far < 0 || sum > far_sum) {
+      far = c;
+      far_sum = sum;
+    }
+  }
+  chosen.push_back(far);
+}
+
+// The nested search of one sub-swarm: this search's limits but `seconds`, its tables (it
+// counts them in its own memory), neither incumbent nor sub-swarms of its own.
+PlanResult SmallSearch::solve_sub_swarm(const std::vector<std::int32_t>& chosen, double seconds) {
+  Limits sub = limits_;
+  sub.max_nodes = 0;
+  sub.max_seconds = seconds;
+  ExactOptions o = options_;
+  o.incumbent.reset();
+  o.sub_swarm = 0;
+  o.quadruples = false;
+  o.progress = nullptr;
+  Bitset part(start_.size());
+  for (const std::int32_t c : chosen)
+    part.set(static_cast<std::size_t>(engine_.world().free_cells()[static_cast<std::size_t>(c)]));
+  Deadline sub_clock(sub.max_seconds);
+  PlanResult pr = SmallSearch(engine_, part, sub, o, sub_clock, false, &T_).run();
+  peak_ = std::max(peak_, pr.peak_memory_mb << 20);
+  return pr;
 }
 
 // The caller's incumbent (checked), greedy pair merging and the backward beam.
