@@ -65,6 +65,15 @@ std::uint64_t NodeTable::memory_bytes() const {
          pending.capacity() + wit.capacity() * 8;
 }
 
+std::uint64_t NodeTable::next_growth_bytes() const {
+  const auto grow = [](const auto& v, std::size_t per_node) -> std::uint64_t {
+    if (v.capacity() - v.size() >= per_node) return 0;
+    return std::max<std::uint64_t>(v.capacity(), per_node) * sizeof(v[0]);  // doubling
+  };
+  return grow(g, 1) + grow(h, 1) + grow(known, 1) + grow(triple, 1) + grow(pending, 1) +
+         (axes ? grow(axis, axes) : 0) + (witnesses ? grow(wit, 2) : 0);
+}
+
 void OpenList::take(std::uint64_t f, std::size_t k, std::vector<std::uint32_t>& out) {
   auto& top = buckets_[f];
   k = std::min(k, top.size());
@@ -634,7 +643,7 @@ bool SmallSearch::store_child(std::size_t x, std::size_t a) {
     if (inc_.length == no_bound) cut_by_cap_ = true;
     return true;
   }
-  if (memory_limit_ && memory_now() + store_.next_growth_bytes() + 64 > memory_limit_) {
+  if (memory_limit_ && memory_now() + store_.next_growth_bytes() + nodes_.next_growth_bytes() + 64 > memory_limit_) {
     materialize_goal();
     return stop(Status::LimitReached, inc_.note + "memory limit reached");
   }

@@ -39,6 +39,8 @@ struct NodeTable {
            const std::uint8_t* axis0, std::uint64_t w0, std::uint64_t w1);
   std::uint64_t witness(std::uint32_t id, int x) const { return witnesses ? wit[2 * std::size_t{id} + x] : no_witness; }
   std::uint64_t memory_bytes() const;
+  /// The bytes the next add() may allocate (vectors at capacity grow).
+  std::uint64_t next_growth_bytes() const;
 };
 
 /// The open list: buckets by f, last in first out inside a bucket (the deepest nodes
