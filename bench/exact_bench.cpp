@@ -3,6 +3,10 @@
 //                          queue), generated (list length e), paper_nodes, length
 //   BM_Exact/<map>         exact_search on the 21 paper maps (every cell full)
 //   BM_ExactPolyomino/<cells>/<seed>   exact_search on tilt::generate::random_polyomino
+//                          (100, 150, 200, 300, 400 cells; seeds 1-5)
+//   BM_ExactQuadrupleTable/<cells>/<seed>   the pair, triple and quadruple merge-distance
+//                          tables of that polyomino (the quadruple build on its threads);
+//                          counters: tables_mb (the most bytes held at once), built
 // Each run is one iteration (the searches are deterministic). Limits for the polyomino
 // runs come from the environment: TILT_EXACT_SECONDS (default 300), TILT_EXACT_MEMORY_MB
 // (default 4096), TILT_EXACT_QUADS_AFTER (ExactOptions::quadruples_after; unset = automatic).
@@ -19,6 +23,8 @@
 #include "tilt/core/engine.hpp"
 #include "tilt/generate/polyomino.hpp"
 #include "tilt/plan/bfs.hpp"
+#include "tilt/plan/exact/automaton.hpp"
+#include "tilt/plan/exact/merge_tables.hpp"
 #include "tilt/plan/exact_search.hpp"
 
 namespace {
@@ -135,6 +141,24 @@ void BM_ExactPolyomino(benchmark::State& state) {
   report(state, r, w.free_count());
 }
 
+// The exact solver's tables on their own (internal headers: what the search builds before
+// it restarts with the quadruple bound).
+void BM_ExactQuadrupleTable(benchmark::State& state) {
+  World w = generate::random_polyomino(static_cast<int>(state.range(0)), static_cast<std::uint64_t>(state.range(1)));
+  Engine e(w, Model{});
+  std::uint64_t bytes = 0;
+  bool built = false;
+  for (auto _ : state) {
+    const plan::exact::Automaton A = plan::exact::build_automaton(e);
+    plan::exact::Tables T;
+    bytes = plan::exact::build_plain_tables(A, T, 0);
+    built = T.quad.built;
+  }
+  state.counters["cells"] = w.free_count();
+  state.counters["tables_mb"] = static_cast<double>(bytes >> 20);
+  state.counters["built"] = built ? 1 : 0;
+}
+
 void paper_maps(benchmark::internal::Benchmark* b) {
   for (int id = 1; id <= 21; ++id) b->Arg(id);
 }
@@ -147,7 +171,7 @@ void paper_open_maps(benchmark::internal::Benchmark* b) {
   for (int id : {4, 11, 12, 13}) b->Arg(id);
 }
 void polyominoes(benchmark::internal::Benchmark* b) {
-  for (int cells : {100, 150, 200, 300})
+  for (int cells : {100, 150, 200, 300, 400})
     for (int seed = 1; seed <= 5; ++seed) b->Args({cells, seed});
 }
 
@@ -155,6 +179,7 @@ BENCHMARK(BM_PaperBfs)->Apply(paper_solved_maps)->Iterations(1)->Unit(benchmark:
 BENCHMARK(BM_PaperBfs)->Name("BM_PaperBfsOpen")->Apply(paper_open_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Exact)->Apply(paper_maps)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactPolyomino)->Apply(polyominoes)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactQuadrupleTable)->Apply(polyominoes)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -101,10 +101,13 @@ struct Case {
   int count;
 };
 
-// adjust (optional): changes the options for one world before its search.
+// adjust (optional): changes the options for one world before its search; search: the
+// solver's entry (exact_search unless a test hook is asked for).
+using Search = plan::PlanResult (*)(const Engine&, const Bitset&, const Limits&, const plan::ExactOptions&);
 void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, const plan::ExactOptions& eo = {},
                       const std::string& strategy_word = "", int* with_word_out = nullptr,
-                      const std::function<void(const Engine&, plan::ExactOptions&)>& adjust = {}) {
+                      const std::function<void(const Engine&, plan::ExactOptions&)>& adjust = {},
+                      Search search = plan::exact_search) {
   std::mt19937_64 rng(seed0);
   int found = 0, infeasible = 0, with_word = 0;
   for (int k = 0; k < cs.count; ++k) {
@@ -118,7 +121,7 @@ void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, con
     lim.max_seconds = 20;
     plan::ExactOptions options = eo;
     if (adjust) adjust(e, options);
-    auto r = plan::exact_search(e, e.start(), lim, options);
+    auto r = search(e, e.start(), lim, options);
     if (!strategy_word.empty() && r.strategy.find(strategy_word) != std::string::npos) ++with_word;
     if (with_word_out) *with_word_out = with_word;
     if (want) {
@@ -210,6 +213,22 @@ TEST(ExactSearch, MatchesBruteForceFromAPoorUpperBound) {
   EXPECT_GT(used, cs.count / 2);
 }
 
+TEST(ExactSearch, MatchesBruteForceWithTheSubSwarmBound) {
+  // On worlds too large for the quadruple table the start's bound is raised to the exact
+  // distance of a few chosen particles; here (through the test hook) on small worlds,
+  // without the table and with the padded optimum as the only upper bound, so a bound
+  // above the optimum would make the search miss it.
+  const Case cs = discrete_full(60, 6);
+  plan::ExactOptions eo;
+  eo.quadruples = false;
+  eo.greedy_incumbent = false;
+  int raised = 0;
+  run_differential(cs, 43, false, eo, "+sub-swarm", &raised, use_padded_optimum,
+                   plan::detail::exact_search_sub_swarm_anywhere);
+  ::testing::Test::RecordProperty("raised", raised);
+  EXPECT_GT(raised, 0);  // the sub-swarm bound was above the triple and axis bounds
+}
+
 TEST(ExactSearch, MatchesBruteForceWithShortOrNoFourthLists) {
   // The local search over quadruples reads each triple's best fourth cells from a list and
   // falls back to the table when none of them is in the configuration: lists of two cells
@@ -241,6 +260,81 @@ TEST(ExactSearch, FourthListsAgreeWithTheQuadrupleTable) {
   World tiny = generate::random_polyomino(6, 1);
   EXPECT_EQ(plan::detail::fourth_list_errors(Engine(tiny, Model{MoveKind::Discrete, ParticleSize::Small, false}), 42),
             -1);
+}
+
+// The merge distance of every set of at most four cells by a fixpoint over those sets
+// (D(S) = 1 + min over commands of D(image), D(one cell) = 0), with images from the
+// reference simulator; keys are sorted grid cells. 255 = never merges.
+std::map<std::vector<std::int32_t>, int> small_set_distances(const World& world, const Model& model) {
+  const auto& free = world.free_cells();
+  std::vector<std::vector<std::int32_t>> sets;
+  const auto n = static_cast<std::int32_t>(free.size());
+  for (std::int32_t a = 0; a < n; ++a) {
+    sets.push_back({free[a]});
+    for (std::int32_t b = a + 1; b < n; ++b) {
+      sets.push_back({free[a], free[b]});
+      for (std::int32_t c = b + 1; c < n; ++c) {
+        sets.push_back({free[a], free[b], free[c]});
+        for (std::int32_t d = c + 1; d < n; ++d) sets.push_back({free[a], free[b], free[c], free[d]});
+      }
+    }
+  }
+  for (auto& s : sets) std::sort(s.begin(), s.end());
+  std::map<std::vector<std::int32_t>, std::vector<std::vector<std::int32_t>>> images;
+  for (const auto& s : sets)
+    for (auto dir : world.directions()) {
+      Config c;
+      for (auto g : s) c.insert(world.cell(g));
+      std::vector<std::int32_t> img;
+      for (const auto& x : ref_step(world, model, c, dir)) img.push_back(world.index(x));
+      std::sort(img.begin(), img.end());
+      images[s].push_back(img);
+    }
+  std::map<std::vector<std::int32_t>, int> dist;
+  for (const auto& s : sets) dist[s] = s.size() == 1 ? 0 : 255;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& s : sets)
+      for (const auto& img : images[s]) {
+        const int v = dist.at(img);
+        if (v < 255 && v + 1 < dist[s]) {
+          dist[s] = v + 1;
+          changed = true;
+        }
+      }
+  }
+  return dist;
+}
+
+TEST(ExactSearch, QuadrupleTableMatchesAFixpointOverSmallSets) {
+  // The table built level by level on the build threads (a level found by scanning the
+  // table, entries lowered by compare-and-swap) against the plain fixpoint, entry by entry.
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const World w = generate::random_polyomino(seed <= 2 ? 14 : 18, seed);
+    for (auto mk : {MoveKind::Discrete, MoveKind::Maximal}) {
+      const Model model{mk, ParticleSize::Small, false};
+      const auto table = plan::detail::quadruple_table(Engine(w, model));
+      ASSERT_FALSE(table.empty());
+      const auto dist = small_set_distances(w, model);
+      const auto& free = w.free_cells();
+      const auto n = static_cast<std::int32_t>(free.size());
+      std::size_t idx = 0;
+      long errors = 0;
+      for (std::int32_t l = 3; l < n; ++l)
+        for (std::int32_t k = 2; k < l; ++k)
+          for (std::int32_t j = 1; j < k; ++j)
+            for (std::int32_t i = 0; i < j; ++i, ++idx) {
+              std::vector<std::int32_t> key = {free[i], free[j], free[k], free[l]};
+              std::sort(key.begin(), key.end());
+              if (table.at(idx) != dist.at(key)) ++errors;
+            }
+      EXPECT_EQ(idx, table.size());
+      EXPECT_EQ(errors, 0) << "seed " << seed << (mk == MoveKind::Discrete ? " discrete" : " maximal");
+      checked += static_cast<int>(idx);
+    }
+  }
+  EXPECT_GT(checked, 5000);
 }
 
 TEST(ExactSearch, MatchesBruteForceWithoutAxisBounds) {

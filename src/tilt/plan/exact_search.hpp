@@ -31,7 +31,7 @@ struct ExactOptions {
   /// width guided by the search's bounds (0 = none).
   std::size_t forward_beam_width = 1000;
   /// Small particles: also tabulate quadruple merge distances (a stronger lower bound)
-  /// when the table fits half the memory limit (n <= 317 free cells).
+  /// when the table fits half the memory limit (n <= 404 free cells).
   bool quadruples = true;
   /// Nodes expanded with the triple bound before the quadruple table is built and the
   /// search restarts with it; 0 builds it first. Unset: max(10000, C(n,4)/2000) (a
@@ -44,6 +44,13 @@ struct ExactOptions {
   /// Small particles: also bound by the axis letter counts (the fewest u/d, l/r (f/b)
   /// commands that merge each pair and triple, summed over the axes).
   bool axis_bounds = true;
+  /// Small particles, on worlds too large for the quadruple table (more than 404 free
+  /// cells) and with a time limit: the start's bound is raised to the exact
+  /// distance of a sub-swarm of the start (a collecting plan collects every part of the
+  /// swarm) — 4, 5, ... up to `sub_swarm` particles far apart by pair distance, each solved
+  /// by a nested exact search within an eighth of the time left, while they are proven.
+  /// Every node's bound then starts from its parent's minus one. 0 = none.
+  std::size_t sub_swarm = 6;
   /// Small particles: after `parallel_after` nodes expanded one at a time, the search
   /// takes `batch` nodes off the top of the open list at a time and computes their
   /// bounds and children on `threads` threads (0 = one per core, at most 8). Results and

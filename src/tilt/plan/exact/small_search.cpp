@@ -65,6 +65,15 @@ std::uint64_t NodeTable::memory_bytes() const {
          pending.capacity() + wit.capacity() * 8;
 }
 
+std::uint64_t NodeTable::next_growth_bytes() const {
+  const auto grow = [](const auto& v, std::size_t per_node) -> std::uint64_t {
+    if (v.capacity() - v.size() >= per_node) return 0;
+    return std::max<std::uint64_t>(v.capacity(), per_node) * sizeof(v[0]);  // doubling
+  };
+  return grow(g, 1) + grow(h, 1) + grow(known, 1) + grow(triple, 1) + grow(pending, 1) +
+         (axes ? grow(axis, axes) : 0) + (witnesses ? grow(wit, 2) : 0);
+}
+
 void OpenList::take(std::uint64_t f, std::size_t k, std::vector<std::uint32_t>& out) {
   auto& top = buckets_[f];
   k = std::min(k, top.size());
@@ -84,9 +93,13 @@ void ChildBatch::reset(std::size_t kids, std::size_t words) {
 }
 
 SmallSearch::SmallSearch(const Engine& engine, const Bitset& start, const Limits& limits, const ExactOptions& options,
-                         Deadline& clock)
+                         Deadline& clock, bool sub_swarm_anywhere, const Tables* shared)
     : engine_(engine), start_(start), limits_(limits), options_(options), clock_(clock),
-      memory_limit_(limits.max_memory_mb * 1024 * 1024) {
+      memory_limit_(limits.max_memory_mb * 1024 * 1024), sub_swarm_anywhere_(sub_swarm_anywhere),
+      shared_tables_(shared != nullptr),
+      // A shared table is only read: build_tables() builds nothing into it, and such a
+      // search never restarts with quadruples (see sub_swarm_bound).
+      T_(shared ? const_cast<Tables&>(*shared) : own_tables_) {
   r_.algorithm = "exact";
   r_.strategy = "astar-pairs";
 }
@@ -117,8 +130,9 @@ bool SmallSearch::prepare() {
   }
   if (!root_bound()) return false;
   upper_bounds();
+  if (!sub_swarm_bound()) return false;
   if (!meets_root()) return false;
-  if (options_.quadruples && T_.all.has_triples && !T_.quad.built && A_.n >= 4) {
+  if (!shared_tables_ && options_.quadruples && T_.all.has_triples && !T_.quad.built && A_.n >= 4) {
     const auto n = static_cast<std::uint64_t>(A_.n);
     const std::uint64_t quads = n * (n - 1) * (n - 2) * (n - 3) / 24;
     if (quads <= max_quadruples)
@@ -143,8 +157,10 @@ void SmallSearch::build_tables() {
   auto budget_left = [&]() -> std::uint64_t {
     return memory_limit_ ? std::max<std::uint64_t>(1, memory_limit_ - std::min(memory_limit_, held_bytes(A_, T_))) : 0;
   };
-  T_.all.cost_mask = (1u << A_.letters) - 1;
-  build_pairs(A_, T_.all, budget_left(), clock_);
+  if (!shared_tables_) {
+    T_.all.cost_mask = (1u << A_.letters) - 1;
+    build_pairs(A_, T_.all, budget_left(), clock_);
+  }
   if (options_.cell) {
     const std::int32_t dc = engine_.world().dense(*options_.cell);
     if (dc == no_cell) {
@@ -160,10 +176,12 @@ void SmallSearch::build_tables() {
   // stop flag raised during them still leaves its plan.
   if (options_.greedy_incumbent && T_.all.has_pairs)
     greedy_ = greedy_letters(A_, T_, s_.data(), clock_, limits_.max_seconds);  // until the overall deadline
-  build_triples(A_, T_.all, budget_left(), clock_, limits_.max_seconds > 0 ? limits_.max_seconds / 4 : 0);
-  if (options_.axis_bounds) build_axes(A_, T_, memory_limit_, clock_);
+  if (!shared_tables_) {
+    build_triples(A_, T_.all, budget_left(), clock_, limits_.max_seconds > 0 ? limits_.max_seconds / 4 : 0);
+    if (options_.axis_bounds) build_axes(A_, T_, memory_limit_, clock_);
+  }
   nb_ = T_.axes.size();
-  if (options_.quadruples && options_.quadruples_after && *options_.quadruples_after == 0) {
+  if (!shared_tables_ && options_.quadruples && options_.quadruples_after && *options_.quadruples_after == 0) {
     build_quadruple_bounds(
         A_, T_, [&] { return memory_limit_ ? (memory_limit_ - std::min(memory_limit_, held_bytes(A_, T_))) / 2 : 0; },
         clock_, limits_.max_seconds > 0 ? limits_.max_seconds / 2 : 0, peak_, options_.fourth_cells);
@@ -201,6 +219,93 @@ bool SmallSearch::root_bound() {
   if (h0_ == inf16) return stop(Status::Infeasible, "two particles can never be merged (pair graph)");
   r_.lower_bound = h0_;
   return true;
+}
+
+// Where no quadruple table can be built (more than 404 cells), the bound of a large start
+// is the worst pair or triple (and the axis sum), far below the distance of a few
+// particles far apart: on a 666-cell maze the worst pair needs 107 commands, four chosen
+// particles 122. So the start's bound is raised to the exact distance of sub-swarms of 4,
+// 5, ... particles (see add_far_particle), each solved by a nested search (without this
+// step, on this search's tables) within an eighth of the time left; the next size is
+// tried only when one was proven. A nested lower bound holds whether or not it was
+// proven. False when that answers the question.
+bool SmallSearch::sub_swarm_bound() {
+  const auto n = static_cast<std::uint64_t>(A_.n);
+  const bool table_fits = n * (n - 1) * (n - 2) * (n - 3) / 24 <= max_quadruples;
+  const std::size_t most = std::min(options_.sub_swarm, cells0_.size() - 1);
+  if ((table_fits && !sub_swarm_anywhere_) || most < 4 || limits_.max_seconds <= 0 || !T_.all.has_pairs) return true;
+  std::vector<std::int32_t> chosen;
+  while (chosen.size() < 3) add_far_particle(chosen);
+  std::uint64_t best = 0;
+  std::string found;
+  while (chosen.size() < most && !clock_.expired()) {
+    add_far_particle(chosen);
+    const double seconds = (limits_.max_seconds - clock_.elapsed()) / 8;
+    if (seconds < 0.01) break;
+    const PlanResult pr = solve_sub_swarm(chosen, seconds);
+    if (pr.status == Status::Infeasible)
+      return stop(Status::Infeasible, "a sub-swarm of " + std::to_string(chosen.size()) + " particles can never be collected");
+    if (pr.lower_bound > best) {
+      best = pr.lower_bound;
+      found = std::to_string(chosen.size()) + "-particle sub-swarm to " + std::to_string(best) +
+              (pr.optimal ? " (its optimum)" : " (its lower bound)");
+    }
+    if (!pr.optimal) break;
+  }
+  if (best > h0_ && best < inf16) {
+    h0_ = static_cast<std::uint32_t>(best);
+    r_.lower_bound = std::max<std::uint64_t>(r_.lower_bound, best);
+    r_.strategy += "+sub-swarm";
+    sub_note_ = "; start bound raised by a " + found;
+  }
+  return true;
+}
+
+// The sub-swarm grows greedily: first the worst pair of the start, then each time the
+// particle with the largest sum of pair distances to those chosen.
+void SmallSearch::add_far_particle(std::vector<std::int32_t>& chosen) const {
+  if (chosen.empty()) {
+    std::uint32_t worst = 0;
+    for (std::size_t x = 0; x < cells0_.size(); ++x)
+      for (std::size_t y = x + 1; y < cells0_.size(); ++y)
+        if (const std::uint32_t v = T_.all.d(cells0_[x], cells0_[y]); chosen.empty() || v > worst) {
+          worst = v;
+          chosen = {cells0_[x], cells0_[y]};
+        }
+    return;
+  }
+  std::int32_t far = -1;
+  std::uint64_t far_sum = 0;
+  for (const std::int32_t c : cells0_) {
+    if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
+    std::uint64_t sum = 0;
+    for (const std::int32_t x : chosen) sum += T_.all.d(c, x);
+    if (far < 0 || sum > far_sum) {
+      far = c;
+      far_sum = sum;
+    }
+  }
+  chosen.push_back(far);
+}
+
+// The nested search of one sub-swarm: this search's limits but `seconds`, its tables (it
+// counts them in its own memory), neither incumbent nor sub-swarms of its own.
+PlanResult SmallSearch::solve_sub_swarm(const std::vector<std::int32_t>& chosen, double seconds) {
+  Limits sub = limits_;
+  sub.max_nodes = 0;
+  sub.max_seconds = seconds;
+  ExactOptions o = options_;
+  o.incumbent.reset();
+  o.sub_swarm = 0;
+  o.quadruples = false;
+  o.progress = nullptr;
+  Bitset part(start_.size());
+  for (const std::int32_t c : chosen)
+    part.set(static_cast<std::size_t>(engine_.world().free_cells()[static_cast<std::size_t>(c)]));
+  Deadline sub_clock(sub.max_seconds);
+  PlanResult pr = SmallSearch(engine_, part, sub, o, sub_clock, false, &T_).run();
+  peak_ = std::max(peak_, pr.peak_memory_mb << 20);
+  return pr;
 }
 
 // The caller's incumbent (checked), greedy pair merging and the backward beam.
@@ -538,7 +643,7 @@ bool SmallSearch::store_child(std::size_t x, std::size_t a) {
     if (inc_.length == no_bound) cut_by_cap_ = true;
     return true;
   }
-  if (memory_limit_ && memory_now() + store_.next_growth_bytes() + 64 > memory_limit_) {
+  if (memory_limit_ && memory_now() + store_.next_growth_bytes() + nodes_.next_growth_bytes() + 64 > memory_limit_) {
     materialize_goal();
     return stop(Status::LimitReached, inc_.note + "memory limit reached");
   }
@@ -592,7 +697,7 @@ bool SmallSearch::stop(Status st, const std::string& remark) {
     r_.plan = inc_.plan;
     r_.has_plan = true;
   }
-  r_.note = inc_.tried.empty() ? "" : "upper bounds: " + inc_.tried;
+  r_.note = (inc_.tried.empty() ? "" : "upper bounds: " + inc_.tried) + sub_note_;
   r_.peak_memory_mb = mib(peak_);
   done_ = finished(r_, st, remark, clock_.elapsed());
   return false;

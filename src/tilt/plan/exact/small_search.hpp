@@ -39,6 +39,8 @@ struct NodeTable {
            const std::uint8_t* axis0, std::uint64_t w0, std::uint64_t w1);
   std::uint64_t witness(std::uint32_t id, int x) const { return witnesses ? wit[2 * std::size_t{id} + x] : no_witness; }
   std::uint64_t memory_bytes() const;
+  /// The bytes the next add() may allocate (vectors at capacity grow).
+  std::uint64_t next_growth_bytes() const;
 };
 
 /// The open list: buckets by f, last in first out inside a bucket (the deepest nodes
@@ -85,8 +87,11 @@ struct ChildBatch {
 /// The small-particle search: one run from construction to run().
 class SmallSearch {
  public:
+  /// `sub_swarm_anywhere`: the sub-swarm bound also where the quadruple table fits (for
+  /// the tests, whose worlds are all small). `shared`: the merge tables of another search
+  /// of the same world (they do not depend on the start), read and never built or changed.
   SmallSearch(const Engine& engine, const Bitset& start, const Limits& limits, const ExactOptions& options,
-              Deadline& clock);
+              Deadline& clock, bool sub_swarm_anywhere = false, const Tables* shared = nullptr);
   PlanResult run();
 
  private:
@@ -103,6 +108,9 @@ class SmallSearch {
   void start_bits();
   void name_strategy();
   bool root_bound();
+  bool sub_swarm_bound();
+  void add_far_particle(std::vector<std::int32_t>& chosen) const;
+  PlanResult solve_sub_swarm(const std::vector<std::int32_t>& chosen, double seconds);
   void upper_bounds();
   void backward_beam();
   void forward_beams();
@@ -132,10 +140,13 @@ class SmallSearch {
   const ExactOptions& options_;
   Deadline& clock_;
   const std::uint64_t memory_limit_;
+  const bool sub_swarm_anywhere_;
   PlanResult r_;
   std::optional<PlanResult> done_;
   Automaton A_;
-  Tables T_;
+  Tables own_tables_;
+  const bool shared_tables_;
+  Tables& T_;  // own_tables_, or a caller's (see the constructor)
   std::size_t words_ = 1, nb_ = 0, letters_ = 0;
   std::vector<std::uint64_t> s_;        // the start over dense indices
   std::vector<std::int32_t> cells0_;    // its cells
@@ -144,6 +155,7 @@ class SmallSearch {
   std::int32_t w0_[4] = {-1, -1, -1, -1};
   std::optional<std::vector<int>> greedy_;  // greedy pair merging's letters (see build_tables)
   Incumbent inc_;
+  std::string sub_note_;  // what the sub-swarm bound found, for the result's note
   std::uint64_t ub_ = no_bound;  // the search looks for plans shorter than ub_
   // Whether a node was cut only because of the horizon / 16-bit cap (then an exhausted
   // open list proves nothing about longer plans).
