@@ -91,11 +91,12 @@ TEST(Thorough, EveryMoveAloneKeepsPlansValid) {
   const Engine e(w, small_discrete);
   const auto g = greedy(e, Limits{});
   ASSERT_TRUE(g.has_plan);
-  for (int variant = 0; variant < 3; ++variant) {
+  for (int variant = 0; variant < 4; ++variant) {
     plan::ThoroughOptions to;
     to.budget_seconds = 0.5;
     to.restarts = variant != 1;
     to.shorten = variant != 0;
+    to.meet = variant != 3;  // the restarts without meeting the best plan
     std::size_t last = 0, calls = 0;
     to.on_improve = [&](double, std::size_t len) {
       if (calls++ > 0) {
@@ -172,6 +173,60 @@ TEST(Thorough, LargeParticlesAreRefused) {
   const auto r = plan::thorough_collect(e, e.start(), Limits{});
   EXPECT_EQ(r.status, plan::Status::LimitReached);
   EXPECT_FALSE(r.has_plan);
+}
+
+// The meeting beam (BeamOptions::incumbent) against the plain beam of the same width and
+// the BFS optimum: it returns only plans shorter than the incumbent, valid and no shorter
+// than the optimum; whenever the plain beam's plan is shorter than the incumbent, the
+// meeting finds one at least as short (the same beam, stopped no later); with the optimum
+// as incumbent it finds none. Incumbents: the width-1 beam's plan with junk appended (a
+// collected swarm stays collected), so that there is room to meet it.
+TEST(BeamMeeting, ShorterThanTheIncumbentNeverWorseThanThePlainBeamNeverBelowTheOptimum) {
+  int met = 0, compared = 0;
+  for (int seed = 1; seed <= 120; ++seed) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    test::RandomWorldOptions o;
+    o.max_width = 7;
+    o.max_height = 6;
+    o.connected = true;
+    o.particle_density = seed % 3 == 0 ? 0.5 : 1.0;
+    const World w = test::random_world(rng, o);
+    const Model m = seed % 4 == 0 ? small_maximal : small_discrete;
+    const Engine e(w, m);
+    const std::string what = "seed " + std::to_string(seed);
+    const auto best = plan::paper_bfs(e, e.start(), Limits{});
+    if (best.status != plan::Status::Found || best.plan.empty()) continue;
+    plan::BeamOptions narrow;
+    narrow.width = 1;
+    auto inc = plan::beam_collect(e, e.start(), Limits{}, narrow);
+    if (!inc.has_plan) continue;
+    for (int k = 0; k < 6; ++k) inc.plan.push_back(w.directions()[static_cast<std::size_t>(k) % w.directions().size()]);
+    for (std::size_t width : {1, 3, 20}) {
+      plan::BeamOptions bo;
+      bo.width = width;
+      const auto plain = plan::beam_collect(e, e.start(), Limits{}, bo);
+      bo.incumbent = &inc.plan;
+      const auto r = plan::beam_collect(e, e.start(), Limits{}, bo);
+      const std::string at = what + " width " + std::to_string(width);
+      if (r.has_plan) {
+        expect_valid(w, m, r, at);
+        EXPECT_LT(r.plan.size(), inc.plan.size()) << at;
+        EXPECT_GE(r.plan.size(), best.plan.size()) << at;
+        EXPECT_EQ(r.status, plan::Status::Found) << at;
+      }
+      if (plain.has_plan && plain.plan.size() < inc.plan.size()) {
+        ++compared;
+        ASSERT_TRUE(r.has_plan) << at << ": " << r.note;
+        EXPECT_LE(r.plan.size(), plain.plan.size()) << at;
+      }
+      if (r.has_plan && (!plain.has_plan || r.plan.size() < plain.plan.size())) ++met;
+      bo.incumbent = &best.plan;
+      const auto none = plan::beam_collect(e, e.start(), Limits{}, bo);
+      EXPECT_FALSE(none.has_plan) << at << ": shorter than the optimum " << to_string(none.plan);
+    }
+  }
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(met, 10) << "plans found only by meeting the incumbent";
 }
 
 // splice_plans against brute force: every jump a[0, i) + b[j, end) simulated to the end.

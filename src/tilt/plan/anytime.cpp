@@ -31,6 +31,10 @@ constexpr double exact_suffix_seconds = 2.0;
 constexpr std::size_t pool_size = 6;
 // Restarts from the configurations after 1..restart_prefixes letters of the best plan.
 constexpr std::size_t restart_prefixes = 7;
+// Meeting beams grow this much wider each round.
+constexpr std::size_t meeting_width_step = 37;
+// Meeting rounds end after this many rounds in a row without a shorter plan.
+constexpr std::size_t meeting_idle_rounds = 8;
 // The widest beam tried: its buffers (about 5 x width x grid words x 8 bytes) stay under this.
 constexpr double max_beam_bytes = 256.0 * (1 << 20);
 
@@ -275,28 +279,38 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   };
   std::size_t width = base;
   bool out_of_time = false;  // no restart fits into the time left
-  for (bool first = true; options.restarts && !halted() && !proven() && fits(width); first = false) {
+  const bool meet = options.meet && !options.cell;
+  std::size_t round = 0, idle_rounds = 0;
+  for (bool first = true; options.restarts && !halted() && !proven() && fits(width) && idle_rounds < meeting_idle_rounds;
+       first = false, ++round) {
     bool ran = false;
-    for (std::size_t k = first ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
+    const std::size_t length_before = result.plan.size();
+    // With the meeting a restart from the whole start differs from the first beam (its width does).
+    for (std::size_t k = first || meet ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
       if (halted() || proven() || k >= result.plan.size()) break;
       if (!affordable(width)) continue;
       const Plan prefix(result.plan.begin(), result.plan.begin() + static_cast<std::ptrdiff_t>(k));
       Bitset from = start;
       engine.apply(from, prefix);
+      const Plan rest(result.plan.begin() + static_cast<std::ptrdiff_t>(k), result.plan.end());
       BeamOptions bo;
       bo.width = width;
       bo.cell = options.cell;
       bo.stop = options.stop;
-      const std::string move = "beam width " + std::to_string(width) + " after " + std::to_string(k) + " letters";
+      if (meet) bo.incumbent = &rest;
+      const std::string move = std::string(meet ? "meeting beam" : "beam") + " width " + std::to_string(width) +
+                               " after " + std::to_string(k) + " letters";
       show(move);
       const Deadline t(0);
       auto r = beam_collect(engine, from, within(left()), bo);
       ran = true;
       result.nodes_expanded += r.nodes_expanded;
       result.peak_memory_mb = std::max(result.peak_memory_mb, r.peak_memory_mb);
+      // A meeting beam that finds nothing shorter still ran to the incumbent's depth.
+      const std::size_t depth = r.has_plan ? r.plan.size() : meet && r.stop_reason == StopReason::DiedOut ? rest.size() : 0;
+      if (depth > 0)
+        seconds_per_width_depth = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
       if (!r.has_plan) continue;
-      if (!r.plan.empty())
-        seconds_per_width_depth = t.elapsed() / (static_cast<double>(width) * static_cast<double>(r.plan.size()));
       Plan p = prefix;
       p.insert(p.end(), r.plan.begin(), r.plan.end());
       found(std::move(p), move);
@@ -305,7 +319,11 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       out_of_time = true;
       break;
     }
-    width = first ? std::max<std::size_t>(1, base / 3) : 2 * width;
+    idle_rounds = meet && result.plan.size() == length_before ? idle_rounds + 1 : 0;
+    // Meeting beams: about a third of the thorough width, a little wider each round (the
+    // beam's course changes with its width); plain restarts: twice as wide each round.
+    width = meet ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
+                 : first ? std::max<std::size_t>(1, base / 3) : 2 * width;
   }
   if (proven()) {
     result.optimal = true;

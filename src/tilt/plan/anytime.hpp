@@ -53,6 +53,9 @@ struct ThoroughOptions {
   bool exact = true;     ///< exact solver (whole start and suffixes) on small worlds
   bool restarts = true;  ///< restarts of the backward beam
   bool shorten = true;   ///< splices and the post-optimisation of every new plan
+  /// The beams meet the best plan (BeamOptions::incumbent): a set that holds the
+  /// configuration after k letters of it gives a plan of k + depth letters.
+  bool meet = true;
 };
 
 /// Anytime thorough collection of small particles (discrete or maximal moves); see above.

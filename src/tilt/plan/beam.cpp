@@ -8,6 +8,7 @@
 #endif
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -322,7 +323,19 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   PlanResult result;
   result.algorithm = "beam";
   result.strategy = "backward_preimage";
+  // The shortest plan found through the incumbent's configurations (options.incumbent).
+  std::optional<Plan> via_incumbent;
   const auto finish = [&](Status s, StopReason why, std::string_view note) {
+    if (via_incumbent && !result.has_plan) {
+      result.plan = std::move(*via_incumbent);
+      result.has_plan = true;
+      // Nothing shorter could appear any more (or the beam died out): the plan stands.
+      if (why == StopReason::DiedOut) {
+        s = Status::Found;
+        why = StopReason::None;
+        note = "";
+      }
+    }
     return finished(result, s, why, note, deadline.elapsed());
   };
   // Which of the two halted the search: the stop flag (the caller's, or the budget's in
@@ -356,7 +369,59 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     result.note = "width lowered from " + std::to_string(width) + " to " + std::to_string(fit) + " by the memory limit";
     width = fit;
   }
-  const std::size_t max_depth = options.max_depth ? options.max_depth : 4 * static_cast<std::size_t>(world.free_count()) + 64;
+  std::size_t max_depth = options.max_depth ? options.max_depth : 4 * static_cast<std::size_t>(world.free_count()) + 64;
+
+  // Meet in the middle (options.incumbent): the configurations C_1 .. C_{L-1} after the
+  // incumbent's first letters (C_0 is the start, the usual goal), each with its span,
+  // size (non-increasing in k: motion maps cells to cells) and a witness cell — the last
+  // cell found outside a kept set, tested first, so most rejections cost one bit test.
+  struct Target {
+    Bitset config;
+    Span span;
+    std::size_t count = 0;
+    std::size_t witness = 0;
+  };
+  std::vector<Target> targets;
+  std::size_t best_total = 0;  // the length to beat (0: no incumbent)
+  if (options.incumbent && !options.cell) {
+    const Plan& inc = *options.incumbent;
+    Bitset c = start;
+    engine.apply(c, inc);
+    if (c.count() != 1) {
+      result.note = "the incumbent does not collect the start: ignored";
+    } else if (static_cast<double>(inc.size()) * static_cast<double>(W) * 8.0 >
+               static_cast<double>(max_incumbent_mb) * (1 << 20)) {
+      result.note = "the incumbent's configurations would exceed " + std::to_string(max_incumbent_mb) + " MiB: ignored";
+    } else {
+      best_total = inc.size();
+      max_depth = std::min(max_depth, best_total > 0 ? best_total - 1 : 0);
+      c = start;
+      targets.reserve(inc.size());
+      for (std::size_t k = 0; k < inc.size(); ++k) {
+        if ((k & 63) == 63 && halted()) return finish(Status::LimitReached, halt_reason(), why("while replaying the incumbent"));
+        Target t;
+        t.config = c;
+        t.span = trimmed(c.words(), 0, W);
+        t.count = c.count();
+        t.witness = c.first();
+        targets.push_back(std::move(t));
+        engine.apply(c, inc[k]);
+      }
+    }
+  }
+  // Whether the kept set `set` (zero outside `sp`) holds target t.
+  const auto holds = [&](const std::uint64_t* set, Span sp, Target& t) {
+    if (t.span.lo < sp.lo || t.span.hi > sp.hi) return false;
+    if (!((set[t.witness >> 6] >> (t.witness & 63)) & 1u)) return false;
+    const std::uint64_t* c = t.config.words();
+    for (std::size_t j = t.span.lo; j < t.span.hi; ++j) {
+      if (const std::uint64_t out = c[j] & ~set[j]) {
+        t.witness = (j << 6) + static_cast<std::size_t>(std::countr_zero(out));
+        return false;
+      }
+    }
+    return true;
+  };
 
   // Seed: the requested cell, or the `width` cells with the largest one-step preimages
   // (|pre({c}, d)| = number of cells q with q·d = c, counted in one sweep per command).
@@ -548,10 +613,38 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     cur_count = order.size();
     for (auto i : order) best_cover = std::max(best_cover, covered[i]);
     levels.push_back(std::move(kept));
+    if (!targets.empty()) {
+      // A kept set at this depth holding C_k with k + depth below the best length gives a
+      // shorter plan: the smallest such k per set (sizes bound k from below).
+      for (std::size_t i = 0; i < cur_count && best_total > depth + 1; ++i) {
+        const std::size_t size = sizes[order[i]];
+        const auto first = static_cast<std::size_t>(
+            std::partition_point(targets.begin(), targets.end(), [&](const Target& t) { return t.count > size; }) -
+            targets.begin());
+        const std::uint64_t* set = cur.data() + i * W;
+        for (std::size_t k = std::max<std::size_t>(1, first); k + depth < best_total; ++k) {
+          if (!holds(set, cur_span[i], targets[k])) continue;
+          Plan plan(options.incumbent->begin(), options.incumbent->begin() + static_cast<std::ptrdiff_t>(k));
+          std::size_t idx = i;
+          for (std::size_t l = levels.size(); l-- > 0;) {
+            plan.push_back(static_cast<Direction>(levels[l][idx].letter));
+            idx = levels[l][idx].parent;
+          }
+          Bitset check = start;
+          engine.apply(check, plan);
+          if (check.count() != 1) throw std::logic_error("beam_collect: plan through the incumbent does not collect");
+          best_total = plan.size();
+          max_depth = std::min(max_depth, best_total - 1);
+          via_incumbent = std::move(plan);
+          break;
+        }
+      }
+    }
     result.peak_memory_mb = std::max<std::uint64_t>(
         result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + levels.size() * width * sizeof(Link)) >> 20);
   }
-  return finish(Status::LimitReached, StopReason::DiedOut, "depth limit reached");
+  return finish(Status::LimitReached, StopReason::DiedOut,
+                targets.empty() ? "depth limit reached" : "no plan shorter than the incumbent");
 }
 
 std::size_t greedy_width(const World& world) {

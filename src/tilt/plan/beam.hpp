@@ -44,7 +44,20 @@ struct BeamOptions {
   std::optional<bool> fast;
   /// Polled wherever the clock is read: once true, the search stops as at a time limit.
   const std::atomic<bool>* stop = nullptr;
+  /// Meet in the middle with a known plan (not with `cell`): a plan that collects `start`.
+  /// Besides covering the start, a set kept at depth t also ends well when it contains
+  /// the configuration C_k after the first k letters of the incumbent and k + t is shorter
+  /// than the best plan so far (the incumbent at first): the plan is incumbent[0, k) + the
+  /// set's word (motion is pointwise, so C_k inside the preimage of g collects). The
+  /// search then goes on while a shorter one can still appear (depth below the best
+  /// length minus one) and returns the shortest; no plan (LimitReached, DiedOut) when none
+  /// is shorter than the incumbent. Skipped (noted) when the configurations C_k would take
+  /// more than max_incumbent_mb.
+  const Plan* incumbent = nullptr;
 };
+
+/// Memory cap of the incumbent's configurations in beam_collect (MiB).
+inline constexpr std::size_t max_incumbent_mb = 256;
 
 /// Backward beam search (see above) for small particles, discrete or maximal moves.
 /// Found with the plan (never claimed optimal); LimitReached when a limit (max_seconds,
