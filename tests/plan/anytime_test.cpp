@@ -20,7 +20,9 @@
 #include "tilt/plan/anytime.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
+#include "tilt/plan/merge_words.hpp"
 #include "tilt/plan/plan_shortening.hpp"
+#include "tilt/analysis/pair_graph.hpp"
 
 namespace tilt {
 namespace {
@@ -220,6 +222,18 @@ TEST(BeamMeeting, ShorterThanTheIncumbentNeverWorseThanThePlainBeamNeverBelowThe
         EXPECT_LE(r.plan.size(), plain.plan.size()) << at;
       }
       if (r.has_plan && (!plain.has_plan || r.plan.size() < plain.plan.size())) ++met;
+      // Asked for its own plan, the meeting beam runs on to it: the plain beam's plan exactly.
+      Plan own;
+      bo.own_plan = &own;
+      const auto both = plan::beam_collect(e, e.start(), Limits{}, bo);
+      EXPECT_EQ(own, plain.has_plan ? plain.plan : Plan{}) << at;
+      if (plain.has_plan) {
+        ASSERT_TRUE(both.has_plan) << at;
+        EXPECT_LE(both.plan.size(), plain.plan.size()) << at;
+        EXPECT_LE(both.plan.size(), r.has_plan ? r.plan.size() : plain.plan.size()) << at;
+        expect_valid(w, m, both, at + " own");
+      }
+      bo.own_plan = nullptr;
       bo.incumbent = &best.plan;
       const auto none = plan::beam_collect(e, e.start(), Limits{}, bo);
       EXPECT_FALSE(none.has_plan) << at << ": shorter than the optimum " << to_string(none.plan);
@@ -322,6 +336,25 @@ void check_shared_worlds(std::int32_t max_cells, double budget) {
 
 #ifdef TILT_ANYTIME_LONG
 TEST(ThoroughSharedWorlds, NeverLongerThanGreedyOnEveryWorld) { check_shared_worlds(1 << 30, 5.0); }
+// The leaf (8,493 cells, above thorough_pair_cells) with a budget long enough for the late
+// pair graph: the result's lower bound is the largest pair merge distance of the start.
+TEST(ThoroughSharedWorlds, LeafGetsThePairBoundAtTheEnd) {
+  const auto root = test::shared_path("worlds");
+  if (!root) GTEST_SKIP() << "../shared/worlds not found";
+  const World w = io::read_world((*root / "leaf" / "leafBW_8493.map").string());
+  ASSERT_GT(w.free_count(), plan::thorough_pair_cells);
+  ASSERT_LE(w.free_count(), plan::thorough_late_pair_cells);
+  const Engine e(w, small_discrete);
+  plan::ThoroughOptions to;
+  to.budget_seconds = 100;  // its 15 s share: the 3.5 CPU s build even at a third of a core
+  const auto r = plan::thorough_collect(e, e.start(), Limits{}, to);
+  expect_valid(w, small_discrete, r, "leaf");
+  const auto pg = analysis::build_pair_graph(w, MoveKind::Discrete, Limits{});
+  ASSERT_TRUE(pg);
+  EXPECT_EQ(r.lower_bound, static_cast<std::uint64_t>(plan::max_merge_distance(*pg, plan::dense_cells(w, e.start()))))
+      << r.note;
+  EXPECT_LE(r.lower_bound, r.plan.size());
+}
 #else
 TEST(ThoroughSharedWorlds, NeverLongerThanGreedyOnSmallWorlds) { check_shared_worlds(1000, 0.3); }
 #endif

@@ -54,7 +54,8 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
                         : options.budget_seconds > 0 ? options.budget_seconds
                                                      : thorough_default_seconds;
   const auto stop_requested = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
-  const auto left = [&] { return budget - clock.elapsed(); };
+  double reserve = 0;  // seconds at the end of the budget kept for the late pair graph (step 6)
+  const auto left = [&] { return budget - reserve - clock.elapsed(); };
   const auto halted = [&] { return stop_requested() || left() <= 0; };
   // The caller's limits with at most `cap` seconds (and never past the budget).
   const auto within = [&](double cap) {
@@ -269,6 +270,11 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   // letters of the best plan (a few letters change which basins the beam grows: on the
   // leaf its plans vary by +-8 % between such starts), the first round at a third of the
   // thorough width, each round twice as wide as the one before.
+  // Worlds a little above thorough_pair_cells get the pair graph last (step 6), in the
+  // share of a long budget kept for it: the beams need the time first.
+  const bool late_pairs = !pairs && !options.cell && world.free_count() <= thorough_late_pair_cells &&
+                          budget >= thorough_late_pair_budget;
+  if (late_pairs) reserve = pair_graph_share * budget;
   const auto words = static_cast<double>((world.grid_size() + 63) / 64);
   const std::size_t base = options.width ? options.width : thorough_beam_width;
   const auto fits = [&](std::size_t w) { return 5.0 * static_cast<double>(w) * words * 8.0 <= max_beam_bytes; };
@@ -297,7 +303,11 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       bo.width = width;
       bo.cell = options.cell;
       bo.stop = options.stop;
-      if (meet) bo.incumbent = &rest;
+      Plan own;  // the beam's own plan: a longer one may still post-optimise below the best
+      if (meet) {
+        bo.incumbent = &rest;
+        bo.own_plan = &own;
+      }
       const std::string move = std::string(meet ? "meeting beam" : "beam") + " width " + std::to_string(width) +
                                " after " + std::to_string(k) + " letters";
       show(move);
@@ -306,14 +316,19 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       ran = true;
       result.nodes_expanded += r.nodes_expanded;
       result.peak_memory_mb = std::max(result.peak_memory_mb, r.peak_memory_mb);
-      // A meeting beam that finds nothing shorter still ran to the incumbent's depth.
-      const std::size_t depth = r.has_plan ? r.plan.size() : meet && r.stop_reason == StopReason::DiedOut ? rest.size() : 0;
+      const std::size_t depth = std::max(own.size(), r.has_plan ? r.plan.size() : 0);
       if (depth > 0)
         seconds_per_width_depth = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
-      if (!r.has_plan) continue;
-      Plan p = prefix;
-      p.insert(p.end(), r.plan.begin(), r.plan.end());
-      found(std::move(p), move);
+      if (r.has_plan) {
+        Plan p = prefix;
+        p.insert(p.end(), r.plan.begin(), r.plan.end());
+        found(std::move(p), move);
+      }
+      if (!own.empty() && (!r.has_plan || own != r.plan)) {
+        Plan p = prefix;
+        p.insert(p.end(), own.begin(), own.end());
+        found(std::move(p), move + " (its own plan)");
+      }
     }
     if (!ran && seconds_per_width_depth > 0 && !affordable(width)) {  // nothing wider fits either
       out_of_time = true;
@@ -324,6 +339,20 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     // beam's course changes with its width); plain restarts: twice as wide each round.
     width = meet ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
                  : first ? std::max<std::size_t>(1, base / 3) : 2 * width;
+  }
+  // 6. The late pair graph: the lower bound of the result (the leaf: 276 instead of the
+  // cheap bounds, 3.5 CPU s and 72 MB).
+  reserve = 0;
+  if (late_pairs && !stop_requested() && left() > 0) {
+    show("pair graph");
+    Limits pl = within(left());
+    if (!pl.max_memory_mb) pl.max_memory_mb = pair_graph_memory_mb;
+    if (const auto pg = analysis::build_pair_graph(world, engine.model().move, pl)) {
+      const auto lb = max_merge_distance(*pg, dense_cells(world, start));
+      if (lb > 0) result.lower_bound = std::max<std::uint64_t>(result.lower_bound, static_cast<std::uint64_t>(lb));
+      say("pair graph at " + seconds_text(clock.elapsed()) + " s: lower bound " + std::to_string(result.lower_bound));
+      show("pair graph");
+    }
   }
   if (proven()) {
     result.optimal = true;

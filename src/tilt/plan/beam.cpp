@@ -325,6 +325,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   result.strategy = "backward_preimage";
   // The shortest plan found through the incumbent's configurations (options.incumbent).
   std::optional<Plan> via_incumbent;
+  if (options.own_plan) options.own_plan->clear();
   const auto finish = [&](Status s, StopReason why, std::string_view note) {
     if (via_incumbent && !result.has_plan) {
       result.plan = std::move(*via_incumbent);
@@ -394,7 +395,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       result.note = "the incumbent's configurations would exceed " + std::to_string(max_incumbent_mb) + " MiB: ignored";
     } else {
       best_total = inc.size();
-      max_depth = std::min(max_depth, best_total > 0 ? best_total - 1 : 0);
+      if (!options.own_plan) max_depth = std::min(max_depth, best_total > 0 ? best_total - 1 : 0);
       c = start;
       targets.reserve(inc.size());
       for (std::size_t k = 0; k < inc.size(); ++k) {
@@ -567,6 +568,13 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       const bool ok = check.count() == 1 &&
                       (!options.cell || check.test(static_cast<std::size_t>(*options.cell)));
       if (!ok) throw std::logic_error("beam_collect: backward plan does not collect forwards");
+      if (options.own_plan) *options.own_plan = plan;
+      // A shorter crossing with the incumbent is returned instead (by finish).
+      if (via_incumbent && via_incumbent->size() < plan.size()) {
+        result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb, (next.capacity() + cur.capacity()) * 8 >> 20);
+        return finish(Status::LimitReached, StopReason::DiedOut, "");
+      }
+      via_incumbent.reset();
       result.plan = std::move(plan);
       result.has_plan = true;
       result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb,
@@ -634,7 +642,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
           engine.apply(check, plan);
           if (check.count() != 1) throw std::logic_error("beam_collect: plan through the incumbent does not collect");
           best_total = plan.size();
-          max_depth = std::min(max_depth, best_total - 1);
+          if (!options.own_plan) max_depth = std::min(max_depth, best_total - 1);
           via_incumbent = std::move(plan);
           break;
         }

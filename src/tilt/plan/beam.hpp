@@ -54,6 +54,11 @@ struct BeamOptions {
   /// is shorter than the incumbent. Skipped (noted) when the configurations C_k would take
   /// more than max_incumbent_mb.
   const Plan* incumbent = nullptr;
+  /// With an incumbent: the search is not stopped at the best length but runs on to its
+  /// own plan (covering the start), stored here whatever its length (cleared first): a
+  /// longer plan may still post-optimise below the incumbent. Returned is the shorter of
+  /// it and the best crossing.
+  Plan* own_plan = nullptr;
 };
 
 /// Memory cap of the incumbent's configurations in beam_collect (MiB).
