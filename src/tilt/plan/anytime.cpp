@@ -33,7 +33,7 @@ constexpr std::size_t pool_size = 6;
 constexpr std::size_t restart_prefixes = 7;
 // Meeting beams grow this much wider each round.
 constexpr std::size_t meeting_width_step = 37;
-// Meeting rounds end after this many rounds in a row without a shorter plan.
+// After this many meeting rounds in a row without a shorter plan the widths double.
 constexpr std::size_t meeting_idle_rounds = 8;
 // The widest beam tried: its buffers (about 5 x width x grid words x 8 bytes) stay under this.
 constexpr double max_beam_bytes = 256.0 * (1 << 20);
@@ -287,11 +287,12 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   bool out_of_time = false;  // no restart fits into the time left
   const bool meet = options.meet && !options.cell;
   std::size_t round = 0, idle_rounds = 0;
-  for (bool first = true; options.restarts && !halted() && !proven() && fits(width) && idle_rounds < meeting_idle_rounds;
-       first = false, ++round) {
+  for (bool first = true; options.restarts && !halted() && !proven() && fits(width); first = false, ++round) {
     bool ran = false;
     const std::size_t length_before = result.plan.size();
-    // With the meeting a restart from the whole start differs from the first beam (its width does).
+    // With the meeting a restart from the whole start differs from the first beam (its
+    // width does). First in the round: on the leaf 687 in 60 s, last 716 (arena and
+    // den312d did better with it last: 107 and 260 against 114 and 264; the course is chaotic).
     for (std::size_t k = first || meet ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
       if (halted() || proven() || k >= result.plan.size()) break;
       if (!affordable(width)) continue;
@@ -336,9 +337,11 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     }
     idle_rounds = meet && result.plan.size() == length_before ? idle_rounds + 1 : 0;
     // Meeting beams: about a third of the thorough width, a little wider each round (the
-    // beam's course changes with its width); plain restarts: twice as wide each round.
-    width = meet ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
-                 : first ? std::max<std::size_t>(1, base / 3) : 2 * width;
+    // beam's course changes with its width) until meeting_idle_rounds rounds in a row found
+    // nothing shorter, then twice as wide each round, as the plain restarts always are.
+    width = first                                    ? std::max<std::size_t>(1, base / 3)
+            : meet && idle_rounds < meeting_idle_rounds ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
+                                                        : 2 * width;
   }
   // 6. The late pair graph: the lower bound of the result (the leaf: 276 instead of the
   // cheap bounds, 3.5 CPU s and 72 MB).
