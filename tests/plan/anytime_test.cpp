@@ -20,9 +20,7 @@
 #include "tilt/plan/anytime.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/bfs.hpp"
-#include "tilt/plan/merge_words.hpp"
 #include "tilt/plan/plan_shortening.hpp"
-#include "tilt/analysis/pair_graph.hpp"
 
 namespace tilt {
 namespace {
@@ -336,25 +334,6 @@ void check_shared_worlds(std::int32_t max_cells, double budget) {
 
 #ifdef TILT_ANYTIME_LONG
 TEST(ThoroughSharedWorlds, NeverLongerThanGreedyOnEveryWorld) { check_shared_worlds(1 << 30, 5.0); }
-// The leaf (8,493 cells, above thorough_pair_cells) with a budget long enough for the late
-// pair graph: the result's lower bound is the largest pair merge distance of the start.
-TEST(ThoroughSharedWorlds, LeafGetsThePairBoundAtTheEnd) {
-  const auto root = test::shared_path("worlds");
-  if (!root) GTEST_SKIP() << "../shared/worlds not found";
-  const World w = io::read_world((*root / "leaf" / "leafBW_8493.map").string());
-  ASSERT_GT(w.free_count(), plan::thorough_pair_cells);
-  ASSERT_LE(w.free_count(), plan::thorough_late_pair_cells);
-  const Engine e(w, small_discrete);
-  plan::ThoroughOptions to;
-  to.budget_seconds = 100;  // its 15 s share: the 3.5 CPU s build even at a third of a core
-  const auto r = plan::thorough_collect(e, e.start(), Limits{}, to);
-  expect_valid(w, small_discrete, r, "leaf");
-  const auto pg = analysis::build_pair_graph(w, MoveKind::Discrete, Limits{});
-  ASSERT_TRUE(pg);
-  EXPECT_EQ(r.lower_bound, static_cast<std::uint64_t>(plan::max_merge_distance(*pg, plan::dense_cells(w, e.start()))))
-      << r.note;
-  EXPECT_LE(r.lower_bound, r.plan.size());
-}
 #else
 TEST(ThoroughSharedWorlds, NeverLongerThanGreedyOnSmallWorlds) { check_shared_worlds(1000, 0.3); }
 #endif

@@ -54,8 +54,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
                         : options.budget_seconds > 0 ? options.budget_seconds
                                                      : thorough_default_seconds;
   const auto stop_requested = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
-  double reserve = 0;  // seconds at the end of the budget kept for the late pair graph (step 6)
-  const auto left = [&] { return budget - reserve - clock.elapsed(); };
+  const auto left = [&] { return budget - clock.elapsed(); };
   const auto halted = [&] { return stop_requested() || left() <= 0; };
   // The caller's limits with at most `cap` seconds (and never past the budget).
   const auto within = [&](double cap) {
@@ -269,12 +268,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   // then rounds of restarts from the configurations after the first 1..restart_prefixes
   // letters of the best plan (a few letters change which basins the beam grows: on the
   // leaf its plans vary by +-8 % between such starts), the first round at a third of the
-  // thorough width, each round twice as wide as the one before.
-  // Worlds a little above thorough_pair_cells get the pair graph last (step 6), in the
-  // share of a long budget kept for it: the beams need the time first.
-  const bool late_pairs = !pairs && !options.cell && world.free_count() <= thorough_late_pair_cells &&
-                          budget >= thorough_late_pair_budget;
-  if (late_pairs) reserve = pair_graph_share * budget;
+  // thorough width; every beam meets the best plan (see the width rule at the loop's end).
   const auto words = static_cast<double>((world.grid_size() + 63) / 64);
   const std::size_t base = options.width ? options.width : thorough_beam_width;
   const auto fits = [&](std::size_t w) { return 5.0 * static_cast<double>(w) * words * 8.0 <= max_beam_bytes; };
@@ -342,20 +336,6 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     width = first                                    ? std::max<std::size_t>(1, base / 3)
             : meet && idle_rounds < meeting_idle_rounds ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
                                                         : 2 * width;
-  }
-  // 6. The late pair graph: the lower bound of the result (the leaf: 276 instead of the
-  // cheap bounds, 3.5 CPU s and 72 MB).
-  reserve = 0;
-  if (late_pairs && !stop_requested() && left() > 0) {
-    show("pair graph");
-    Limits pl = within(left());
-    if (!pl.max_memory_mb) pl.max_memory_mb = pair_graph_memory_mb;
-    if (const auto pg = analysis::build_pair_graph(world, engine.model().move, pl)) {
-      const auto lb = max_merge_distance(*pg, dense_cells(world, start));
-      if (lb > 0) result.lower_bound = std::max<std::uint64_t>(result.lower_bound, static_cast<std::uint64_t>(lb));
-      say("pair graph at " + seconds_text(clock.elapsed()) + " s: lower bound " + std::to_string(result.lower_bound));
-      show("pair graph");
-    }
   }
   if (proven()) {
     result.optimal = true;

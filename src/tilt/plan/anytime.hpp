@@ -68,19 +68,13 @@ struct ThoroughOptions {
 /// proved it or it meets the lower bound), also when the budget or the stop flag ended the
 /// improvement; Infeasible when proven; LimitReached without a plan when no plan was found.
 /// lower_bound: the strongest bound computed (pair merge distances on worlds of up to
-/// thorough_pair_cells free cells, or thorough_late_pair_cells with a long budget; the
-/// exact solver's on small ones). The note lists the
+/// thorough_pair_cells free cells, the exact solver's on small ones). The note lists the
 /// improvements (move, length, time).
 PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Limits& limits,
                             const ThoroughOptions& options = {});
 
 /// Worlds up to this many free cells get the pair graph (lower bound, two-cell tails).
 inline constexpr std::int32_t thorough_pair_cells = 6000;
-/// Worlds above thorough_pair_cells and up to this many free cells get the pair graph at
-/// the end of budgets of at least thorough_late_pair_budget seconds (its share of the
-/// budget is kept for it): the lower bound of the result only (the leaf, 8,493 cells: 276).
-inline constexpr std::int32_t thorough_late_pair_cells = 9000;
-inline constexpr double thorough_late_pair_budget = 30;
 /// Worlds up to this many free cells get the exact solver (whole start and suffixes).
 inline constexpr std::int32_t thorough_exact_cells = 320;
 
