@@ -31,6 +31,10 @@ constexpr double exact_suffix_seconds = 2.0;
 constexpr std::size_t pool_size = 6;
 // Restarts from the configurations after 1..restart_prefixes letters of the best plan.
 constexpr std::size_t restart_prefixes = 7;
+// Meeting beams grow this much wider each round.
+constexpr std::size_t meeting_width_step = 37;
+// After this many meeting rounds in a row without a shorter plan the widths double.
+constexpr std::size_t meeting_idle_rounds = 8;
 // The widest beam tried: its buffers (about 5 x width x grid words x 8 bytes) stay under this.
 constexpr double max_beam_bytes = 256.0 * (1 << 20);
 
@@ -264,7 +268,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   // then rounds of restarts from the configurations after the first 1..restart_prefixes
   // letters of the best plan (a few letters change which basins the beam grows: on the
   // leaf its plans vary by +-8 % between such starts), the first round at a third of the
-  // thorough width, each round twice as wide as the one before.
+  // thorough width; every beam meets the best plan (see the width rule at the loop's end).
   const auto words = static_cast<double>((world.grid_size() + 63) / 64);
   const std::size_t base = options.width ? options.width : thorough_beam_width;
   const auto fits = [&](std::size_t w) { return 5.0 * static_cast<double>(w) * words * 8.0 <= max_beam_bytes; };
@@ -275,37 +279,63 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   };
   std::size_t width = base;
   bool out_of_time = false;  // no restart fits into the time left
-  for (bool first = true; options.restarts && !halted() && !proven() && fits(width); first = false) {
+  const bool meet = options.meet && !options.cell;
+  std::size_t round = 0, idle_rounds = 0;
+  for (bool first = true; options.restarts && !halted() && !proven() && fits(width); first = false, ++round) {
     bool ran = false;
-    for (std::size_t k = first ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
+    const std::size_t length_before = result.plan.size();
+    // With the meeting a restart from the whole start differs from the first beam (its
+    // width does). First in the round: on the leaf 687 in 60 s, last 716 (arena and
+    // den312d did better with it last: 107 and 260 against 114 and 264; the course is chaotic).
+    for (std::size_t k = first || meet ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
       if (halted() || proven() || k >= result.plan.size()) break;
       if (!affordable(width)) continue;
       const Plan prefix(result.plan.begin(), result.plan.begin() + static_cast<std::ptrdiff_t>(k));
       Bitset from = start;
       engine.apply(from, prefix);
+      const Plan rest(result.plan.begin() + static_cast<std::ptrdiff_t>(k), result.plan.end());
       BeamOptions bo;
       bo.width = width;
       bo.cell = options.cell;
       bo.stop = options.stop;
-      const std::string move = "beam width " + std::to_string(width) + " after " + std::to_string(k) + " letters";
+      Plan own;  // the beam's own plan: a longer one may still post-optimise below the best
+      if (meet) {
+        bo.incumbent = &rest;
+        bo.own_plan = &own;
+      }
+      const std::string move = std::string(meet ? "meeting beam" : "beam") + " width " + std::to_string(width) +
+                               " after " + std::to_string(k) + " letters";
       show(move);
       const Deadline t(0);
       auto r = beam_collect(engine, from, within(left()), bo);
       ran = true;
       result.nodes_expanded += r.nodes_expanded;
       result.peak_memory_mb = std::max(result.peak_memory_mb, r.peak_memory_mb);
-      if (!r.has_plan) continue;
-      if (!r.plan.empty())
-        seconds_per_width_depth = t.elapsed() / (static_cast<double>(width) * static_cast<double>(r.plan.size()));
-      Plan p = prefix;
-      p.insert(p.end(), r.plan.begin(), r.plan.end());
-      found(std::move(p), move);
+      const std::size_t depth = std::max(own.size(), r.has_plan ? r.plan.size() : 0);
+      if (depth > 0)
+        seconds_per_width_depth = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
+      if (r.has_plan) {
+        Plan p = prefix;
+        p.insert(p.end(), r.plan.begin(), r.plan.end());
+        found(std::move(p), move);
+      }
+      if (!own.empty() && (!r.has_plan || own != r.plan)) {
+        Plan p = prefix;
+        p.insert(p.end(), own.begin(), own.end());
+        found(std::move(p), move + " (its own plan)");
+      }
     }
     if (!ran && seconds_per_width_depth > 0 && !affordable(width)) {  // nothing wider fits either
       out_of_time = true;
       break;
     }
-    width = first ? std::max<std::size_t>(1, base / 3) : 2 * width;
+    idle_rounds = meet && result.plan.size() == length_before ? idle_rounds + 1 : 0;
+    // Meeting beams: about a third of the thorough width, a little wider each round (the
+    // beam's course changes with its width) until meeting_idle_rounds rounds in a row found
+    // nothing shorter, then twice as wide each round, as the plain restarts always are.
+    width = first                                    ? std::max<std::size_t>(1, base / 3)
+            : meet && idle_rounds < meeting_idle_rounds ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
+                                                        : 2 * width;
   }
   if (proven()) {
     result.optimal = true;

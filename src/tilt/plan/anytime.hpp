@@ -9,7 +9,9 @@
 //     moments the swarm is down to n/2, n/4, ... cells;
 //   * the backward beam (beam.hpp) from the whole start at the thorough width, then
 //     restarts from the configurations a few letters into the best plan (the beam's plans
-//     vary by several per cent between such starts), each round of restarts twice as wide;
+//     vary by several per cent between such starts), each round a little wider; every beam
+//     meets the best plan (BeamOptions::incumbent): a kept set holding the configuration
+//     after k of its letters gives a plan of k + depth letters, the crossing of the two;
 //   * every new plan is spliced with itself and with the plans found before
 //     (splice_plans: the longest provable segment deletions and crossings), then
 //     post-optimised (shorten_plan) when it comes near the best.
@@ -53,6 +55,9 @@ struct ThoroughOptions {
   bool exact = true;     ///< exact solver (whole start and suffixes) on small worlds
   bool restarts = true;  ///< restarts of the backward beam
   bool shorten = true;   ///< splices and the post-optimisation of every new plan
+  /// The beams meet the best plan (BeamOptions::incumbent): a set that holds the
+  /// configuration after k letters of it gives a plan of k + depth letters.
+  bool meet = true;
 };
 
 /// Anytime thorough collection of small particles (discrete or maximal moves); see above.

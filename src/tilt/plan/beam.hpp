@@ -61,7 +61,25 @@ struct BeamOptions {
   /// When set and the search ends without a plan because it died out, stalled or reached
   /// max_depth: receives the word of the best kept set (BeamPartial).
   BeamPartial* partial = nullptr;
+  /// Meet in the middle with a known plan (not with `cell`): a plan that collects `start`.
+  /// Besides covering the start, a set kept at depth t also ends well when it contains
+  /// the configuration C_k after the first k letters of the incumbent and k + t is shorter
+  /// than the best plan so far (the incumbent at first): the plan is incumbent[0, k) + the
+  /// set's word (motion is pointwise, so C_k inside the preimage of g collects). The
+  /// search then goes on while a shorter one can still appear (depth below the best
+  /// length minus one) and returns the shortest; no plan (LimitReached, DiedOut) when none
+  /// is shorter than the incumbent. Skipped (noted) when the configurations C_k would take
+  /// more than max_incumbent_mb.
+  const Plan* incumbent = nullptr;
+  /// With an incumbent: the search is not stopped at the best length but runs on to its
+  /// own plan (covering the start), stored here whatever its length (cleared first): a
+  /// longer plan may still post-optimise below the incumbent. Returned is the shorter of
+  /// it and the best crossing.
+  Plan* own_plan = nullptr;
 };
+
+/// Memory cap of the incumbent's configurations in beam_collect (MiB).
+inline constexpr std::size_t max_incumbent_mb = 256;
 
 /// Backward beam search (see above) for small particles, discrete or maximal moves.
 /// Found with the plan (never claimed optimal); LimitReached when a limit (max_seconds,
