@@ -46,15 +46,21 @@ void expect_valid(const World& w, const Model& m, const plan::PlanResult& r, con
   EXPECT_TRUE(v.ok) << what << ": plan " << to_string(r.plan) << " fails: " << v.reason;
 }
 
+// A connected random world of at most `width` x `height` cells for `seed`, every cell full
+// or (every third seed when `half_full`) half full.
+World seeded_world(int seed, int width, int height, bool half_full) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+  test::RandomWorldOptions o;
+  o.max_width = width;
+  o.max_height = height;
+  o.connected = true;
+  if (half_full) o.particle_density = seed % 3 == 0 ? 0.5 : 1.0;
+  return test::random_world(rng, o);
+}
+
 void check_against_bfs(const Model& m, int worlds) {
   for (int seed = 1; seed <= worlds; ++seed) {
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-    test::RandomWorldOptions o;
-    o.max_width = 6;
-    o.max_height = 6;
-    o.connected = true;
-    o.particle_density = seed % 3 == 0 ? 0.5 : 1.0;
-    const World w = test::random_world(rng, o);
+    const World w = seeded_world(seed, 6, 6, true);
     const Engine e(w, m);
     const std::string what = "seed " + std::to_string(seed);
     const auto best = plan::paper_bfs(e, e.start(), Limits{});
@@ -184,13 +190,7 @@ TEST(Thorough, LargeParticlesAreRefused) {
 TEST(BeamMeeting, ShorterThanTheIncumbentNeverWorseThanThePlainBeamNeverBelowTheOptimum) {
   int met = 0, compared = 0;
   for (int seed = 1; seed <= 120; ++seed) {
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-    test::RandomWorldOptions o;
-    o.max_width = 7;
-    o.max_height = 6;
-    o.connected = true;
-    o.particle_density = seed % 3 == 0 ? 0.5 : 1.0;
-    const World w = test::random_world(rng, o);
+    const World w = seeded_world(seed, 7, 6, true);
     const Model m = seed % 4 == 0 ? small_maximal : small_discrete;
     const Engine e(w, m);
     const std::string what = "seed " + std::to_string(seed);
