@@ -21,8 +21,9 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTILT_SANIT
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Third-party memory kept until exit (fontconfig's caches behind cairo's text) is not
-# reported; the MPI ranks of the sweep tests run without the leak check (same_with_jobs.cmake).
-export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp
+# reported; the MPI ranks of the sweep tests run without the leak check (same_with_jobs.cmake,
+# tilt::test::mpirun); tests of address-space limits and deliberate crashes skip under ASan.
+export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
 read -r -a fast_targets <<<"${FAST_TARGETS:-test_core test_io test_bounds test_reductions test_analysis test_plan}"
 if [[ $mode == fast ]]; then
   present=()

@@ -99,8 +99,7 @@ TEST_F(CliBench, SerialJobsMpiAndShardsAgreeRowForRow) {
 
 #ifdef TILT_MPIEXEC
   if (std::string(TILT_MPIEXEC).empty()) GTEST_SKIP() << "tiltlab was built without MPI";
-  const auto mpi = run_program(plus({TILT_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3", TILTLAB_EXE},
-                                    plus(sweep(), {"--out", path("mpi.csv")})),
+  const auto mpi = run_program(tilt::test::mpirun(TILT_MPIEXEC, 3, plus({TILTLAB_EXE}, plus(sweep(), {"--out", path("mpi.csv")}))),
                                300);
   ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
   expect_same_rows(rows, tilt::experiments::read_rows(path("mpi.csv")), "mpirun -np 3");

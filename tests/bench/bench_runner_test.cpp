@@ -114,6 +114,7 @@ TEST_F(BenchRunner, ResumeRunsOnlyWhatIsMissing) {
 }
 
 TEST_F(BenchRunner, CrashesAreRowsAndRetryRunsThemAgain) {
+  if (tilt::test::address_sanitizer) GTEST_SKIP() << "AddressSanitizer turns the deliberate crash into its own report";
   const std::string marker = path("fixed");
   const Sweep sweep(settings({"one", "flaky", "crash"}), fake_runs(marker));
   const auto s = run(sweep, {path("r.csv")}, 2);
@@ -148,8 +149,7 @@ TEST_F(BenchRunner, MpiRanksGiveTheSameFileAsOneProcess) {
   if (std::string(TILT_MPIEXEC).empty()) GTEST_SKIP() << "built without MPI";
   const auto serial = tilt::test::run_program({BENCH_FAKE_SWEEP, path("serial.csv")});
   ASSERT_EQ(serial.exit_code, 0) << serial.err;
-  const auto mpi = tilt::test::run_program({TILT_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
-                                            BENCH_FAKE_SWEEP, path("mpi.csv")}, 120);
+  const auto mpi = tilt::test::run_program(tilt::test::mpirun(TILT_MPIEXEC, 3, {BENCH_FAKE_SWEEP, path("mpi.csv")}), 120);
   ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
   const auto rows = read_rows(path("serial.csv"));
   ASSERT_EQ(rows.size(), 48u);
@@ -163,8 +163,7 @@ TEST_F(BenchRunner, MpiRanksGiveTheSameFileAsOneProcess) {
     EXPECT_EQ(a, b) << "row " << k;
   }
   // Rank 0 resumes as a single process does: nothing is left to run.
-  const auto again = tilt::test::run_program({TILT_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", "3",
-                                              BENCH_FAKE_SWEEP, path("serial.csv")}, 120);
+  const auto again = tilt::test::run_program(tilt::test::mpirun(TILT_MPIEXEC, 3, {BENCH_FAKE_SWEEP, path("serial.csv")}), 120);
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(read_rows(path("serial.csv")), rows);
 }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/run_program.hpp"
 #include "tilt/experiments/child_pool.hpp"
 
 using namespace tilt::experiments;
@@ -41,6 +42,7 @@ TEST(ChildPool, SameResultsWithAnyNumberOfJobs) {
 }
 
 TEST(ChildPool, FailuresStayInTheirRun) {
+  if (tilt::test::address_sanitizer) GTEST_SKIP() << "AddressSanitizer cannot run under the 512 MiB address-space limit";
   ChildLimits limits;
   limits.kill_after_seconds = 1;
   limits.address_space_mb = 512;

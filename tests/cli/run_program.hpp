@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,26 @@ inline ProgramResult run_program(const std::vector<std::string>& argv, double ti
     r.signal = WTERMSIG(status);
   }
   return r;
+}
+
+/// Whether this test program was built with AddressSanitizer (scripts/sanitize.sh): its
+/// shadow memory (terabytes of address space) cannot live under an address-space limit
+/// (ulimit -v, ChildLimits::address_space_mb), and it turns a deliberate SIGSEGV into its own
+/// report, so the tests of those mechanisms skip there (they run in every other build).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool address_sanitizer = true;
+#else
+inline constexpr bool address_sanitizer = false;
+#endif
+
+/// `mpiexec -np RANKS COMMAND…` for a test. Under AddressSanitizer the ranks keep every check
+/// but the leak check: Open MPI leaves its own allocations at exit, in frames without names.
+inline std::vector<std::string> mpirun(const std::string& mpiexec, int ranks, const std::vector<std::string>& command) {
+  std::vector<std::string> v;
+  if (const char* a = std::getenv("ASAN_OPTIONS"); a && *a) v = {"/usr/bin/env", std::string("ASAN_OPTIONS=") + a + ":detect_leaks=0"};
+  v.insert(v.end(), {mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(ranks)});
+  v.insert(v.end(), command.begin(), command.end());
+  return v;
 }
 
 #ifdef TILTLAB_EXE
