@@ -114,7 +114,7 @@ TEST_F(BenchRunner, ResumeRunsOnlyWhatIsMissing) {
 }
 
 TEST_F(BenchRunner, CrashesAreRowsAndRetryRunsThemAgain) {
-  if (tilt::test::address_sanitizer) GTEST_SKIP() << "AddressSanitizer turns the deliberate crash into its own report";
+  if (tilt::test::address_sanitizer) GTEST_SKIP() << "under AddressSanitizer the deliberate SIGSEGV becomes its report and an abort (signal 6), not the 'signal 11' row this test checks";
   const std::string marker = path("fixed");
   const Sweep sweep(settings({"one", "flaky", "crash"}), fake_runs(marker));
   const auto s = run(sweep, {path("r.csv")}, 2);

@@ -42,7 +42,7 @@ TEST(ChildPool, SameResultsWithAnyNumberOfJobs) {
 }
 
 TEST(ChildPool, FailuresStayInTheirRun) {
-  if (tilt::test::address_sanitizer) GTEST_SKIP() << "AddressSanitizer cannot run under the 512 MiB address-space limit";
+  if (tilt::test::address_sanitizer) GTEST_SKIP() << "AddressSanitizer reserves terabytes of shadow memory: a child under the 512 MiB address-space limit this test sets cannot start ('Failed to mmap')";
   ChildLimits limits;
   limits.kill_after_seconds = 1;
   limits.address_space_mb = 512;

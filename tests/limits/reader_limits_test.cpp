@@ -60,7 +60,7 @@ TEST(ReaderLimits, WktThatIsADirectoryOrADevice) {
 }
 
 TEST(ReaderLimits, EndlessStandardInputStopsAtEachReadersCap) {
-  if (tilt::test::address_sanitizer) GTEST_SKIP() << "AddressSanitizer cannot run under the test's ulimit -v";
+  if (tilt::test::address_sanitizer) GTEST_SKIP() << "AddressSanitizer reserves terabytes of shadow memory: the tiltlab child cannot start under the 2 GiB ulimit -v that bounds this test";
   const auto out = (scratch() / "o.tilt").string();
   expect_one_line(tiltlab_with_stdin("reduce /dev/stdin -o '" + out + "'", "/dev/zero"),
                   "/dev/stdin: file too large (limit 33554432 bytes)");
