@@ -501,12 +501,13 @@ CollectResult collect(const World& world, const Model& model, const CollectReque
   // they alone exceed it. A deadline already passed (reading took it all) leaves no time to
   // build them.
   const std::uint64_t mb = budget.limits().max_memory_mb, need = world.memory_bytes() + engine_bytes(world);
+  const std::uint64_t need_mb = (need + (1 << 20) - 1) >> 20;
   const auto stopped_before_search = [&](StopReason why, const std::string& remark) {
     CollectResult out;
     out.algorithm = std::string(to_string(request.algorithm));
     out.status = Status::LimitReached;
     out.stop_reason = why;
-    if (why == StopReason::Memory) out.peak_memory_mb = (need + (1 << 20) - 1) >> 20;
+    if (why == StopReason::Memory) out.peak_memory_mb = need_mb;
     out.remark(remark);
     out.requested = request.algorithm;
     out.model = model;
@@ -515,8 +516,7 @@ CollectResult collect(const World& world, const Model& model, const CollectReque
     return out;
   };
   if (mb && need > (mb << 20))
-    return stopped_before_search(StopReason::Memory, "the world and its motion tables take " +
-                                                         std::to_string((need + (1 << 20) - 1) >> 20) +
+    return stopped_before_search(StopReason::Memory, "the world and its motion tables take " + std::to_string(need_mb) +
                                                          " MiB, more than the memory limit of " + std::to_string(mb) +
                                                          " MiB, which covers them too");
   if (budget.expired())
