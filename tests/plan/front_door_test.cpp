@@ -29,47 +29,58 @@ plan::CollectRequest quiet(plan::Algorithm a) {
   return q;
 }
 
-// Differential: on random small worlds every algorithm's plan is valid, never shorter than
-// the BFS optimum, carries a lower bound no larger than it, and exact/auto meet it.
-TEST(CollectFrontDoor, EveryAlgorithmAgreesWithTheBfsOptimum) {
-  std::mt19937_64 rng(20261217);
+// Calls f(round, world, model, truth) for 40 random small worlds (seeded) under both move
+// kinds, with small particles, where the paper BFS decides within 200,000 nodes.
+template <class F>
+void for_each_decided_small_world(std::uint64_t seed, F f) {
+  std::mt19937_64 rng(seed);
   test::RandomWorldOptions ro;
   ro.max_width = 5;
   ro.max_height = 4;
-  int decided = 0;
   for (int round = 0; round < 40; ++round) {
     const World w = test::random_world(rng, ro);
     for (const MoveKind move : {MoveKind::Discrete, MoveKind::Maximal}) {
       const Model model{move, ParticleSize::Small, false};
       const Engine engine(w, model);
       const auto truth = plan::paper_bfs(engine, engine.start(), Limits{200000, 0, 0, 0});
-      if (truth.status == plan::Status::LimitReached) continue;
-      ++decided;
-      for (auto a : {plan::Algorithm::Auto, plan::Algorithm::Exact, plan::Algorithm::Greedy, plan::Algorithm::Beam,
-                     plan::Algorithm::CollectAb, plan::Algorithm::Bfs}) {
-        if (a == plan::Algorithm::CollectAb && move == MoveKind::Maximal) continue;
-        const auto r = plan::collect(w, model, quiet(a), Budget(Limits{0, 0, 20, 0}));
-        SCOPED_TRACE(std::string(plan::to_string(a)) + " round " + std::to_string(round));
-        if (truth.status == plan::Status::Infeasible) {
-          EXPECT_FALSE(r.has_plan);
-          continue;
-        }
-        const auto optimum = truth.plan.size();
-        EXPECT_LE(r.lower_bound, optimum);
-        if (!r.has_plan) continue;
-        EXPECT_EQ(r.verified, std::optional<bool>(true));
-        EXPECT_TRUE(checkers::validate(w, model, r.plan, Goal{}).ok);
-        EXPECT_GE(r.plan.size(), optimum);
-        if (r.optimal) EXPECT_EQ(r.plan.size(), optimum);
-        if (a == plan::Algorithm::Exact || a == plan::Algorithm::Auto || a == plan::Algorithm::Bfs) {
-          EXPECT_TRUE(r.optimal);
-          EXPECT_EQ(r.plan.size(), optimum);
-        }
-        ASSERT_FALSE(r.upper_bounds.empty());
-        EXPECT_EQ(r.upper_bounds.front().length, r.plan.size());
-      }
+      if (truth.status != plan::Status::LimitReached) f(round, w, model, truth);
     }
   }
+}
+
+// Differential: on random small worlds every algorithm's plan is valid, never shorter than
+// the BFS optimum, carries a lower bound no larger than it, and exact/auto meet it.
+TEST(CollectFrontDoor, EveryAlgorithmAgreesWithTheBfsOptimum) {
+  int decided = 0;
+  for_each_decided_small_world(
+      20261217, [&](int round, const World& w, const Model& model, const plan::PlanResult& truth) {
+        ++decided;
+        for (auto a : {plan::Algorithm::Auto, plan::Algorithm::Exact, plan::Algorithm::Greedy, plan::Algorithm::Beam,
+                       plan::Algorithm::CollectAb, plan::Algorithm::Bfs}) {
+          if (a == plan::Algorithm::CollectAb && model.move == MoveKind::Maximal) continue;
+          const auto r = plan::collect(w, model, quiet(a), Budget(Limits{0, 0, 20, 0}));
+          SCOPED_TRACE(std::string(plan::to_string(a)) + " round " + std::to_string(round));
+          if (truth.status == plan::Status::Infeasible) {
+            EXPECT_FALSE(r.has_plan);
+            continue;
+          }
+          const auto optimum = truth.plan.size();
+          EXPECT_LE(r.lower_bound, optimum);
+          if (!r.has_plan) continue;
+          EXPECT_EQ(r.verified, std::optional<bool>(true));
+          EXPECT_TRUE(checkers::validate(w, model, r.plan, Goal{}).ok);
+          EXPECT_GE(r.plan.size(), optimum);
+          if (r.optimal) {
+            EXPECT_EQ(r.plan.size(), optimum);
+          }
+          if (a == plan::Algorithm::Exact || a == plan::Algorithm::Auto || a == plan::Algorithm::Bfs) {
+            EXPECT_TRUE(r.optimal);
+            EXPECT_EQ(r.plan.size(), optimum);
+          }
+          ASSERT_FALSE(r.upper_bounds.empty());
+          EXPECT_EQ(r.upper_bounds.front().length, r.plan.size());
+        }
+      });
   EXPECT_GT(decided, 20);
 }
 
@@ -196,27 +207,20 @@ TEST(CollectFrontDoor, BudgetStagesShareOneDeadline) {
 // decide(): the verdict agrees with the BFS wherever both decide, and its default memory
 // limit is in force.
 TEST(AnalyzeFrontDoor, VerdictAgreesWithTheBfs) {
-  std::mt19937_64 rng(17);
-  test::RandomWorldOptions ro;
-  ro.max_width = 5;
-  ro.max_height = 4;
   int compared = 0;
-  for (int round = 0; round < 40; ++round) {
-    const World w = test::random_world(rng, ro);
-    for (const MoveKind move : {MoveKind::Discrete, MoveKind::Maximal}) {
-      const Model model{move, ParticleSize::Small, false};
-      const Engine engine(w, model);
-      const auto truth = plan::paper_bfs(engine, engine.start(), Limits{200000, 0, 0, 0});
-      if (truth.status == plan::Status::LimitReached) continue;
-      const auto d = analysis::decide(w, model, Budget(Limits{0, 0, 20, 0}));
-      EXPECT_EQ(d.limits.max_memory_mb, default_memory_mb);
-      if (d.analysis.verdict == analysis::Verdict::Unknown) continue;
-      ++compared;
-      EXPECT_EQ(d.analysis.verdict == analysis::Verdict::Collectable, truth.status == plan::Status::Found) << round;
-      if (truth.status == plan::Status::Found) EXPECT_LE(d.lower_bound, truth.plan.size());
-      if (d.analysis.plan) EXPECT_EQ(d.verified, std::optional<bool>(true));
+  for_each_decided_small_world(17, [&](int round, const World& w, const Model& model, const plan::PlanResult& truth) {
+    const auto d = analysis::decide(w, model, Budget(Limits{0, 0, 20, 0}));
+    EXPECT_EQ(d.limits.max_memory_mb, default_memory_mb);
+    if (d.analysis.verdict == analysis::Verdict::Unknown) return;
+    ++compared;
+    EXPECT_EQ(d.analysis.verdict == analysis::Verdict::Collectable, truth.status == plan::Status::Found) << round;
+    if (truth.status == plan::Status::Found) {
+      EXPECT_LE(d.lower_bound, truth.plan.size());
     }
-  }
+    if (d.analysis.plan) {
+      EXPECT_EQ(d.verified, std::optional<bool>(true));
+    }
+  });
   EXPECT_GT(compared, 20);
 }
 
