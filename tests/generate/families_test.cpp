@@ -2,8 +2,7 @@
 // them, particles on every free non-target cell, determinism for a seed, metadata.
 #include <gtest/gtest.h>
 
-#include <queue>
-
+#include "support/test_support.hpp"
 #include "tilt/generate/families.hpp"
 #include "tilt/generate/grid_builder.hpp"
 
@@ -11,24 +10,6 @@ namespace {
 
 using tilt::World;
 namespace gen = tilt::generate;
-
-int reachable(const World& w) {
-  std::vector<char> seen(static_cast<std::size_t>(w.grid_size()), 0);
-  std::queue<std::int32_t> q;
-  q.push(w.free_cells()[0]);
-  seen[static_cast<std::size_t>(w.free_cells()[0])] = 1;
-  int n = 0;
-  while (!q.empty()) {
-    const auto i = q.front();
-    q.pop();
-    ++n;
-    for (auto d : w.directions()) {
-      const auto j = w.neighbour(i, d);
-      if (j != tilt::no_cell && !seen[static_cast<std::size_t>(j)]) seen[static_cast<std::size_t>(j)] = 1, q.push(j);
-    }
-  }
-  return n;
-}
 
 int degree(const World& w, std::int32_t i) {
   int d = 0;
@@ -50,7 +31,7 @@ std::string picture(const World& w) {
 
 void expect_well_formed(const World& w) {
   ASSERT_GT(w.free_count(), 0);
-  EXPECT_EQ(reachable(w), w.free_count()) << picture(w);
+  EXPECT_EQ(tilt::test::reachable_free_cells(w), w.free_count()) << picture(w);
   std::vector<std::int32_t> expected;
   for (auto i : w.free_cells())
     if (!w.is_target(i)) expected.push_back(i);

@@ -2,36 +2,12 @@
 // cell a particle, determinism for a seed and variety across seeds.
 #include <gtest/gtest.h>
 
-#include <queue>
-
+#include "support/test_support.hpp"
 #include "tilt/generate/polyomino.hpp"
 
 namespace {
 
 using tilt::World;
-
-// Number of free cells reachable from the first free cell (4-neighbourhood), by BFS.
-int reachable(const World& w) {
-  if (w.free_count() == 0) return 0;
-  std::vector<char> seen(static_cast<std::size_t>(w.grid_size()), 0);
-  std::queue<std::int32_t> q;
-  q.push(w.free_cells()[0]);
-  seen[static_cast<std::size_t>(w.free_cells()[0])] = 1;
-  int n = 0;
-  while (!q.empty()) {
-    const auto i = q.front();
-    q.pop();
-    ++n;
-    for (auto d : w.directions()) {
-      const auto j = w.neighbour(i, d);
-      if (j != tilt::no_cell && !seen[static_cast<std::size_t>(j)]) {
-        seen[static_cast<std::size_t>(j)] = 1;
-        q.push(j);
-      }
-    }
-  }
-  return n;
-}
 
 std::vector<tilt::CellKind> kinds(const World& w) {
   std::vector<tilt::CellKind> k;
@@ -45,7 +21,7 @@ TEST(RandomPolyomino, ExactCountConnectedFull) {
       SCOPED_TRACE(testing::Message() << "cells " << cells << " seed " << seed);
       const World w = tilt::generate::random_polyomino(cells, seed);
       EXPECT_EQ(w.free_count(), cells);
-      EXPECT_EQ(reachable(w), cells);
+      EXPECT_EQ(tilt::test::reachable_free_cells(w), cells);
       EXPECT_EQ(w.particles(), w.free_cells());
       EXPECT_EQ(w.layers(), 1);
       // bounding box is tight: every border row and column has a free cell

@@ -3,6 +3,7 @@
 #include "tilt/core/input_error.hpp"
 
 #include <algorithm>
+#include <queue>
 #include <vector>
 
 namespace tilt::test {
@@ -79,6 +80,28 @@ std::optional<std::filesystem::path> shared_path(const std::string& relative) {
   std::filesystem::path p = std::filesystem::path(TILT_SHARED_DIR) / relative;
   if (std::filesystem::exists(p)) return p;
   return std::nullopt;
+}
+
+int reachable_free_cells(const World& w) {
+  if (w.free_count() == 0) return 0;
+  std::vector<char> seen(static_cast<std::size_t>(w.grid_size()), 0);
+  std::queue<std::int32_t> q;
+  q.push(w.free_cells()[0]);
+  seen[static_cast<std::size_t>(w.free_cells()[0])] = 1;
+  int n = 0;
+  while (!q.empty()) {
+    const auto i = q.front();
+    q.pop();
+    ++n;
+    for (auto d : w.directions()) {
+      const auto j = w.neighbour(i, d);
+      if (j != no_cell && !seen[static_cast<std::size_t>(j)]) {
+        seen[static_cast<std::size_t>(j)] = 1;
+        q.push(j);
+      }
+    }
+  }
+  return n;
 }
 
 std::string input_error_file(const std::function<void()>& f) {

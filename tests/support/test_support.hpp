@@ -29,6 +29,9 @@ World random_world(std::mt19937_64& rng, const RandomWorldOptions& options);
 Plan random_plan(std::mt19937_64& rng, const World& world, std::size_t length);
 /// ../shared (TILT_SHARED_DIR) sub-path, or nothing when it does not exist.
 std::optional<std::filesystem::path> shared_path(const std::string& relative);
+/// Free cells reachable from the world's first free cell through free neighbours (a plain
+/// BFS, independent of the library's component routine; 0 for a world without free cells).
+int reachable_free_cells(const World& world);
 /// The file() of the InputError that f() throws, or "(no InputError)".
 std::string input_error_file(const std::function<void()>& f);
 
