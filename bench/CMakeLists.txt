@@ -16,3 +16,4 @@ tilt_add_bench(reductions_bench SOURCES reductions_bench.cpp LIBS tilt_reduction
 tilt_add_bench(thorough_bench SOURCES thorough_bench.cpp LIBS tilt_plan tilt_io tilt_checkers tilt_render)
 tilt_add_bench(scale_bench SOURCES scale_bench.cpp LIBS tilt_plan tilt_analysis tilt_io tilt_checkers tilt_generate tilt_render)
 tilt_add_bench(exits_bench SOURCES exits_bench.cpp LIBS tilt_plan tilt_io)
+tilt_add_bench(beam_lookahead SOURCES beam_lookahead.cpp LIBS tilt_plan tilt_io tilt_checkers)

@@ -149,6 +149,7 @@ class Preimage {
     }
   }
   std::size_t words() const { return words_; }
+  auto directions() const { return world_.directions(); }
   /// out = pre(t, d) on the words of the returned span (the words of out outside it are
   /// not written; pre(t, d) is zero there); t is zero outside `span`, both arrays have
   /// words() words. Discrete: the span widened by the shift. Maximal: the words of the
@@ -305,6 +306,141 @@ Span trimmed(const std::uint64_t* c, std::size_t a, std::size_t b) {
   return {a, b};
 }
 
+
+// BeamOptions::lookahead: the reach levels R_0 = P, R_{k+1} = R_k | pre(R_k, d) over every
+// command d of a set P, with the same preimage kernel as the beam, until they hold the
+// start. h = the number of levels needed (a lone particle at a start cell s needs
+// dist(s, P) <= h letters to enter P, and the plan in front of P's word needs at least the
+// largest of them), sum = sum over the levels of the start cells still outside = the sum
+// of those distances. Three grid buffers, each kept zero outside its span.
+class Reach {
+ public:
+  struct Estimate {
+    std::size_t h = 0, sum = 0;
+  };
+  /// h when the levels stop growing before they hold the start (no plan through P).
+  static constexpr std::size_t never = std::size_t{1} << 40;
+  Reach(const Preimage& pre, const std::uint64_t* start, std::size_t need)
+      : pre_(pre), start_(start), need_(need), w_(pre.words()), r_(w_, 0), n_(w_, 0), t_(w_, 0) {}
+  /// The estimate of `set` (zero outside `span`, `covered` start cells inside); at most
+  /// `cap` levels (0: no cap; a capped set gets h = cap and the sum over those levels).
+  Estimate operator()(const std::uint64_t* set, Span span, std::size_t covered, std::size_t cap) {
+    std::fill(r_.begin(), r_.end(), 0);
+    std::memcpy(r_.data() + span.lo, set + span.lo, (span.hi - span.lo) * 8);
+    Span rs = span;
+    Estimate e;
+    std::size_t missing = need_ - covered;
+    while (missing > 0 && !(cap && e.h >= cap)) {
+      e.sum += missing;
+      std::memcpy(n_.data(), r_.data(), w_ * 8);
+      Span ns = rs;
+      for (auto d : pre_.directions()) {
+        const Span sp = pre_.apply(r_.data(), rs, d, t_.data());
+        for (std::size_t j = sp.lo; j < sp.hi; ++j) n_[j] |= t_[j];
+        if (sp.lo < sp.hi) ns = {std::min(ns.lo, sp.lo), std::max(ns.hi, sp.hi)};
+      }
+      const auto st = child_stats(n_.data(), r_.data(), start_, ns.lo, ns.hi);
+      ++e.h;
+      if (!st.changed) return {never, e.sum};
+      missing = need_ - st.covered;
+      std::swap(r_, n_);
+      rs = ns;
+    }
+    return e;
+  }
+
+ private:
+  const Preimage& pre_;
+  const std::uint64_t* start_;
+  std::size_t need_, w_;
+  std::vector<std::uint64_t> r_, n_, t_;
+};
+
+// BeamOptions::lookahead_samples: start cells chosen by farthest-point sampling (each the
+// start cell farthest from those chosen before, by lone-particle distance), each with its
+// balls B_k = the cells a lone particle reaches from it within k letters (k up to its
+// radius). dist(sample, P) = min{k : B_k meets P}. The balls take (radius + 1) grid words
+// each; sampling stops early when they would exceed max_ball_bytes.
+class SampleBalls {
+ public:
+  static constexpr std::uint16_t never = 0xffff;
+  static constexpr double max_ball_bytes = 128.0 * (1 << 20);
+  SampleBalls(const Engine& engine, const Bitset& start, std::size_t count, std::size_t words) : w_(words) {
+    const World& world = engine.world();
+    const auto n = static_cast<std::size_t>(world.grid_size());
+    std::vector<std::int32_t> dist(n), queue;
+    queue.reserve(n);
+    const auto bfs = [&](std::int32_t from) {
+      std::fill(dist.begin(), dist.end(), -1);
+      queue.clear();
+      dist[static_cast<std::size_t>(from)] = 0;
+      queue.push_back(from);
+      for (std::size_t i = 0; i < queue.size(); ++i)
+        for (auto d : world.directions()) {
+          const auto q = engine.lone_move(queue[i], d);
+          if (q == no_cell || dist[static_cast<std::size_t>(q)] >= 0) continue;
+          dist[static_cast<std::size_t>(q)] = dist[static_cast<std::size_t>(queue[i])] + 1;
+          queue.push_back(q);
+        }
+    };
+    std::vector<std::int32_t> cells;
+    for (auto c : world.free_cells())
+      if (start.test(static_cast<std::size_t>(c))) cells.push_back(c);
+    if (cells.empty()) return;
+    std::vector<std::int64_t> nearest(cells.size(), std::int64_t{1} << 40);  // to the samples chosen
+    bfs(cells.front());
+    std::int32_t next = cells.front();
+    for (auto c : cells)
+      if (dist[static_cast<std::size_t>(c)] > dist[static_cast<std::size_t>(next)]) next = c;
+    while (radius_.size() < count) {
+      bfs(next);
+      const auto radius = static_cast<std::size_t>(dist[static_cast<std::size_t>(queue.back())]);
+      if (radius >= never || static_cast<double>(words_.size() + (radius + 1) * w_) * 8 > max_ball_bytes) break;
+      offset_.push_back(spans_.size());
+      radius_.push_back(static_cast<std::uint16_t>(radius));
+      const std::size_t first = words_.size();
+      words_.resize(first + (radius + 1) * w_, 0);
+      Span span{w_, 0};
+      std::size_t q = 0;
+      for (std::size_t k = 0; k <= radius; ++k) {
+        std::uint64_t* ball = words_.data() + first + k * w_;
+        if (k > 0) std::memcpy(ball, ball - w_, w_ * 8);
+        for (; q < queue.size() && dist[static_cast<std::size_t>(queue[q])] == static_cast<std::int32_t>(k); ++q) {
+          const auto c = static_cast<std::size_t>(queue[q]);
+          ball[c >> 6] |= std::uint64_t{1} << (c & 63);
+          span = {std::min(span.lo, c >> 6), std::max(span.hi, (c >> 6) + 1)};
+        }
+        spans_.push_back(span);
+      }
+      std::int64_t far = -1;
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        const auto d = dist[static_cast<std::size_t>(cells[i])];
+        if (d >= 0) nearest[i] = std::min<std::int64_t>(nearest[i], d);
+        if (nearest[i] > far) far = nearest[i], next = cells[i];
+      }
+      if (far <= 0) break;  // every start cell is a sample
+    }
+  }
+  std::size_t size() const { return radius_.size(); }
+  /// dist(sample i, set) for a set zero outside `span`, searched upwards from `lower` (a
+  /// lower bound); never when no ball meets the set.
+  std::uint16_t distance(std::size_t i, const std::uint64_t* set, Span span, std::uint16_t lower) const {
+    for (std::size_t k = lower; k <= radius_[i]; ++k) {
+      const Span b = spans_[offset_[i] + k];
+      const std::uint64_t* ball = words_.data() + (offset_[i] + k) * w_;
+      for (std::size_t j = std::max(b.lo, span.lo), e = std::min(b.hi, span.hi); j < e; ++j)
+        if (ball[j] & set[j]) return static_cast<std::uint16_t>(k);
+    }
+    return never;
+  }
+
+ private:
+  std::size_t w_;
+  std::vector<std::uint16_t> radius_;
+  std::vector<std::size_t> offset_;  // ball k of sample i: index offset_[i] + k of spans_, words_ / w_
+  std::vector<Span> spans_;
+  std::vector<std::uint64_t> words_;
+};
 
 // The wide beam's plan is usually about this share of the narrow one's depth (leaf: 732 of
 // 1,209); the skip rule in beam_collect_shortened uses it to estimate the wide run's time.
@@ -473,6 +609,20 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   std::vector<Span> spans;  // of the children in `next` (exact: first and last words non-zero)
   std::vector<std::size_t> covered, sizes, order;
   const std::uint64_t* s = start.words();
+  // The look-ahead's reach levels and estimates (BeamOptions::lookahead_pool).
+  std::optional<Reach> reach;
+  std::optional<SampleBalls> balls;
+  if (options.lookahead_pool && options.lookahead_samples) {
+    balls.emplace(engine, start, options.lookahead_samples, W);
+    if (halted()) return finish(Status::LimitReached, halt_reason(), why("while sampling the start cells"));
+  } else if (options.lookahead_pool) {
+    reach.emplace(pre, s, need);
+  }
+  std::vector<std::size_t> la_h, la_sum;
+  // With samples: their distances into every kept set and new set that has them (m each).
+  const std::size_t m = balls ? balls->size() : 0;
+  std::vector<std::uint16_t> cur_sd, child_sd;
+  std::vector<char> cur_sd_ok, child_sd_ok;
 
   const auto stopped_at = [&](std::size_t depth, std::size_t p) {
     return why("at depth " + std::to_string(depth) + " (" + std::to_string(p) + " of " + std::to_string(cur_count) +
@@ -527,6 +677,10 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     links.resize(cap);
     covered.resize(cap);
     sizes.resize(cap);
+    if (m > 0) {
+      child_sd.resize(cap * m);
+      child_sd_ok.assign(cap, 0);
+    }
     std::size_t made = 0;
     std::int64_t goal = -1;
     for (std::size_t p = 0; p < cur_count && goal < 0; ++p) {
@@ -611,12 +765,65 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     order.resize(made);
     std::iota(order.begin(), order.end(), std::size_t{0});
     const double wgt = options.cover_weight;
-    const auto better = [&](std::size_t a, std::size_t b) {
-      const double sa = static_cast<double>(sizes[a]) + wgt * static_cast<double>(covered[a]);
-      const double sb = static_cast<double>(sizes[b]) + wgt * static_cast<double>(covered[b]);
+    const auto score = [&](std::size_t a) { return static_cast<double>(sizes[a]) + wgt * static_cast<double>(covered[a]); };
+    const auto plain_better = [&](std::size_t a, std::size_t b) {
+      const double sa = score(a), sb = score(b);
       if (sa != sb) return sa > sb;
       if (covered[a] != covered[b]) return covered[a] > covered[b];
       return a < b;
+    };
+    // The look-ahead (BeamOptions::lookahead_pool): the pool's sets first, by their estimate.
+    bool look = false;
+    if (reach || m > 0) {
+      const std::size_t most = *std::max_element(covered.begin(), covered.begin() + static_cast<std::ptrdiff_t>(made));
+      look = !options.lookahead_missing || need - most <= options.lookahead_missing;
+    }
+    if (look) {
+      la_h.assign(made, Reach::never + 1);  // outside the pool: after every set of it
+      la_sum.assign(made, 0);
+      const std::size_t pool = std::min(made, options.lookahead_pool);
+      if (made > pool)
+        std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(pool), order.end(), plain_better);
+      for (std::size_t i = 0; i < pool; ++i) {
+        if (halted()) return finish(Status::LimitReached, halt_reason(), stopped_at(depth, cur_count));
+        const std::size_t c = order[i];
+        if (m == 0) {
+          const auto e = (*reach)(next.data() + c * W, spans[c], covered[c], options.lookahead_levels);
+          la_h[c] = e.h;
+          la_sum[c] = e.sum;
+          continue;
+        }
+        const std::size_t parent = links[c].parent;
+        const bool known = cur_sd_ok.size() > parent && cur_sd_ok[parent];
+        std::size_t h = 0, sum = 0;
+        for (std::size_t j = 0; j < m; ++j) {
+          const std::uint16_t was = known ? cur_sd[parent * m + j] : 0;
+          const auto v = balls->distance(j, next.data() + c * W, spans[c],
+                                         was == SampleBalls::never ? 0 : static_cast<std::uint16_t>(was > 0 ? was - 1 : 0));
+          child_sd[c * m + j] = v;
+          h = std::max<std::size_t>(h, v == SampleBalls::never ? Reach::never : v);
+          sum += v;
+        }
+        child_sd_ok[c] = 1;
+        la_h[c] = h;
+        la_sum[c] = sum * need / m;
+      }
+    }
+    const double lambda = options.lookahead_lambda;
+    const auto better = [&](std::size_t a, std::size_t b) {
+      if (look) {
+        const bool pa = la_h[a] <= Reach::never, pb = la_h[b] <= Reach::never;
+        if (pa != pb) return pa;
+        if (pa && lambda < 0) {
+          if (la_h[a] != la_h[b]) return la_h[a] < la_h[b];
+          if (la_sum[a] != la_sum[b]) return la_sum[a] < la_sum[b];
+        } else if (pa) {
+          const double ka = score(a) - lambda * static_cast<double>(la_sum[a]);
+          const double kb = score(b) - lambda * static_cast<double>(la_sum[b]);
+          if (ka != kb) return ka > kb;
+        }
+      }
+      return plain_better(a, b);
     };
     if (made > width) {
       std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(width), order.end(), better);
@@ -642,14 +849,25 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       cur_span[i] = now;
     }
     cur_count = order.size();
+    if (m > 0) {  // the kept sets' sample distances, for their children's searches
+      cur_sd.resize(cur_count * m);
+      cur_sd_ok.assign(cur_count, 0);
+      for (std::size_t i = 0; i < cur_count; ++i) {
+        if (!child_sd_ok[order[i]]) continue;
+        cur_sd_ok[i] = 1;
+        std::copy_n(child_sd.begin() + static_cast<std::ptrdiff_t>(order[i] * m), m,
+                    cur_sd.begin() + static_cast<std::ptrdiff_t>(i * m));
+      }
+    }
     for (std::size_t i = 0; i < order.size(); ++i)
       if (covered[order[i]] > best_cover) {
         best_cover = covered[order[i]];
         best_level = levels.size();
         best_index = i;
       }
-    if (const double top = static_cast<double>(sizes[order[0]]) + wgt * static_cast<double>(covered[order[0]]);
-        top > best_score) {
+    double top = 0;
+    for (auto i : order) top = std::max(top, score(i));
+    if (top > best_score) {
       best_score = top;
       improved_at = depth;
     }

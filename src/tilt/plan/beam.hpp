@@ -76,6 +76,29 @@ struct BeamOptions {
   /// longer plan may still post-optimise below the incumbent. Returned is the shorter of
   /// it and the best crossing.
   Plan* own_plan = nullptr;
+  /// Look-ahead (issue 23; 0: off): at a depth, the `lookahead_pool` best sets by the score
+  /// above also get an admissible estimate of the letters still needed in front of their
+  /// word. A kept set P needs a word u with s·u in P for every start cell s, and motion is
+  /// pointwise, so |u| >= dist(s, P), a lone particle's distance from s into P. With the
+  /// reach levels R_0 = P, R_{k+1} = R_k | pre(R_k, d) over every command d,
+  /// h(P) = min{k : start within R_k} and sum(P) = sum_k |start \ R_k| = sum_s dist(s, P).
+  /// Those sets rank first, by (h, sum, score) — or by score - lookahead_lambda * sum when
+  /// lookahead_lambda >= 0 — the others after them by the score.
+  std::size_t lookahead_pool = 0;
+  /// Reach levels computed per set at most (0: until the start is covered); a capped set
+  /// counts h = the cap and sum over the levels computed.
+  std::size_t lookahead_levels = 0;
+  /// Only at depths where some new set leaves at most this many start cells outside (0: at
+  /// every depth): the look-ahead for the last depths.
+  std::size_t lookahead_missing = 0;
+  /// < 0: rank by (h, sum, score); >= 0: by score - lookahead_lambda * sum.
+  double lookahead_lambda = -1;
+  /// > 0: the estimate from this many start cells only, chosen by farthest-point sampling
+  /// (the leaf's tips): h and sum over the samples' distances into P, each found from the
+  /// parent's (a child's is at least its parent's minus one) by testing the sample's balls
+  /// of lone-particle reach against P — about a tenth of the reach levels' work. The sum
+  /// is scaled by |start| / samples so that lookahead_lambda means the same.
+  std::size_t lookahead_samples = 0;
 };
 
 /// Memory cap of the incumbent's configurations in beam_collect (MiB).

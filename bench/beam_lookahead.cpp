@@ -1,0 +1,58 @@
+// One backward beam (plan::beam_collect) on a world, with or without the look-ahead score
+// (BeamOptions::lookahead_*), then the full post-optimisation (shorten_plan): the
+// measurements of docs/algorithms.md, "The thorough planner" (issue 23, fifth session).
+//   beam_lookahead WORLD WIDTH [POOL [LEVELS [MISSING [LAMBDA [SAMPLES [COVER_WEIGHT]]]]]]
+// POOL 0: the plain beam. WORLD: a .map/.png path (largest component, every cell full,
+// small particles, discrete moves). Prints the raw and the post-optimised length with the
+// CPU seconds of each; both plans are replayed by checkers::validate.
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+
+#include "checkers/plan_validator.hpp"
+#include "tilt/core/engine.hpp"
+#include "tilt/io/world_io.hpp"
+#include "tilt/plan/beam.hpp"
+#include "tilt/plan/plan_shortening.hpp"
+
+namespace {
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace tilt;
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: beam_lookahead WORLD WIDTH [POOL [LEVELS [MISSING [LAMBDA [SAMPLES [COVER_WEIGHT]]]]]]\n");
+    return 1;
+  }
+  io::ReadOptions ro;
+  ro.largest_component = true;
+  const World world = io::read_world(argv[1], ro);
+  const Engine engine(world, Model{});
+  plan::BeamOptions o;
+  o.width = std::strtoul(argv[2], nullptr, 10);
+  if (argc > 3) o.lookahead_pool = std::strtoul(argv[3], nullptr, 10);
+  if (argc > 4) o.lookahead_levels = std::strtoul(argv[4], nullptr, 10);
+  if (argc > 5) o.lookahead_missing = std::strtoul(argv[5], nullptr, 10);
+  if (argc > 6) o.lookahead_lambda = std::strtod(argv[6], nullptr);
+  if (argc > 7) o.lookahead_samples = std::strtoul(argv[7], nullptr, 10);
+  if (argc > 8) o.cover_weight = std::strtod(argv[8], nullptr);
+  o.max_depth = 4000;  // a beam that wanders (the look-ahead ranked first can) gives up early
+  const Bitset start = engine.start();
+  const double t0 = cpu_seconds();
+  const auto r = plan::beam_collect(engine, start, Limits{}, o);
+  const double t1 = cpu_seconds();
+  if (!r.has_plan) {
+    std::printf("no plan: %s\n", r.note.c_str());
+    return 2;
+  }
+  const auto shortened = plan::shorten_plan(engine, start, r.plan, Limits{});
+  const double t2 = cpu_seconds();
+  const bool ok = checkers::validate(world, Model{}, r.plan, Goal{}).ok &&
+                  checkers::validate(world, Model{}, shortened, Goal{}).ok;
+  std::printf("width %zu pool %zu levels %zu missing %zu lambda %g samples %zu: raw %zu (%.2f CPU s), shortened %zu (%.2f CPU s)%s\n",
+              o.width, o.lookahead_pool, o.lookahead_levels, o.lookahead_missing, o.lookahead_lambda, o.lookahead_samples, r.plan.size(),
+              t1 - t0, shortened.size(), t2 - t1, ok ? "" : " INVALID");
+  return ok ? 0 : 3;
+}
