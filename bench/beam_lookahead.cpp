@@ -5,6 +5,8 @@
 // POOL 0: the plain beam. WORLD: a .map/.png path (largest component, every cell full,
 // small particles, discrete moves). Prints the raw and the post-optimised length with the
 // CPU seconds of each; both plans are replayed by checkers::validate.
+//   beam_lookahead WORLD thorough [SECONDS [EVERY [SAMPLES]]]
+// runs thorough_collect (ThoroughOptions::lookahead_every, lookahead_samples) instead.
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -13,6 +15,7 @@
 #include "checkers/plan_validator.hpp"
 #include "tilt/core/engine.hpp"
 #include "tilt/io/world_io.hpp"
+#include "tilt/plan/anytime.hpp"
 #include "tilt/plan/beam.hpp"
 #include "tilt/plan/plan_shortening.hpp"
 
@@ -30,6 +33,20 @@ int main(int argc, char** argv) {
   ro.largest_component = true;
   const World world = io::read_world(argv[1], ro);
   const Engine engine(world, Model{});
+  const Bitset start = engine.start();
+  if (std::string(argv[2]) == "thorough") {  // beam_lookahead WORLD thorough SECONDS EVERY SAMPLES
+    plan::ThoroughOptions to;
+    if (argc > 4) to.lookahead_every = std::strtoul(argv[4], nullptr, 10);
+    if (argc > 5) to.lookahead_samples = std::strtoul(argv[5], nullptr, 10);
+    Limits l;
+    l.max_seconds = argc > 3 ? std::strtod(argv[3], nullptr) : 60;
+    const double t0 = cpu_seconds();
+    const auto r = plan::thorough_collect(engine, start, l, to);
+    const bool ok = r.has_plan && checkers::validate(world, Model{}, r.plan, Goal{}).ok;
+    std::printf("thorough %g s every %zu samples %zu: %zu (%.2f CPU s)%s\n%s\n", l.max_seconds, to.lookahead_every,
+                to.lookahead_samples, r.plan.size(), cpu_seconds() - t0, ok ? "" : " INVALID", r.note.c_str());
+    return ok ? 0 : 3;
+  }
   plan::BeamOptions o;
   o.width = std::strtoul(argv[2], nullptr, 10);
   if (argc > 3) o.lookahead_pool = std::strtoul(argv[3], nullptr, 10);
@@ -39,7 +56,6 @@ int main(int argc, char** argv) {
   if (argc > 7) o.lookahead_samples = std::strtoul(argv[7], nullptr, 10);
   if (argc > 8) o.cover_weight = std::strtod(argv[8], nullptr);
   o.max_depth = 4000;  // a beam that wanders (the look-ahead ranked first can) gives up early
-  const Bitset start = engine.start();
   const double t0 = cpu_seconds();
   const auto r = plan::beam_collect(engine, start, Limits{}, o);
   const double t1 = cpu_seconds();

@@ -241,6 +241,114 @@ TEST(BeamMeeting, ShorterThanTheIncumbentNeverWorseThanThePlainBeamNeverBelowThe
   EXPECT_GT(met, 10) << "plans found only by meeting the incumbent";
 }
 
+// The look-ahead's estimate against brute force: a breadth-first search of one particle
+// from every start cell, its distance into the set the nearest set cell.
+TEST(BeamLookahead, EstimateIsTheLoneParticleDistances) {
+  int unreachable = 0, capped = 0;
+  for (int seed = 1; seed <= 80; ++seed) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 7919);
+    test::RandomWorldOptions o;
+    o.max_width = 8;
+    o.max_height = 7;
+    o.connected = seed % 5 != 0;  // some worlds in pieces: start cells that never reach the set
+    o.particle_density = seed % 3 == 0 ? 0.5 : 1.0;
+    const World w = test::random_world(rng, o);
+    const Model m = seed % 2 ? small_discrete : small_maximal;
+    const Engine e(w, m);
+    const Bitset start = e.start();
+    Bitset set(static_cast<std::size_t>(w.grid_size()));
+    for (auto c : w.free_cells())
+      if (rng() % 4 == 0) set.set(static_cast<std::size_t>(c));
+    if (!set.any()) set.set(static_cast<std::size_t>(w.free_cells().front()));
+    std::size_t h = 0, sum = 0;
+    for (auto s : w.free_cells()) {
+      if (!start.test(static_cast<std::size_t>(s))) continue;
+      std::vector<int> dist(static_cast<std::size_t>(w.grid_size()), -1);
+      std::vector<std::int32_t> queue{s};
+      dist[static_cast<std::size_t>(s)] = 0;
+      int into = -1;
+      for (std::size_t i = 0; i < queue.size() && into < 0; ++i) {
+        const auto q = queue[i];
+        if (set.test(static_cast<std::size_t>(q))) into = dist[static_cast<std::size_t>(q)];
+        for (auto d : w.directions()) {
+          const auto r = e.lone_move(q, d);
+          if (dist[static_cast<std::size_t>(r)] < 0) {
+            dist[static_cast<std::size_t>(r)] = dist[static_cast<std::size_t>(q)] + 1;
+            queue.push_back(r);
+          }
+        }
+      }
+      h = into < 0 ? plan::lookahead_never : std::max(h, static_cast<std::size_t>(into));
+      if (into >= 0) sum += static_cast<std::size_t>(into);
+    }
+    const std::string what = "seed " + std::to_string(seed);
+    const auto est = plan::lookahead_estimate(e, start, set);
+    EXPECT_EQ(est.h, h) << what;
+    if (h == plan::lookahead_never) {
+      ++unreachable;
+      continue;
+    }
+    EXPECT_EQ(est.sum, sum) << what;
+    if (h < 2) continue;
+    // Capped: h = the cap, the sum of the distances each capped at it.
+    const std::size_t cap = h - 1;
+    const auto part = plan::lookahead_estimate(e, start, set, cap);
+    EXPECT_EQ(part.h, cap) << what;
+    EXPECT_LT(part.sum, sum) << what;
+    ++capped;
+  }
+  EXPECT_GT(unreachable, 0);
+  EXPECT_GT(capped, 20);
+}
+
+// Beams ranked by the look-ahead (reach levels or samples; ranked lexicographically or by
+// score - lambda x sum; at every depth or only near the end) on random worlds: every plan
+// collects (the reference simulator) and is never shorter than the BFS optimum; met with
+// the optimum as incumbent, none.
+TEST(BeamLookahead, PlansCollectAndAreNeverBelowTheOptimum) {
+  int found[4] = {}, plain_found = 0;
+  for (int seed = 1; seed <= 120; ++seed) {
+    const World w = seeded_world(seed, 7, 6, true);
+    const Model m = seed % 4 == 0 ? small_maximal : small_discrete;
+    const Engine e(w, m);
+    const auto best = plan::paper_bfs(e, e.start(), Limits{});
+    if (best.status != plan::Status::Found || best.plan.empty()) continue;
+    for (std::size_t width : {1, 3, 20}) {
+      plan::BeamOptions plain;
+      plain.width = width;
+      plain_found += plan::beam_collect(e, e.start(), Limits{}, plain).has_plan;
+      for (int mode = 0; mode < 4; ++mode) {
+        plan::BeamOptions bo;
+        bo.width = width;
+        bo.lookahead_pool = 2 * width + 1;
+        bo.lookahead_samples = mode == 2 ? 3 : mode == 3 ? 8 : 0;
+        bo.lookahead_lambda = mode == 0 || mode == 3 ? -1.0 : mode == 1 ? 1.0 : 0.1;
+        bo.lookahead_levels = mode == 1 ? 2 : 0;
+        bo.lookahead_missing = seed % 2 ? 0 : e.start().count() / 2;
+        const std::string at = "seed " + std::to_string(seed) + " width " + std::to_string(width) + " mode " +
+                               std::to_string(mode);
+        const auto r = plan::beam_collect(e, e.start(), Limits{}, bo);
+        if (r.has_plan) {
+          ++found[mode];
+          expect_valid(w, m, r, at);
+          EXPECT_GE(r.plan.size(), best.plan.size()) << at;
+        } else {
+          EXPECT_EQ(r.status, plan::Status::LimitReached) << at;
+        }
+        bo.incumbent = &best.plan;
+        const auto none = plan::beam_collect(e, e.start(), Limits{}, bo);
+        EXPECT_FALSE(none.has_plan) << at << ": shorter than the optimum " << to_string(none.plan);
+      }
+    }
+  }
+  // A look-ahead beam can wander (its ranking does not make its sets grow; the depth limit
+  // stops it), ranked by (h, sum, score) more often: found 290, 297, 298, 289 of the plain
+  // beam's 298 when this test was written.
+  std::printf("plans found: plain %d, look-ahead modes %d %d %d %d\n", plain_found, found[0], found[1], found[2], found[3]);
+  EXPECT_GT(plain_found, 250);
+  for (int mode = 0; mode < 4; ++mode) EXPECT_GE(found[mode] * 100, plain_found * 95) << "mode " << mode;
+}
+
 // splice_plans against brute force: every jump a[0, i) + b[j, end) simulated to the end.
 TEST(SplicePlans, NeverLongerThanTheBestJumpAndAlwaysCollects) {
   for (int seed = 1; seed <= 60; ++seed) {

@@ -272,10 +272,11 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   const auto words = static_cast<double>((world.grid_size() + 63) / 64);
   const std::size_t base = options.width ? options.width : thorough_beam_width;
   const auto fits = [&](std::size_t w) { return 5.0 * static_cast<double>(w) * words * 8.0 <= max_beam_bytes; };
-  double seconds_per_width_depth = 0;  // the last beam's time / (width x depth): for estimates
-  const auto affordable = [&](std::size_t w) {
-    return seconds_per_width_depth == 0 ||
-           seconds_per_width_depth * static_cast<double>(w) * static_cast<double>(result.plan.size()) < left();
+  // The last beam's time / (width x depth), plain [0] and with the look-ahead [1]: for estimates.
+  double seconds_per_width_depth[2] = {0, 0};
+  const auto affordable = [&](std::size_t w, bool look) {
+    const double rate = seconds_per_width_depth[look] > 0 ? seconds_per_width_depth[look] : seconds_per_width_depth[0];
+    return rate == 0 || rate * static_cast<double>(w) * static_cast<double>(result.plan.size()) < left();
   };
   std::size_t width = base;
   bool out_of_time = false;  // no restart fits into the time left
@@ -289,7 +290,9 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     // den312d did better with it last: 107 and 260 against 114 and 264; the course is chaotic).
     for (std::size_t k = first || meet ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
       if (halted() || proven() || k >= result.plan.size()) break;
-      if (!affordable(width)) continue;
+      // Every other restart with the look-ahead (not the first beam).
+      const bool look = options.lookahead_every && !first && (round + k) % options.lookahead_every == 1 % options.lookahead_every;
+      if (!affordable(width, look)) continue;
       const Plan prefix(result.plan.begin(), result.plan.begin() + static_cast<std::ptrdiff_t>(k));
       Bitset from = start;
       engine.apply(from, prefix);
@@ -298,12 +301,23 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       bo.width = width;
       bo.cell = options.cell;
       bo.stop = options.stop;
+      if (look) {
+        bo.lookahead_pool = 2 * width;
+        bo.lookahead_samples = options.lookahead_samples;
+        bo.lookahead_levels = 32;
+        bo.lookahead_lambda = options.lookahead_samples ? thorough_lookahead_lambda : 1.0;
+        bo.lookahead_missing = std::max<std::size_t>(
+            1, static_cast<std::size_t>(thorough_lookahead_outside * static_cast<double>(from.count())));
+        // Its ranking may wander (no plan within 4 n + 64 depths): a plan twice the best is no use.
+        bo.max_depth = 2 * result.plan.size() + 64;
+      }
       Plan own;  // the beam's own plan: a longer one may still post-optimise below the best
       if (meet) {
         bo.incumbent = &rest;
         bo.own_plan = &own;
       }
-      const std::string move = std::string(meet ? "meeting beam" : "beam") + " width " + std::to_string(width) +
+      const std::string move = std::string(meet ? "meeting beam" : "beam") + (look ? " (look-ahead)" : "") +
+                               " width " + std::to_string(width) +
                                " after " + std::to_string(k) + " letters";
       show(move);
       const Deadline t(0);
@@ -313,7 +327,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       result.peak_memory_mb = std::max(result.peak_memory_mb, r.peak_memory_mb);
       const std::size_t depth = std::max(own.size(), r.has_plan ? r.plan.size() : 0);
       if (depth > 0)
-        seconds_per_width_depth = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
+        seconds_per_width_depth[look] = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
       if (r.has_plan) {
         Plan p = prefix;
         p.insert(p.end(), r.plan.begin(), r.plan.end());
@@ -325,7 +339,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
         found(std::move(p), move + " (its own plan)");
       }
     }
-    if (!ran && seconds_per_width_depth > 0 && !affordable(width)) {  // nothing wider fits either
+    if (!ran && seconds_per_width_depth[0] > 0 && !affordable(width, false)) {  // nothing wider fits either
       out_of_time = true;
       break;
     }

@@ -58,7 +58,19 @@ struct ThoroughOptions {
   /// The beams meet the best plan (BeamOptions::incumbent): a set that holds the
   /// configuration after k letters of it gives a plan of k + depth letters.
   bool meet = true;
+  /// Every lookahead_every-th restart beam (0: none) ranks its sets with the look-ahead of
+  /// lookahead_samples far-point samples (BeamOptions::lookahead_samples; 0: the exact
+  /// reach levels, capped at 32; thorough_lookahead_* below).
+  std::size_t lookahead_every = 2;
+  std::size_t lookahead_samples = 128;
 };
+
+/// The look-ahead restarts of thorough_collect (BeamOptions): the distances of this many
+/// far-point samples into each of the best 2 x width new sets, from the depth where some
+/// set leaves at most thorough_lookahead_outside of the start cells outside, ranked by
+/// score - thorough_lookahead_lambda x the sum of those distances (scaled to every start cell).
+inline constexpr double thorough_lookahead_outside = 0.6;
+inline constexpr double thorough_lookahead_lambda = 0.1;
 
 /// Anytime thorough collection of small particles (discrete or maximal moves); see above.
 /// The budget is limits.max_seconds, else options.budget_seconds, else

@@ -319,7 +319,7 @@ class Reach {
     std::size_t h = 0, sum = 0;
   };
   /// h when the levels stop growing before they hold the start (no plan through P).
-  static constexpr std::size_t never = std::size_t{1} << 40;
+  static constexpr std::size_t never = lookahead_never;
   Reach(const Preimage& pre, const std::uint64_t* start, std::size_t need)
       : pre_(pre), start_(start), need_(need), w_(pre.words()), r_(w_, 0), n_(w_, 0), t_(w_, 0) {}
   /// The estimate of `set` (zero outside `span`, `covered` start cells inside); at most
@@ -983,6 +983,18 @@ PlanResult restarting_beam(const Engine& engine, const Bitset& start, const Limi
 }
 
 }  // namespace
+
+LookaheadEstimate lookahead_estimate(const Engine& engine, const Bitset& start, const Bitset& set, std::size_t cap) {
+  const Preimage pre(engine);
+  Reach reach(pre, start.words(), start.count());
+  const Span span = trimmed(set.words(), 0, pre.words());
+  if (span.lo >= span.hi) return {start.any() ? lookahead_never : 0, 0};
+  Bitset inside = set;
+  inside &= start;
+  const auto covered = inside.count();
+  const auto e = reach(set.words(), span, covered, cap);
+  return {e.h, e.sum};
+}
 
 std::size_t greedy_width(const World& world) {
   const auto words = std::max<std::size_t>(1, (static_cast<std::size_t>(world.grid_size()) + 63) / 64);

@@ -115,6 +115,16 @@ inline constexpr std::size_t max_incumbent_mb = 256;
 PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits,
                         const BeamOptions& options = {});
 
+/// The look-ahead's estimate of a set (BeamOptions::lookahead_pool; exposed for tests): h =
+/// the largest and sum = the sum of the lone-particle distances from the start cells into
+/// `set` (h = lookahead_never when some start cell never reaches it, sum then over the
+/// levels computed), over at most `cap` reach levels (0: no cap; capped: h = cap).
+struct LookaheadEstimate {
+  std::size_t h = 0, sum = 0;
+};
+inline constexpr std::size_t lookahead_never = std::size_t{1} << 40;
+LookaheadEstimate lookahead_estimate(const Engine& engine, const Bitset& start, const Bitset& set, std::size_t cap = 0);
+
 /// Width of the fast heuristic on large grids, and of the narrow run the thorough one makes first.
 inline constexpr std::size_t greedy_beam_width = 12;
 /// greedy_width() keeps width x grid words per depth near this (width 12 on the leaf's 308 words).
