@@ -278,7 +278,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     const double rate = seconds_per_width_depth[look] > 0 ? seconds_per_width_depth[look] : seconds_per_width_depth[0];
     return rate == 0 || rate * static_cast<double>(w) * static_cast<double>(result.plan.size()) < left();
   };
-  std::size_t width = base;
+  std::size_t width = options.lookahead_first ? std::max<std::size_t>(1, base / 3) : base;
   bool out_of_time = false;  // no restart fits into the time left
   const bool meet = options.meet && !options.cell;
   std::size_t round = 0, idle_rounds = 0;
@@ -291,7 +291,8 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     for (std::size_t k = first || meet ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
       if (halted() || proven() || k >= result.plan.size()) break;
       // Every other restart with the look-ahead (not the first beam).
-      const bool look = options.lookahead_every && !first && (round + k) % options.lookahead_every == 1 % options.lookahead_every;
+      const bool look = first ? options.lookahead_first
+                              : options.lookahead_every && (round + k) % options.lookahead_every == 1 % options.lookahead_every;
       if (!affordable(width, look)) continue;
       const Plan prefix(result.plan.begin(), result.plan.begin() + static_cast<std::ptrdiff_t>(k));
       Bitset from = start;
@@ -312,9 +313,15 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
         bo.max_depth = 2 * result.plan.size() + 64;
       }
       Plan own;  // the beam's own plan: a longer one may still post-optimise below the best
+      std::vector<Plan> others;  // the pool's other plans, met too by a beam from the start
       if (meet) {
         bo.incumbent = &rest;
         bo.own_plan = &own;
+        if (k == 0 && options.meet_pool) {
+          for (const auto& q : pool)
+            if (q != result.plan) others.push_back(q);
+          bo.more_incumbents = &others;
+        }
       }
       const std::string move = std::string(meet ? "meeting beam" : "beam") + (look ? " (look-ahead)" : "") +
                                " width " + std::to_string(width) +

@@ -58,6 +58,9 @@ struct ThoroughOptions {
   /// The beams meet the best plan (BeamOptions::incumbent): a set that holds the
   /// configuration after k letters of it gives a plan of k + depth letters.
   bool meet = true;
+  /// The beams from the whole start also meet the other plans kept for splicing
+  /// (BeamOptions::more_incumbents).
+  bool meet_pool = true;
   /// Every lookahead_every-th restart beam (0: none) ranks its sets with the look-ahead of
   /// lookahead_samples far-point samples (BeamOptions::lookahead_samples; 0: the exact
   /// reach levels, capped at 32; thorough_lookahead_* below). Off by default: on the leaf
@@ -65,6 +68,8 @@ struct ThoroughOptions {
   /// levels 716, none 687 (docs/algorithms.md, "The thorough planner", fifth session).
   std::size_t lookahead_every = 0;
   std::size_t lookahead_samples = 128;
+  /// The first beam from the whole start with the look-ahead, at a third of the width.
+  bool lookahead_first = false;
 };
 
 /// The look-ahead restarts of thorough_collect (BeamOptions): the distances of this many

@@ -519,22 +519,37 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     std::size_t count = 0;
     std::size_t witness = 0;
   };
-  std::vector<Target> targets;
+  // Per plan met (the incumbent first, then options.more_incumbents): its configurations.
+  std::vector<std::vector<Target>> targets;
+  std::vector<const Plan*> target_plans;
   std::size_t best_total = 0;  // the length to beat (0: no incumbent)
   if (options.incumbent && !options.cell) {
-    const Plan& inc = *options.incumbent;
-    Bitset c = start;
-    engine.apply(c, inc);
-    if (c.count() != 1) {
-      result.note = "the incumbent does not collect the start: ignored";
-    } else if (static_cast<double>(inc.size()) * static_cast<double>(W) * 8.0 >
-               static_cast<double>(max_incumbent_mb) * (1 << 20)) {
-      result.note = "the incumbent's configurations would exceed " + std::to_string(max_incumbent_mb) + " MiB: ignored";
-    } else {
-      best_total = inc.size();
-      if (!options.own_plan) max_depth = std::min(max_depth, best_total > 0 ? best_total - 1 : 0);
+    std::vector<const Plan*> plans{options.incumbent};
+    if (options.more_incumbents)
+      for (const auto& q : *options.more_incumbents) plans.push_back(&q);
+    double bytes = 0;
+    for (std::size_t pi = 0; pi < plans.size(); ++pi) {
+      const Plan& inc = *plans[pi];
+      Bitset c = start;
+      engine.apply(c, inc);
+      if (c.count() != 1) {
+        if (pi == 0) result.note = "the incumbent does not collect the start: ignored";
+        if (pi == 0) break;
+        continue;
+      }
+      bytes += static_cast<double>(inc.size()) * static_cast<double>(W) * 8.0;
+      if (bytes > static_cast<double>(max_incumbent_mb) * (1 << 20)) {
+        if (pi == 0)
+          result.note = "the incumbent's configurations would exceed " + std::to_string(max_incumbent_mb) + " MiB: ignored";
+        break;
+      }
+      if (pi == 0) {
+        best_total = inc.size();
+        if (!options.own_plan) max_depth = std::min(max_depth, best_total > 0 ? best_total - 1 : 0);
+      }
       c = start;
-      targets.reserve(inc.size());
+      std::vector<Target> configs;
+      configs.reserve(inc.size());
       for (std::size_t k = 0; k < inc.size(); ++k) {
         if ((k & 63) == 63 && halted()) return finish(Status::LimitReached, halt_reason(), why("while replaying the incumbent"));
         Target t;
@@ -542,9 +557,11 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
         t.span = trimmed(c.words(), 0, W);
         t.count = c.count();
         t.witness = c.first();
-        targets.push_back(std::move(t));
+        configs.push_back(std::move(t));
         engine.apply(c, inc[k]);
       }
+      targets.push_back(std::move(configs));
+      target_plans.push_back(&inc);
     }
   }
   // Whether the kept set `set` (zero outside `sp`) holds target t.
@@ -873,29 +890,33 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     }
     levels.push_back(std::move(kept));
     if (!targets.empty()) {
-      // A kept set at this depth holding C_k with k + depth below the best length gives a
-      // shorter plan: the smallest such k per set (sizes bound k from below).
+      // A kept set at this depth holding C_k of a plan met, with k + depth below the best
+      // length, gives a shorter plan: per set and plan the smallest such k (sizes bound k
+      // from below).
       for (std::size_t i = 0; i < cur_count && best_total > depth + 1; ++i) {
         const std::size_t size = sizes[order[i]];
-        const auto first = static_cast<std::size_t>(
-            std::partition_point(targets.begin(), targets.end(), [&](const Target& t) { return t.count > size; }) -
-            targets.begin());
         const std::uint64_t* set = cur.data() + i * W;
-        for (std::size_t k = std::max<std::size_t>(1, first); k + depth < best_total; ++k) {
-          if (!holds(set, cur_span[i], targets[k])) continue;
-          Plan plan(options.incumbent->begin(), options.incumbent->begin() + static_cast<std::ptrdiff_t>(k));
-          std::size_t idx = i;
-          for (std::size_t l = levels.size(); l-- > 0;) {
-            plan.push_back(static_cast<Direction>(levels[l][idx].letter));
-            idx = levels[l][idx].parent;
+        for (std::size_t pi = 0; pi < targets.size(); ++pi) {
+          auto& configs = targets[pi];
+          const auto first = static_cast<std::size_t>(
+              std::partition_point(configs.begin(), configs.end(), [&](const Target& t) { return t.count > size; }) -
+              configs.begin());
+          for (std::size_t k = std::max<std::size_t>(1, first); k < configs.size() && k + depth < best_total; ++k) {
+            if (!holds(set, cur_span[i], configs[k])) continue;
+            Plan plan(target_plans[pi]->begin(), target_plans[pi]->begin() + static_cast<std::ptrdiff_t>(k));
+            std::size_t idx = i;
+            for (std::size_t l = levels.size(); l-- > 0;) {
+              plan.push_back(static_cast<Direction>(levels[l][idx].letter));
+              idx = levels[l][idx].parent;
+            }
+            Bitset check = start;
+            engine.apply(check, plan);
+            if (check.count() != 1) throw std::logic_error("beam_collect: plan through the incumbent does not collect");
+            best_total = plan.size();
+            if (!options.own_plan) max_depth = std::min(max_depth, best_total - 1);
+            via_incumbent = std::move(plan);
+            break;
           }
-          Bitset check = start;
-          engine.apply(check, plan);
-          if (check.count() != 1) throw std::logic_error("beam_collect: plan through the incumbent does not collect");
-          best_total = plan.size();
-          if (!options.own_plan) max_depth = std::min(max_depth, best_total - 1);
-          via_incumbent = std::move(plan);
-          break;
         }
       }
     }

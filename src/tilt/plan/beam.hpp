@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "tilt/core/bitset.hpp"
 #include "tilt/core/engine.hpp"
@@ -76,6 +77,12 @@ struct BeamOptions {
   /// longer plan may still post-optimise below the incumbent. Returned is the shorter of
   /// it and the best crossing.
   Plan* own_plan = nullptr;
+  /// With an incumbent: more plans that collect the start, met like it (a kept set at depth t
+  /// holding the configuration after k letters of one, with k + t below the best length,
+  /// gives that plan's first k letters + the set's word). The incumbent's length stays the
+  /// one to beat; all configurations together within max_incumbent_mb (those beyond are
+  /// left out); plans that do not collect are skipped.
+  const std::vector<Plan>* more_incumbents = nullptr;
   /// Look-ahead (issue 23; 0: off): at a depth, the `lookahead_pool` best sets by the score
   /// above also get an admissible estimate of the letters still needed in front of their
   /// word. A kept set P needs a word u with s·u in P for every start cell s, and motion is
