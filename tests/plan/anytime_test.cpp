@@ -188,7 +188,7 @@ TEST(Thorough, LargeParticlesAreRefused) {
 // as incumbent it finds none. Incumbents: the width-1 beam's plan with junk appended (a
 // collected swarm stays collected), so that there is room to meet it.
 TEST(BeamMeeting, ShorterThanTheIncumbentNeverWorseThanThePlainBeamNeverBelowTheOptimum) {
-  int met = 0, compared = 0;
+  int met = 0, compared = 0, met_more = 0;
   for (int seed = 1; seed <= 120; ++seed) {
     const World w = seeded_world(seed, 7, 6, true);
     const Model m = seed % 4 == 0 ? small_maximal : small_discrete;
@@ -232,6 +232,22 @@ TEST(BeamMeeting, ShorterThanTheIncumbentNeverWorseThanThePlainBeamNeverBelowThe
         expect_valid(w, m, both, at + " own");
       }
       bo.own_plan = nullptr;
+      // Meeting more plans (the plain beam's, the width-1 beam's): never longer than
+      // meeting the incumbent alone (the same kept sets, more configurations to hold).
+      const std::vector<Plan> more{plain.has_plan ? plain.plan : inc.plan, inc.plan, Plan{}};
+      bo.more_incumbents = &more;
+      const auto multi = plan::beam_collect(e, e.start(), Limits{}, bo);
+      if (r.has_plan) {
+        ASSERT_TRUE(multi.has_plan) << at;
+        EXPECT_LE(multi.plan.size(), r.plan.size()) << at;
+      }
+      if (multi.has_plan) {
+        expect_valid(w, m, multi, at + " more");
+        EXPECT_LT(multi.plan.size(), inc.plan.size()) << at;
+        EXPECT_GE(multi.plan.size(), best.plan.size()) << at;
+      }
+      if (multi.has_plan && (!r.has_plan || multi.plan.size() < r.plan.size())) ++met_more;
+      bo.more_incumbents = nullptr;
       bo.incumbent = &best.plan;
       const auto none = plan::beam_collect(e, e.start(), Limits{}, bo);
       EXPECT_FALSE(none.has_plan) << at << ": shorter than the optimum " << to_string(none.plan);
@@ -239,6 +255,7 @@ TEST(BeamMeeting, ShorterThanTheIncumbentNeverWorseThanThePlainBeamNeverBelowThe
   }
   EXPECT_GT(compared, 50);
   EXPECT_GT(met, 10) << "plans found only by meeting the incumbent";
+  EXPECT_GT(met_more, 0) << "plans found only by meeting the other plans";
 }
 
 // The look-ahead's estimate against brute force: a breadth-first search of one particle
