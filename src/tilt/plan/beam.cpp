@@ -360,12 +360,12 @@ class Reach {
 // start cell farthest from those chosen before, by lone-particle distance), each with its
 // balls B_k = the cells a lone particle reaches from it within k letters (k up to its
 // radius). dist(sample, P) = min{k : B_k meets P}. The balls take (radius + 1) grid words
-// each; sampling stops early when they would exceed max_ball_bytes.
+// each; sampling stops early when they would exceed `max_bytes`.
 class SampleBalls {
  public:
   static constexpr std::uint16_t never = 0xffff;
-  static constexpr double max_ball_bytes = 128.0 * (1 << 20);
-  SampleBalls(const Engine& engine, const Bitset& start, std::size_t count, std::size_t words) : w_(words) {
+  SampleBalls(const Engine& engine, const Bitset& start, std::size_t count, std::size_t words, double max_bytes)
+      : w_(words) {
     const World& world = engine.world();
     const auto n = static_cast<std::size_t>(world.grid_size());
     std::vector<std::int32_t> dist(n), queue;
@@ -395,7 +395,7 @@ class SampleBalls {
     while (radius_.size() < count) {
       bfs(next);
       const auto radius = static_cast<std::size_t>(dist[static_cast<std::size_t>(queue.back())]);
-      if (radius >= never || static_cast<double>(words_.size() + (radius + 1) * w_) * 8 > max_ball_bytes) break;
+      if (radius >= never || static_cast<double>(words_.size() + (radius + 1) * w_) * 8 > max_bytes) break;
       offset_.push_back(spans_.size());
       radius_.push_back(static_cast<std::uint16_t>(radius));
       const std::size_t first = words_.size();
@@ -422,6 +422,7 @@ class SampleBalls {
     }
   }
   std::size_t size() const { return radius_.size(); }
+  std::size_t bytes() const { return words_.size() * 8; }
   /// dist(sample i, set) for a set zero outside `span`, searched upwards from `lower` (a
   /// lower bound); never when no ball meets the set.
   std::uint16_t distance(std::size_t i, const std::uint64_t* set, Span span, std::uint16_t lower) const {
@@ -629,8 +630,14 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   // The look-ahead's reach levels and estimates (BeamOptions::lookahead_pool).
   std::optional<Reach> reach;
   std::optional<SampleBalls> balls;
+  std::uint64_t extra_bytes = 0;  // the balls', counted in peak_memory_mb
   if (options.lookahead_pool && options.lookahead_samples) {
-    balls.emplace(engine, start, options.lookahead_samples, W);
+    // The balls within 128 MiB, and within half the memory limit (the beam's sets were fitted above).
+    double ball_bytes = 128.0 * (1 << 20);
+    if (limits.max_memory_mb) ball_bytes = std::min(ball_bytes, static_cast<double>(limits.max_memory_mb) * (1 << 19));
+    balls.emplace(engine, start, options.lookahead_samples, W, ball_bytes);
+    extra_bytes = balls->bytes();
+    result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb, extra_bytes >> 20);
     if (halted()) return finish(Status::LimitReached, halt_reason(), why("while sampling the start cells"));
   } else if (options.lookahead_pool) {
     reach.emplace(pre, s, need);
@@ -765,14 +772,14 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       if (options.own_plan) *options.own_plan = plan;
       // A shorter crossing with the incumbent is returned instead (by finish).
       if (via_incumbent && via_incumbent->size() < plan.size()) {
-        result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb, (next.capacity() + cur.capacity()) * 8 >> 20);
+        result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + extra_bytes) >> 20);
         return finish(Status::LimitReached, StopReason::DiedOut, "");
       }
       via_incumbent.reset();
       result.plan = std::move(plan);
       result.has_plan = true;
       result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb,
-                                                      (next.capacity() + cur.capacity()) * 8 >> 20);
+                                                      ((next.capacity() + cur.capacity()) * 8 + extra_bytes) >> 20);
       return finish(Status::Found, StopReason::None, "");
     }
     if (made == 0) return give_up("the beam died out (every preimage empty or unchanged)");
@@ -925,7 +932,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
                      " depths (the best covers " + std::to_string(best_cover) + " of the " + std::to_string(need) +
                      " start cells)");
     result.peak_memory_mb = std::max<std::uint64_t>(
-        result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + levels.size() * width * sizeof(Link)) >> 20);
+        result.peak_memory_mb, (((next.capacity() + cur.capacity()) * 8 + extra_bytes) + levels.size() * width * sizeof(Link)) >> 20);
   }
   return give_up(targets.empty() ? "depth limit reached" : "no plan shorter than the incumbent");
 }
