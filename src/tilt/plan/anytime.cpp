@@ -292,7 +292,9 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       if (halted() || proven() || k >= result.plan.size()) break;
       // Every other restart with the look-ahead (not the first beam).
       const bool look = first ? options.lookahead_first
-                              : options.lookahead_every && (round + k) % options.lookahead_every == 1 % options.lookahead_every;
+                        : options.lookahead_idle && idle_rounds >= meeting_idle_rounds
+                            ? true
+                            : options.lookahead_every && (round + k) % options.lookahead_every == 1 % options.lookahead_every;
       if (!affordable(width, look)) continue;
       const Plan prefix(result.plan.begin(), result.plan.begin() + static_cast<std::ptrdiff_t>(k));
       Bitset from = start;
@@ -355,7 +357,8 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     // beam's course changes with its width) until meeting_idle_rounds rounds in a row found
     // nothing shorter, then twice as wide each round, as the plain restarts always are.
     width = first                                    ? std::max<std::size_t>(1, base / 3)
-            : meet && idle_rounds < meeting_idle_rounds ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
+            : meet && (idle_rounds < meeting_idle_rounds || options.lookahead_idle)
+                ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
                                                         : 2 * width;
   }
   if (proven()) {

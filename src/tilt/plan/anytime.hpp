@@ -70,6 +70,9 @@ struct ThoroughOptions {
   std::size_t lookahead_samples = 128;
   /// The first beam from the whole start with the look-ahead, at a third of the width.
   bool lookahead_first = false;
+  /// Once the meeting rounds are idle (no shorter plan for 8 rounds), every restart with the
+  /// look-ahead at the slowly growing widths instead of doubling them.
+  bool lookahead_idle = false;
 };
 
 /// The look-ahead restarts of thorough_collect (BeamOptions): the distances of this many
