@@ -5,8 +5,8 @@
 // POOL 0: the plain beam. WORLD: a .map/.png path (largest component, every cell full,
 // small particles, discrete moves). Prints the raw and the post-optimised length with the
 // CPU seconds of each; both plans are replayed by checkers::validate.
-//   beam_lookahead WORLD thorough [SECONDS [EVERY [SAMPLES [MEET_POOL [FIRST [IDLE]]]]]]
-// runs thorough_collect (ThoroughOptions::lookahead_every, lookahead_samples, meet_pool, lookahead_first, lookahead_idle) instead.
+//   beam_lookahead WORLD thorough [SECONDS [EVERY [SAMPLES [MEET_POOL [FIRST [IDLE [PRUNE]]]]]]]
+// runs thorough_collect (ThoroughOptions::lookahead_every, lookahead_samples, meet_pool, lookahead_first, lookahead_idle, lookahead_prune) instead.
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -41,13 +41,14 @@ int main(int argc, char** argv) {
     if (argc > 6) to.meet_pool = std::strtoul(argv[6], nullptr, 10) != 0;
     if (argc > 7) to.lookahead_first = std::strtoul(argv[7], nullptr, 10) != 0;
     if (argc > 8) to.lookahead_idle = std::strtoul(argv[8], nullptr, 10) != 0;
+    if (argc > 9) to.lookahead_prune = std::strtoul(argv[9], nullptr, 10) != 0;
     Limits l;
     l.max_seconds = argc > 3 ? std::strtod(argv[3], nullptr) : 60;
     const double t0 = cpu_seconds();
     const auto r = plan::thorough_collect(engine, start, l, to);
     const bool ok = r.has_plan && checkers::validate(world, Model{}, r.plan, Goal{}).ok;
-    std::printf("thorough %g s every %zu samples %zu meet_pool %d first %d idle %d: %zu (%.2f CPU s)%s\n%s\n", l.max_seconds, to.lookahead_every,
-                to.lookahead_samples, to.meet_pool ? 1 : 0, to.lookahead_first ? 1 : 0, to.lookahead_idle ? 1 : 0, r.plan.size(), cpu_seconds() - t0, ok ? "" : " INVALID", r.note.c_str());
+    std::printf("thorough %g s every %zu samples %zu meet_pool %d first %d idle %d prune %d: %zu (%.2f CPU s)%s\n%s\n", l.max_seconds, to.lookahead_every,
+                to.lookahead_samples, to.meet_pool ? 1 : 0, to.lookahead_first ? 1 : 0, to.lookahead_idle ? 1 : 0, to.lookahead_prune ? 1 : 0, r.plan.size(), cpu_seconds() - t0, ok ? "" : " INVALID", r.note.c_str());
     return ok ? 0 : 3;
   }
   plan::BeamOptions o;

@@ -366,6 +366,59 @@ TEST(BeamLookahead, PlansCollectAndAreNeverBelowTheOptimum) {
   for (int mode = 0; mode < 4; ++mode) EXPECT_GE(found[mode] * 100, plain_found * 95) << "mode " << mode;
 }
 
+// Pruning by the look-ahead bound (depth + h >= the best length) is admissible: a beam wide
+// enough to keep every set finds the BFS optimum with and without it; narrow pruned beams
+// give valid plans shorter than the incumbent, never below the optimum, none when met with
+// the optimum.
+TEST(BeamLookahead, PruningKeepsTheOptimum) {
+  int exhaustive = 0, pruned_found = 0;
+  for (int seed = 1; seed <= 80; ++seed) {
+    const World w = seeded_world(seed, 5, 5, true);
+    const Model m = seed % 4 == 0 ? small_maximal : small_discrete;
+    const Engine e(w, m);
+    const auto best = plan::paper_bfs(e, e.start(), Limits{});
+    if (best.status != plan::Status::Found || best.plan.size() < 2) continue;
+    Plan longer = best.plan;
+    for (int k = 0; k < 4; ++k) longer.push_back(w.directions()[static_cast<std::size_t>(k) % w.directions().size()]);
+    const std::string what = "seed " + std::to_string(seed);
+    for (std::size_t width : {2, 5, 100000}) {
+      for (std::size_t samples : {0, 2}) {
+        plan::BeamOptions bo;
+        bo.width = width;
+        bo.incumbent = &longer;
+        bo.lookahead_pool = 2 * width;
+        bo.lookahead_samples = samples;
+        bo.lookahead_lambda = 0;
+        bo.lookahead_prune = true;
+        const std::string at = what + " width " + std::to_string(width) + " samples " + std::to_string(samples);
+        const auto r = plan::beam_collect(e, e.start(), Limits{}, bo);
+        if (r.has_plan) {
+          ++pruned_found;
+          expect_valid(w, m, r, at);
+          EXPECT_LT(r.plan.size(), longer.size()) << at;
+          EXPECT_GE(r.plan.size(), best.plan.size()) << at;
+        }
+        if (width == 100000) {
+          plan::BeamOptions plain = bo;
+          plain.lookahead_pool = 0;
+          plain.lookahead_prune = false;
+          const auto p = plan::beam_collect(e, e.start(), Limits{}, plain);
+          if (p.has_plan && p.plan.size() == best.plan.size()) {  // the wide beam kept every set
+            ++exhaustive;
+            ASSERT_TRUE(r.has_plan) << at << ": " << r.note;
+            EXPECT_EQ(r.plan.size(), best.plan.size()) << at;
+          }
+        }
+        bo.incumbent = &best.plan;
+        const auto none = plan::beam_collect(e, e.start(), Limits{}, bo);
+        EXPECT_FALSE(none.has_plan) << at << ": shorter than the optimum " << to_string(none.plan);
+      }
+    }
+  }
+  EXPECT_GT(exhaustive, 40);
+  EXPECT_GT(pruned_found, 100);
+}
+
 // splice_plans against brute force: every jump a[0, i) + b[j, end) simulated to the end.
 TEST(SplicePlans, NeverLongerThanTheBestJumpAndAlwaysCollects) {
   for (int seed = 1; seed <= 60; ++seed) {

@@ -304,7 +304,16 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       bo.width = width;
       bo.cell = options.cell;
       bo.stop = options.stop;
+      if (meet && options.lookahead_prune && !look && !first) {
+        bo.lookahead_pool = 2 * width;
+        bo.lookahead_samples = options.lookahead_samples;
+        bo.lookahead_lambda = 0;
+        bo.lookahead_prune = true;
+        bo.lookahead_missing = std::max<std::size_t>(
+            1, static_cast<std::size_t>(thorough_lookahead_outside * static_cast<double>(from.count())));
+      }
       if (look) {
+        bo.lookahead_prune = options.lookahead_prune && meet;
         bo.lookahead_pool = 2 * width;
         bo.lookahead_samples = options.lookahead_samples;
         bo.lookahead_levels = 32;

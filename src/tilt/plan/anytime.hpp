@@ -73,6 +73,9 @@ struct ThoroughOptions {
   /// Once the meeting rounds are idle (no shorter plan for 8 rounds), every restart with the
   /// look-ahead at the slowly growing widths instead of doubling them.
   bool lookahead_idle = false;
+  /// Every meeting beam prunes with the samples' bound (BeamOptions::lookahead_prune), ranked
+  /// by the plain score (lambda 0) unless it is a look-ahead beam.
+  bool lookahead_prune = false;
 };
 
 /// The look-ahead restarts of thorough_collect (BeamOptions): the distances of this many

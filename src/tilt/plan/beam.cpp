@@ -849,7 +849,16 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       }
       return plain_better(a, b);
     };
-    if (made > width) {
+    // Branch and bound (lookahead_prune): a set whose word's length + h reaches the best
+    // length so far can lead to no shorter plan (h is a lower bound on the letters in front);
+    // the sets outside the pool, not bounded, are dropped too.
+    if (look && options.lookahead_prune && best_total > 0) {
+      order.erase(std::remove_if(order.begin(), order.end(),
+                                 [&](std::size_t c) { return la_h[c] > Reach::never || depth + la_h[c] >= best_total; }),
+                  order.end());
+      if (order.empty()) return give_up("no new set can lead to a plan shorter than the best (look-ahead bound)");
+    }
+    if (order.size() > width) {
       std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(width), order.end(), better);
       order.resize(width);
     }

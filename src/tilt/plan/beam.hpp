@@ -106,6 +106,11 @@ struct BeamOptions {
   /// of lone-particle reach against P — about a tenth of the reach levels' work. The sum
   /// is scaled by |start| / samples so that lookahead_lambda means the same.
   std::size_t lookahead_samples = 0;
+  /// With an incumbent: drop the pool's sets whose depth + h reaches the best length so far
+  /// (no plan through them can be shorter; with samples h is over the samples, still a lower
+  /// bound), and the sets outside the pool (not bounded) at those depths. A beam left with
+  /// no set ends (LimitReached, DiedOut) — before its own plan.
+  bool lookahead_prune = false;
 };
 
 /// Memory cap of the incumbent's configurations in beam_collect (MiB).
