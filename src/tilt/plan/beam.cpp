@@ -358,14 +358,15 @@ class Reach {
 
 // BeamOptions::lookahead_samples: start cells chosen by farthest-point sampling (each the
 // start cell farthest from those chosen before, by lone-particle distance), each with its
-// balls B_k = the cells a lone particle reaches from it within k letters (k up to its
-// radius). dist(sample, P) = min{k : B_k meets P}. The balls take (radius + 1) grid words
-// each; sampling stops early when they would exceed `max_bytes`.
+// rings R_k = the cells a lone particle reaches from it in exactly k letters and no fewer
+// (k up to its radius), stored sparsely as (word index, word) pairs. dist(sample, P) =
+// min{k : R_k meets P}, searched upwards from a lower bound (the rings below it miss P).
+// Each cell is in one ring per sample: at most |free cells| pairs per sample; sampling
+// stops early when they would exceed `max_bytes`.
 class SampleBalls {
  public:
   static constexpr std::uint16_t never = 0xffff;
-  SampleBalls(const Engine& engine, const Bitset& start, std::size_t count, std::size_t words, double max_bytes)
-      : w_(words) {
+  SampleBalls(const Engine& engine, const Bitset& start, std::size_t count, double max_bytes) {
     const World& world = engine.world();
     const auto n = static_cast<std::size_t>(world.grid_size());
     std::vector<std::int32_t> dist(n), queue;
@@ -392,26 +393,27 @@ class SampleBalls {
     std::int32_t next = cells.front();
     for (auto c : cells)
       if (dist[static_cast<std::size_t>(c)] > dist[static_cast<std::size_t>(next)]) next = c;
+    std::vector<std::int32_t> level;
     while (radius_.size() < count) {
       bfs(next);
       const auto radius = static_cast<std::size_t>(dist[static_cast<std::size_t>(queue.back())]);
-      if (radius >= never || static_cast<double>(words_.size() + (radius + 1) * w_) * 8 > max_bytes) break;
-      offset_.push_back(spans_.size());
+      if (radius >= never || static_cast<double>(entries_.size() + queue.size()) * sizeof(Entry) > max_bytes) break;
+      offset_.push_back(ring_begin_.size());
       radius_.push_back(static_cast<std::uint16_t>(radius));
-      const std::size_t first = words_.size();
-      words_.resize(first + (radius + 1) * w_, 0);
-      Span span{w_, 0};
       std::size_t q = 0;
       for (std::size_t k = 0; k <= radius; ++k) {
-        std::uint64_t* ball = words_.data() + first + k * w_;
-        if (k > 0) std::memcpy(ball, ball - w_, w_ * 8);
-        for (; q < queue.size() && dist[static_cast<std::size_t>(queue[q])] == static_cast<std::int32_t>(k); ++q) {
-          const auto c = static_cast<std::size_t>(queue[q]);
-          ball[c >> 6] |= std::uint64_t{1} << (c & 63);
-          span = {std::min(span.lo, c >> 6), std::max(span.hi, (c >> 6) + 1)};
+        level.clear();
+        for (; q < queue.size() && dist[static_cast<std::size_t>(queue[q])] == static_cast<std::int32_t>(k); ++q)
+          level.push_back(queue[q]);
+        std::sort(level.begin(), level.end());
+        ring_begin_.push_back(entries_.size());
+        for (auto c : level) {
+          const auto j = static_cast<std::uint32_t>(static_cast<std::size_t>(c) >> 6);
+          if (entries_.size() == ring_begin_.back() || entries_.back().word != j) entries_.push_back({j, 0});
+          entries_.back().bits |= std::uint64_t{1} << (c & 63);
         }
-        spans_.push_back(span);
       }
+      ring_begin_.push_back(entries_.size());  // the end of the last ring
       std::int64_t far = -1;
       for (std::size_t i = 0; i < cells.size(); ++i) {
         const auto d = dist[static_cast<std::size_t>(cells[i])];
@@ -422,25 +424,29 @@ class SampleBalls {
     }
   }
   std::size_t size() const { return radius_.size(); }
-  std::size_t bytes() const { return words_.size() * 8; }
-  /// dist(sample i, set) for a set zero outside `span`, searched upwards from `lower` (a
-  /// lower bound); never when no ball meets the set.
+  std::size_t bytes() const { return entries_.size() * sizeof(Entry) + ring_begin_.size() * sizeof(std::size_t); }
+  /// dist(sample i, set) for a set zero outside `span` (its words outside are not read),
+  /// searched upwards from `lower` (a lower bound); never when no ring meets the set.
   std::uint16_t distance(std::size_t i, const std::uint64_t* set, Span span, std::uint16_t lower) const {
     for (std::size_t k = lower; k <= radius_[i]; ++k) {
-      const Span b = spans_[offset_[i] + k];
-      const std::uint64_t* ball = words_.data() + (offset_[i] + k) * w_;
-      for (std::size_t j = std::max(b.lo, span.lo), e = std::min(b.hi, span.hi); j < e; ++j)
-        if (ball[j] & set[j]) return static_cast<std::uint16_t>(k);
+      const std::size_t r = offset_[i] + k;
+      for (std::size_t e = ring_begin_[r]; e < ring_begin_[r + 1]; ++e) {
+        const std::size_t j = entries_[e].word;
+        if (j >= span.lo && j < span.hi && (set[j] & entries_[e].bits)) return static_cast<std::uint16_t>(k);
+      }
     }
     return never;
   }
 
  private:
-  std::size_t w_;
+  struct Entry {
+    std::uint32_t word;
+    std::uint64_t bits;
+  };
   std::vector<std::uint16_t> radius_;
-  std::vector<std::size_t> offset_;  // ball k of sample i: index offset_[i] + k of spans_, words_ / w_
-  std::vector<Span> spans_;
-  std::vector<std::uint64_t> words_;
+  std::vector<std::size_t> offset_;      // ring k of sample i: ring_begin_[offset_[i] + k] ..
+  std::vector<std::size_t> ring_begin_;  // .. ring_begin_[offset_[i] + k + 1] in entries_
+  std::vector<Entry> entries_;
 };
 
 // The wide beam's plan is usually about this share of the narrow one's depth (leaf: 732 of
@@ -635,7 +641,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     // The balls within 128 MiB, and within half the memory limit (the beam's sets were fitted above).
     double ball_bytes = 128.0 * (1 << 20);
     if (limits.max_memory_mb) ball_bytes = std::min(ball_bytes, static_cast<double>(limits.max_memory_mb) * (1 << 19));
-    balls.emplace(engine, start, options.lookahead_samples, W, ball_bytes);
+    balls.emplace(engine, start, options.lookahead_samples, ball_bytes);
     extra_bytes = balls->bytes();
     result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb, extra_bytes >> 20);
     if (halted()) return finish(Status::LimitReached, halt_reason(), why("while sampling the start cells"));
