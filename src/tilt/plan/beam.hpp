@@ -102,9 +102,10 @@ struct BeamOptions {
   double lookahead_lambda = -1;
   /// > 0: the estimate from this many start cells only, chosen by farthest-point sampling
   /// (the leaf's tips): h and sum over the samples' distances into P, each found from the
-  /// parent's (a child's is at least its parent's minus one) by testing the sample's balls
-  /// of lone-particle reach against P — about a tenth of the reach levels' work. The sum
-  /// is scaled by |start| / samples so that lookahead_lambda means the same.
+  /// parent's (a child's is at least its parent's minus one) by testing the sample's rings
+  /// of lone-particle distance (sparse words) against P — on the leaf a fifth of the reach
+  /// levels' work. The sum is scaled by |start| / samples so that lookahead_lambda means
+  /// the same.
   std::size_t lookahead_samples = 0;
   /// With an incumbent: drop the pool's sets whose depth + h reaches the best length so far
   /// (no plan through them can be shorter; with samples h is over the samples, still a lower
