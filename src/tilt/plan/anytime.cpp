@@ -290,12 +290,14 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     // den312d did better with it last: 107 and 260 against 114 and 264; the course is chaotic).
     for (std::size_t k = first || meet ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
       if (halted() || proven() || k >= result.plan.size()) break;
-      // Every other restart with the look-ahead (not the first beam).
+      // Which restarts rank with the look-ahead (ThoroughOptions::lookahead_*; none by default).
       const bool look = first ? options.lookahead_first
                         : options.lookahead_idle && idle_rounds >= meeting_idle_rounds
                             ? true
                             : options.lookahead_every && (round + k) % options.lookahead_every == 1 % options.lookahead_every;
-      if (!affordable(width, look)) continue;
+      const bool prune = meet && options.lookahead_prune && !first;  // (λ 0: the plain ranking)
+      const bool costly = look || prune;  // its time estimate apart
+      if (!affordable(width, costly)) continue;
       const Plan prefix(result.plan.begin(), result.plan.begin() + static_cast<std::ptrdiff_t>(k));
       Bitset from = start;
       engine.apply(from, prefix);
@@ -304,25 +306,18 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       bo.width = width;
       bo.cell = options.cell;
       bo.stop = options.stop;
-      if (meet && options.lookahead_prune && !look && !first) {
-        bo.lookahead_pool = 2 * width;
-        bo.lookahead_samples = options.lookahead_samples;
-        bo.lookahead_lambda = 0;
-        bo.lookahead_prune = true;
-        bo.lookahead_missing = std::max<std::size_t>(
-            1, static_cast<std::size_t>(thorough_lookahead_outside * static_cast<double>(from.count())));
-      }
-      if (look) {
-        bo.lookahead_prune = options.lookahead_prune && meet;
+      // The look-ahead: to rank (look) or only to prune the meeting beams.
+      if (costly) {
         bo.lookahead_pool = 2 * width;
         bo.lookahead_samples = options.lookahead_samples;
         bo.lookahead_levels = 32;
-        bo.lookahead_lambda = options.lookahead_samples ? thorough_lookahead_lambda : 1.0;
+        bo.lookahead_lambda = !look ? 0.0 : options.lookahead_samples ? thorough_lookahead_lambda : 1.0;
         bo.lookahead_missing = std::max<std::size_t>(
             1, static_cast<std::size_t>(thorough_lookahead_outside * static_cast<double>(from.count())));
-        // Its ranking may wander (no plan within 4 n + 64 depths): a plan twice the best is no use.
-        bo.max_depth = 2 * result.plan.size() + 64;
+        bo.lookahead_prune = prune;
       }
+      // A look-ahead ranking may wander (no plan within 4 n + 64 depths): a plan twice the best is no use.
+      if (look) bo.max_depth = 2 * result.plan.size() + 64;
       Plan own;  // the beam's own plan: a longer one may still post-optimise below the best
       std::vector<Plan> others;  // the pool's other plans, met too by a beam from the start
       if (meet) {
@@ -345,7 +340,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       result.peak_memory_mb = std::max(result.peak_memory_mb, r.peak_memory_mb);
       const std::size_t depth = std::max(own.size(), r.has_plan ? r.plan.size() : 0);
       if (depth > 0)
-        seconds_per_width_depth[look] = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
+        seconds_per_width_depth[costly] = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
       if (r.has_plan) {
         Plan p = prefix;
         p.insert(p.end(), r.plan.begin(), r.plan.end());

@@ -11,7 +11,10 @@
 //     restarts from the configurations a few letters into the best plan (the beam's plans
 //     vary by several per cent between such starts), each round a little wider; every beam
 //     meets the best plan (BeamOptions::incumbent): a kept set holding the configuration
-//     after k of its letters gives a plan of k + depth letters, the crossing of the two;
+//     after k of its letters gives a plan of k + depth letters, the crossing of the two
+//     (beams from the whole start meet the other plans kept for splicing too);
+//     optionally (off by default: it did not pay on the leaf) some restarts rank their
+//     sets with the look-ahead of BeamOptions or prune by it;
 //   * every new plan is spliced with itself and with the plans found before
 //     (splice_plans: the longest provable segment deletions and crossings), then
 //     post-optimised (shorten_plan) when it comes near the best.
