@@ -6,7 +6,9 @@
 // small particles, discrete moves). Prints the raw and the post-optimised length with the
 // CPU seconds of each; both plans are replayed by checkers::validate.
 //   beam_lookahead WORLD thorough [SECONDS [EVERY [SAMPLES [MEET_POOL [FIRST [IDLE [PRUNE]]]]]]]
-// runs thorough_collect (ThoroughOptions::lookahead_every, lookahead_samples, meet_pool, lookahead_first, lookahead_idle, lookahead_prune) instead.
+// runs thorough_collect (ThoroughOptions::lookahead_every, lookahead_samples, meet_pool, lookahead_first, lookahead_idle, lookahead_prune) instead;
+//   beam_lookahead WORLD meet [WIDTH [SAMPLES [PRUNE]]]
+// one meeting beam with the fast heuristic's plan as incumbent, pruned by the look-ahead or not.
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -50,6 +52,32 @@ int main(int argc, char** argv) {
     std::printf("thorough %g s every %zu samples %zu meet_pool %d first %d idle %d prune %d: %zu (%.2f CPU s)%s\n%s\n", l.max_seconds, to.lookahead_every,
                 to.lookahead_samples, to.meet_pool ? 1 : 0, to.lookahead_first ? 1 : 0, to.lookahead_idle ? 1 : 0, to.lookahead_prune ? 1 : 0, r.plan.size(), cpu_seconds() - t0, ok ? "" : " INVALID", r.note.c_str());
     return ok ? 0 : 3;
+  }
+  if (std::string(argv[2]) == "meet") {  // beam_lookahead WORLD meet WIDTH SAMPLES PRUNE: one meeting beam
+    plan::BeamOptions g;                  // with the fast heuristic's plan as incumbent
+    g.width = plan::greedy_width(world);
+    g.fast = true;
+    const auto inc = plan::beam_collect_shortened(engine, start, Limits{}, g);
+    plan::BeamOptions o;
+    o.width = argc > 3 ? std::strtoul(argv[3], nullptr, 10) : 1000;
+    o.incumbent = &inc.plan;
+    Plan own;
+    o.own_plan = &own;
+    const bool prune = argc > 5 && std::strtoul(argv[5], nullptr, 10) != 0;
+    if (prune) {
+      o.lookahead_pool = 2 * o.width;
+      o.lookahead_samples = argc > 4 ? std::strtoul(argv[4], nullptr, 10) : 128;
+      o.lookahead_levels = 32;
+      o.lookahead_lambda = 0;
+      o.lookahead_prune = true;
+      o.lookahead_missing = start.count() * 6 / 10;
+    }
+    const double t0 = cpu_seconds();
+    const auto r = plan::beam_collect(engine, start, Limits{}, o);
+    std::printf("meet width %zu prune %d: incumbent %zu, plan %zu, own %zu, depth reached %zu (%.2f CPU s) %s\n", o.width,
+                prune ? 1 : 0, inc.plan.size(), r.has_plan ? r.plan.size() : 0, own.size(), r.nodes_expanded / o.width,
+                cpu_seconds() - t0, r.note.c_str());
+    return 0;
   }
   plan::BeamOptions o;
   o.width = std::strtoul(argv[2], nullptr, 10);
