@@ -272,12 +272,13 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
   const auto words = static_cast<double>((world.grid_size() + 63) / 64);
   const std::size_t base = options.width ? options.width : thorough_beam_width;
   const auto fits = [&](std::size_t w) { return 5.0 * static_cast<double>(w) * words * 8.0 <= max_beam_bytes; };
-  double seconds_per_width_depth = 0;  // the last beam's time / (width x depth): for estimates
-  const auto affordable = [&](std::size_t w) {
-    return seconds_per_width_depth == 0 ||
-           seconds_per_width_depth * static_cast<double>(w) * static_cast<double>(result.plan.size()) < left();
+  // The last beam's time / (width x depth), plain [0] and with the look-ahead [1]: for estimates.
+  double seconds_per_width_depth[2] = {0, 0};
+  const auto affordable = [&](std::size_t w, bool look) {
+    const double rate = seconds_per_width_depth[look] > 0 ? seconds_per_width_depth[look] : seconds_per_width_depth[0];
+    return rate == 0 || rate * static_cast<double>(w) * static_cast<double>(result.plan.size()) < left();
   };
-  std::size_t width = base;
+  std::size_t width = options.lookahead_first ? std::max<std::size_t>(1, base / 3) : base;
   bool out_of_time = false;  // no restart fits into the time left
   const bool meet = options.meet && !options.cell;
   std::size_t round = 0, idle_rounds = 0;
@@ -289,7 +290,14 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     // den312d did better with it last: 107 and 260 against 114 and 264; the course is chaotic).
     for (std::size_t k = first || meet ? 0 : 1; k <= (first ? 0 : restart_prefixes); ++k) {
       if (halted() || proven() || k >= result.plan.size()) break;
-      if (!affordable(width)) continue;
+      // Which restarts rank with the look-ahead (ThoroughOptions::lookahead_*; none by default).
+      const bool look = first ? options.lookahead_first
+                        : options.lookahead_idle && idle_rounds >= meeting_idle_rounds
+                            ? true
+                            : options.lookahead_every && (round + k) % options.lookahead_every == 1 % options.lookahead_every;
+      const bool prune = meet && options.lookahead_prune && !first;  // (λ 0: the plain ranking)
+      const bool costly = look || prune;  // its time estimate apart
+      if (!affordable(width, costly)) continue;
       const Plan prefix(result.plan.begin(), result.plan.begin() + static_cast<std::ptrdiff_t>(k));
       Bitset from = start;
       engine.apply(from, prefix);
@@ -298,12 +306,31 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       bo.width = width;
       bo.cell = options.cell;
       bo.stop = options.stop;
+      // The look-ahead: to rank (look) or only to prune the meeting beams.
+      if (costly) {
+        bo.lookahead_pool = 2 * width;
+        bo.lookahead_samples = options.lookahead_samples;
+        bo.lookahead_levels = 32;
+        bo.lookahead_lambda = !look ? 0.0 : options.lookahead_samples ? thorough_lookahead_lambda : 1.0;
+        bo.lookahead_missing = std::max<std::size_t>(
+            1, static_cast<std::size_t>(thorough_lookahead_outside * static_cast<double>(from.count())));
+        bo.lookahead_prune = prune;
+      }
+      // A look-ahead ranking may wander (no plan within 4 n + 64 depths): a plan twice the best is no use.
+      if (look) bo.max_depth = 2 * result.plan.size() + 64;
       Plan own;  // the beam's own plan: a longer one may still post-optimise below the best
+      std::vector<Plan> others;  // the pool's other plans, met too by a beam from the start
       if (meet) {
         bo.incumbent = &rest;
         bo.own_plan = &own;
+        if (k == 0 && options.meet_pool) {
+          for (const auto& q : pool)
+            if (q != result.plan) others.push_back(q);
+          bo.more_incumbents = &others;
+        }
       }
-      const std::string move = std::string(meet ? "meeting beam" : "beam") + " width " + std::to_string(width) +
+      const std::string move = std::string(meet ? "meeting beam" : "beam") + (look ? " (look-ahead)" : "") +
+                               " width " + std::to_string(width) +
                                " after " + std::to_string(k) + " letters";
       show(move);
       const Deadline t(0);
@@ -313,7 +340,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
       result.peak_memory_mb = std::max(result.peak_memory_mb, r.peak_memory_mb);
       const std::size_t depth = std::max(own.size(), r.has_plan ? r.plan.size() : 0);
       if (depth > 0)
-        seconds_per_width_depth = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
+        seconds_per_width_depth[costly] = t.elapsed() / (static_cast<double>(width) * static_cast<double>(depth));
       if (r.has_plan) {
         Plan p = prefix;
         p.insert(p.end(), r.plan.begin(), r.plan.end());
@@ -325,7 +352,7 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
         found(std::move(p), move + " (its own plan)");
       }
     }
-    if (!ran && seconds_per_width_depth > 0 && !affordable(width)) {  // nothing wider fits either
+    if (!ran && seconds_per_width_depth[0] > 0 && !affordable(width, false)) {  // nothing wider fits either
       out_of_time = true;
       break;
     }
@@ -334,7 +361,8 @@ PlanResult thorough_collect(const Engine& engine, const Bitset& start, const Lim
     // beam's course changes with its width) until meeting_idle_rounds rounds in a row found
     // nothing shorter, then twice as wide each round, as the plain restarts always are.
     width = first                                    ? std::max<std::size_t>(1, base / 3)
-            : meet && idle_rounds < meeting_idle_rounds ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
+            : meet && (idle_rounds < meeting_idle_rounds || options.lookahead_idle)
+                ? std::max<std::size_t>(1, base / 3) + meeting_width_step * round
                                                         : 2 * width;
   }
   if (proven()) {

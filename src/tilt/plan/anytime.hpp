@@ -11,7 +11,10 @@
 //     restarts from the configurations a few letters into the best plan (the beam's plans
 //     vary by several per cent between such starts), each round a little wider; every beam
 //     meets the best plan (BeamOptions::incumbent): a kept set holding the configuration
-//     after k of its letters gives a plan of k + depth letters, the crossing of the two;
+//     after k of its letters gives a plan of k + depth letters, the crossing of the two
+//     (beams from the whole start meet the other plans kept for splicing too);
+//     optionally (off by default: it did not pay on the leaf) some restarts rank their
+//     sets with the look-ahead of BeamOptions or prune by it;
 //   * every new plan is spliced with itself and with the plans found before
 //     (splice_plans: the longest provable segment deletions and crossings), then
 //     post-optimised (shorten_plan) when it comes near the best.
@@ -58,7 +61,32 @@ struct ThoroughOptions {
   /// The beams meet the best plan (BeamOptions::incumbent): a set that holds the
   /// configuration after k letters of it gives a plan of k + depth letters.
   bool meet = true;
+  /// The beams from the whole start also meet the other plans kept for splicing
+  /// (BeamOptions::more_incumbents).
+  bool meet_pool = true;
+  /// Every lookahead_every-th restart beam (0: none) ranks its sets with the look-ahead of
+  /// lookahead_samples far-point samples (BeamOptions::lookahead_samples; 0: the exact
+  /// reach levels, capped at 32; thorough_lookahead_* below). Off by default: on the leaf
+  /// in 60 s every 2nd with 128 samples gave 696, every one 696, 64 samples 716, the reach
+  /// levels 716, none 687 (docs/algorithms.md, "The thorough planner", fifth session).
+  std::size_t lookahead_every = 0;
+  std::size_t lookahead_samples = 128;
+  /// The first beam from the whole start with the look-ahead, at a third of the width.
+  bool lookahead_first = false;
+  /// Once the meeting rounds are idle (no shorter plan for 8 rounds), every restart with the
+  /// look-ahead at the slowly growing widths instead of doubling them.
+  bool lookahead_idle = false;
+  /// Every meeting beam prunes with the samples' bound (BeamOptions::lookahead_prune), ranked
+  /// by the plain score (lambda 0) unless it is a look-ahead beam.
+  bool lookahead_prune = false;
 };
+
+/// The look-ahead restarts of thorough_collect (BeamOptions): the distances of this many
+/// far-point samples into each of the best 2 x width new sets, from the depth where some
+/// set leaves at most thorough_lookahead_outside of the start cells outside, ranked by
+/// score - thorough_lookahead_lambda x the sum of those distances (scaled to every start cell).
+inline constexpr double thorough_lookahead_outside = 0.6;
+inline constexpr double thorough_lookahead_lambda = 0.1;
 
 /// Anytime thorough collection of small particles (discrete or maximal moves); see above.
 /// The budget is limits.max_seconds, else options.budget_seconds, else

@@ -149,6 +149,7 @@ class Preimage {
     }
   }
   std::size_t words() const { return words_; }
+  auto directions() const { return world_.directions(); }
   /// out = pre(t, d) on the words of the returned span (the words of out outside it are
   /// not written; pre(t, d) is zero there); t is zero outside `span`, both arrays have
   /// words() words. Discrete: the span widened by the shift. Maximal: the words of the
@@ -306,6 +307,148 @@ Span trimmed(const std::uint64_t* c, std::size_t a, std::size_t b) {
 }
 
 
+// BeamOptions::lookahead: the reach levels R_0 = P, R_{k+1} = R_k | pre(R_k, d) over every
+// command d of a set P, with the same preimage kernel as the beam, until they hold the
+// start. h = the number of levels needed (a lone particle at a start cell s needs
+// dist(s, P) <= h letters to enter P, and the plan in front of P's word needs at least the
+// largest of them), sum = sum over the levels of the start cells still outside = the sum
+// of those distances. Three grid buffers, each kept zero outside its span.
+class Reach {
+ public:
+  struct Estimate {
+    std::size_t h = 0, sum = 0;
+  };
+  /// h when the levels stop growing before they hold the start (no plan through P).
+  static constexpr std::size_t never = lookahead_never;
+  Reach(const Preimage& pre, const std::uint64_t* start, std::size_t need)
+      : pre_(pre), start_(start), need_(need), w_(pre.words()), r_(w_, 0), n_(w_, 0), t_(w_, 0) {}
+  /// The estimate of `set` (zero outside `span`, `covered` start cells inside); at most
+  /// `cap` levels (0: no cap; a capped set gets h = cap and the sum over those levels).
+  Estimate operator()(const std::uint64_t* set, Span span, std::size_t covered, std::size_t cap) {
+    std::fill(r_.begin(), r_.end(), 0);
+    std::memcpy(r_.data() + span.lo, set + span.lo, (span.hi - span.lo) * 8);
+    Span rs = span;
+    Estimate e;
+    std::size_t missing = need_ - covered;
+    while (missing > 0 && !(cap && e.h >= cap)) {
+      e.sum += missing;
+      std::memcpy(n_.data(), r_.data(), w_ * 8);
+      Span ns = rs;
+      for (auto d : pre_.directions()) {
+        const Span sp = pre_.apply(r_.data(), rs, d, t_.data());
+        for (std::size_t j = sp.lo; j < sp.hi; ++j) n_[j] |= t_[j];
+        if (sp.lo < sp.hi) ns = {std::min(ns.lo, sp.lo), std::max(ns.hi, sp.hi)};
+      }
+      const auto st = child_stats(n_.data(), r_.data(), start_, ns.lo, ns.hi);
+      ++e.h;
+      if (!st.changed) return {never, e.sum};
+      missing = need_ - st.covered;
+      std::swap(r_, n_);
+      rs = ns;
+    }
+    return e;
+  }
+
+ private:
+  const Preimage& pre_;
+  const std::uint64_t* start_;
+  std::size_t need_, w_;
+  std::vector<std::uint64_t> r_, n_, t_;
+};
+
+// BeamOptions::lookahead_samples: start cells chosen by farthest-point sampling (each the
+// start cell farthest from those chosen before, by lone-particle distance), each with its
+// rings R_k = the cells a lone particle reaches from it in exactly k letters and no fewer
+// (k up to its radius), stored sparsely as (word index, word) pairs. dist(sample, P) =
+// min{k : R_k meets P}, searched upwards from a lower bound (the rings below it miss P).
+// Each cell is in one ring per sample: at most |free cells| pairs per sample; sampling
+// stops early when they would exceed `max_bytes`.
+class SampleBalls {
+ public:
+  static constexpr std::uint16_t never = 0xffff;
+  SampleBalls(const Engine& engine, const Bitset& start, std::size_t count, double max_bytes) {
+    const World& world = engine.world();
+    const auto n = static_cast<std::size_t>(world.grid_size());
+    std::vector<std::int32_t> dist(n), queue;
+    queue.reserve(n);
+    const auto bfs = [&](std::int32_t from) {
+      std::fill(dist.begin(), dist.end(), -1);
+      queue.clear();
+      dist[static_cast<std::size_t>(from)] = 0;
+      queue.push_back(from);
+      for (std::size_t i = 0; i < queue.size(); ++i)
+        for (auto d : world.directions()) {
+          const auto q = engine.lone_move(queue[i], d);
+          if (q == no_cell || dist[static_cast<std::size_t>(q)] >= 0) continue;
+          dist[static_cast<std::size_t>(q)] = dist[static_cast<std::size_t>(queue[i])] + 1;
+          queue.push_back(q);
+        }
+    };
+    std::vector<std::int32_t> cells;
+    for (auto c : world.free_cells())
+      if (start.test(static_cast<std::size_t>(c))) cells.push_back(c);
+    if (cells.empty()) return;
+    std::vector<std::int64_t> nearest(cells.size(), std::int64_t{1} << 40);  // to the samples chosen
+    bfs(cells.front());
+    std::int32_t next = cells.front();
+    for (auto c : cells)
+      if (dist[static_cast<std::size_t>(c)] > dist[static_cast<std::size_t>(next)]) next = c;
+    std::vector<std::int32_t> level;
+    while (radius_.size() < count) {
+      bfs(next);
+      const auto radius = static_cast<std::size_t>(dist[static_cast<std::size_t>(queue.back())]);
+      if (radius >= never || static_cast<double>(entries_.size() + queue.size()) * sizeof(Entry) > max_bytes) break;
+      offset_.push_back(ring_begin_.size());
+      radius_.push_back(static_cast<std::uint16_t>(radius));
+      std::size_t q = 0;
+      for (std::size_t k = 0; k <= radius; ++k) {
+        level.clear();
+        for (; q < queue.size() && dist[static_cast<std::size_t>(queue[q])] == static_cast<std::int32_t>(k); ++q)
+          level.push_back(queue[q]);
+        std::sort(level.begin(), level.end());
+        ring_begin_.push_back(entries_.size());
+        for (auto c : level) {
+          const auto j = static_cast<std::uint32_t>(static_cast<std::size_t>(c) >> 6);
+          if (entries_.size() == ring_begin_.back() || entries_.back().word != j) entries_.push_back({j, 0});
+          entries_.back().bits |= std::uint64_t{1} << (c & 63);
+        }
+      }
+      ring_begin_.push_back(entries_.size());  // the end of the last ring
+      std::int64_t far = -1;
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        const auto d = dist[static_cast<std::size_t>(cells[i])];
+        if (d >= 0) nearest[i] = std::min<std::int64_t>(nearest[i], d);
+        if (nearest[i] > far) far = nearest[i], next = cells[i];
+      }
+      if (far <= 0) break;  // every start cell is a sample
+    }
+  }
+  std::size_t size() const { return radius_.size(); }
+  std::size_t bytes() const { return entries_.size() * sizeof(Entry) + ring_begin_.size() * sizeof(std::size_t); }
+  /// dist(sample i, set) for a set zero outside `span` (its words outside are not read),
+  /// searched upwards from `lower` (a lower bound); never when no ring meets the set.
+  std::uint16_t distance(std::size_t i, const std::uint64_t* set, Span span, std::uint16_t lower) const {
+    for (std::size_t k = lower; k <= radius_[i]; ++k) {
+      const std::size_t r = offset_[i] + k;
+      for (std::size_t e = ring_begin_[r]; e < ring_begin_[r + 1]; ++e) {
+        const std::size_t j = entries_[e].word;
+        if (j >= span.lo && j < span.hi && (set[j] & entries_[e].bits)) return static_cast<std::uint16_t>(k);
+      }
+    }
+    return never;
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t word;
+    std::uint64_t bits;
+  };
+  std::vector<std::uint16_t> radius_;
+  std::vector<std::size_t> offset_;      // ring k of sample i: ring_begin_[offset_[i] + k] ..
+  std::vector<std::size_t> ring_begin_;  // .. ring_begin_[offset_[i] + k + 1] in entries_
+  std::vector<Entry> entries_;
+};
+
 // The wide beam's plan is usually about this share of the narrow one's depth (leaf: 732 of
 // 1,209); the skip rule in beam_collect_shortened uses it to estimate the wide run's time.
 constexpr double wide_depth_share = 0.5;
@@ -383,22 +526,37 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     std::size_t count = 0;
     std::size_t witness = 0;
   };
-  std::vector<Target> targets;
+  // Per plan met (the incumbent first, then options.more_incumbents): its configurations.
+  std::vector<std::vector<Target>> targets;
+  std::vector<const Plan*> target_plans;
   std::size_t best_total = 0;  // the length to beat (0: no incumbent)
   if (options.incumbent && !options.cell) {
-    const Plan& inc = *options.incumbent;
-    Bitset c = start;
-    engine.apply(c, inc);
-    if (c.count() != 1) {
-      result.note = "the incumbent does not collect the start: ignored";
-    } else if (static_cast<double>(inc.size()) * static_cast<double>(W) * 8.0 >
-               static_cast<double>(max_incumbent_mb) * (1 << 20)) {
-      result.note = "the incumbent's configurations would exceed " + std::to_string(max_incumbent_mb) + " MiB: ignored";
-    } else {
-      best_total = inc.size();
-      if (!options.own_plan) max_depth = std::min(max_depth, best_total > 0 ? best_total - 1 : 0);
+    std::vector<const Plan*> plans{options.incumbent};
+    if (options.more_incumbents)
+      for (const auto& q : *options.more_incumbents) plans.push_back(&q);
+    double bytes = 0;
+    for (std::size_t pi = 0; pi < plans.size(); ++pi) {
+      const Plan& inc = *plans[pi];
+      Bitset c = start;
+      engine.apply(c, inc);
+      if (c.count() != 1) {
+        if (pi == 0) result.note = "the incumbent does not collect the start: ignored";
+        if (pi == 0) break;
+        continue;
+      }
+      bytes += static_cast<double>(inc.size()) * static_cast<double>(W) * 8.0;
+      if (bytes > static_cast<double>(max_incumbent_mb) * (1 << 20)) {
+        if (pi == 0)
+          result.note = "the incumbent's configurations would exceed " + std::to_string(max_incumbent_mb) + " MiB: ignored";
+        break;
+      }
+      if (pi == 0) {
+        best_total = inc.size();
+        if (!options.own_plan) max_depth = std::min(max_depth, best_total > 0 ? best_total - 1 : 0);
+      }
       c = start;
-      targets.reserve(inc.size());
+      std::vector<Target> configs;
+      configs.reserve(inc.size());
       for (std::size_t k = 0; k < inc.size(); ++k) {
         if ((k & 63) == 63 && halted()) return finish(Status::LimitReached, halt_reason(), why("while replaying the incumbent"));
         Target t;
@@ -406,9 +564,11 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
         t.span = trimmed(c.words(), 0, W);
         t.count = c.count();
         t.witness = c.first();
-        targets.push_back(std::move(t));
+        configs.push_back(std::move(t));
         engine.apply(c, inc[k]);
       }
+      targets.push_back(std::move(configs));
+      target_plans.push_back(&inc);
     }
   }
   // Whether the kept set `set` (zero outside `sp`) holds target t.
@@ -473,6 +633,26 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
   std::vector<Span> spans;  // of the children in `next` (exact: first and last words non-zero)
   std::vector<std::size_t> covered, sizes, order;
   const std::uint64_t* s = start.words();
+  // The look-ahead's reach levels and estimates (BeamOptions::lookahead_pool).
+  std::optional<Reach> reach;
+  std::optional<SampleBalls> balls;
+  std::uint64_t extra_bytes = 0;  // the balls', counted in peak_memory_mb
+  if (options.lookahead_pool && options.lookahead_samples) {
+    // The balls within 128 MiB, and within half the memory limit (the beam's sets were fitted above).
+    double ball_bytes = 128.0 * (1 << 20);
+    if (limits.max_memory_mb) ball_bytes = std::min(ball_bytes, static_cast<double>(limits.max_memory_mb) * (1 << 19));
+    balls.emplace(engine, start, options.lookahead_samples, ball_bytes);
+    extra_bytes = balls->bytes();
+    result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb, extra_bytes >> 20);
+    if (halted()) return finish(Status::LimitReached, halt_reason(), why("while sampling the start cells"));
+  } else if (options.lookahead_pool) {
+    reach.emplace(pre, s, need);
+  }
+  std::vector<std::size_t> la_h, la_sum;
+  // With samples: their distances into every kept set and new set that has them (m each).
+  const std::size_t m = balls ? balls->size() : 0;
+  std::vector<std::uint16_t> cur_sd, child_sd;
+  std::vector<char> cur_sd_ok, child_sd_ok;
 
   const auto stopped_at = [&](std::size_t depth, std::size_t p) {
     return why("at depth " + std::to_string(depth) + " (" + std::to_string(p) + " of " + std::to_string(cur_count) +
@@ -527,6 +707,10 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     links.resize(cap);
     covered.resize(cap);
     sizes.resize(cap);
+    if (m > 0) {
+      child_sd.resize(cap * m);
+      child_sd_ok.assign(cap, 0);
+    }
     std::size_t made = 0;
     std::int64_t goal = -1;
     for (std::size_t p = 0; p < cur_count && goal < 0; ++p) {
@@ -594,14 +778,14 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       if (options.own_plan) *options.own_plan = plan;
       // A shorter crossing with the incumbent is returned instead (by finish).
       if (via_incumbent && via_incumbent->size() < plan.size()) {
-        result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb, (next.capacity() + cur.capacity()) * 8 >> 20);
+        result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + extra_bytes) >> 20);
         return finish(Status::LimitReached, StopReason::DiedOut, "");
       }
       via_incumbent.reset();
       result.plan = std::move(plan);
       result.has_plan = true;
       result.peak_memory_mb = std::max<std::uint64_t>(result.peak_memory_mb,
-                                                      (next.capacity() + cur.capacity()) * 8 >> 20);
+                                                      ((next.capacity() + cur.capacity()) * 8 + extra_bytes) >> 20);
       return finish(Status::Found, StopReason::None, "");
     }
     if (made == 0) return give_up("the beam died out (every preimage empty or unchanged)");
@@ -611,14 +795,76 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
     order.resize(made);
     std::iota(order.begin(), order.end(), std::size_t{0});
     const double wgt = options.cover_weight;
-    const auto better = [&](std::size_t a, std::size_t b) {
-      const double sa = static_cast<double>(sizes[a]) + wgt * static_cast<double>(covered[a]);
-      const double sb = static_cast<double>(sizes[b]) + wgt * static_cast<double>(covered[b]);
+    const auto score = [&](std::size_t a) { return static_cast<double>(sizes[a]) + wgt * static_cast<double>(covered[a]); };
+    const auto plain_better = [&](std::size_t a, std::size_t b) {
+      const double sa = score(a), sb = score(b);
       if (sa != sb) return sa > sb;
       if (covered[a] != covered[b]) return covered[a] > covered[b];
       return a < b;
     };
-    if (made > width) {
+    // The look-ahead (BeamOptions::lookahead_pool): the pool's sets first, by their estimate.
+    bool look = false;
+    if (reach || m > 0) {
+      const std::size_t most = *std::max_element(covered.begin(), covered.begin() + static_cast<std::ptrdiff_t>(made));
+      look = !options.lookahead_missing || need - most <= options.lookahead_missing;
+    }
+    if (look) {
+      la_h.assign(made, Reach::never + 1);  // outside the pool: after every set of it
+      la_sum.assign(made, 0);
+      const std::size_t pool = std::min(made, options.lookahead_pool);
+      if (made > pool)
+        std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(pool), order.end(), plain_better);
+      for (std::size_t i = 0; i < pool; ++i) {
+        if (halted()) return finish(Status::LimitReached, halt_reason(), stopped_at(depth, cur_count));
+        const std::size_t c = order[i];
+        if (m == 0) {
+          const auto e = (*reach)(next.data() + c * W, spans[c], covered[c], options.lookahead_levels);
+          la_h[c] = e.h;
+          la_sum[c] = e.sum;
+          continue;
+        }
+        const std::size_t parent = links[c].parent;
+        const bool known = cur_sd_ok.size() > parent && cur_sd_ok[parent];
+        std::size_t h = 0, sum = 0;
+        for (std::size_t j = 0; j < m; ++j) {
+          const std::uint16_t was = known ? cur_sd[parent * m + j] : 0;
+          const auto v = balls->distance(j, next.data() + c * W, spans[c],
+                                         was == SampleBalls::never ? 0 : static_cast<std::uint16_t>(was > 0 ? was - 1 : 0));
+          child_sd[c * m + j] = v;
+          h = std::max<std::size_t>(h, v == SampleBalls::never ? Reach::never : v);
+          sum += v;
+        }
+        child_sd_ok[c] = 1;
+        la_h[c] = h;
+        la_sum[c] = sum * need / m;
+      }
+    }
+    const double lambda = options.lookahead_lambda;
+    const auto better = [&](std::size_t a, std::size_t b) {
+      if (look) {
+        const bool pa = la_h[a] <= Reach::never, pb = la_h[b] <= Reach::never;
+        if (pa != pb) return pa;
+        if (pa && lambda < 0) {
+          if (la_h[a] != la_h[b]) return la_h[a] < la_h[b];
+          if (la_sum[a] != la_sum[b]) return la_sum[a] < la_sum[b];
+        } else if (pa) {
+          const double ka = score(a) - lambda * static_cast<double>(la_sum[a]);
+          const double kb = score(b) - lambda * static_cast<double>(la_sum[b]);
+          if (ka != kb) return ka > kb;
+        }
+      }
+      return plain_better(a, b);
+    };
+    // Branch and bound (lookahead_prune): a set whose word's length + h reaches the best
+    // length so far can lead to no shorter plan (h is a lower bound on the letters in front);
+    // the sets outside the pool, not bounded, are dropped too.
+    if (look && options.lookahead_prune && best_total > 0) {
+      order.erase(std::remove_if(order.begin(), order.end(),
+                                 [&](std::size_t c) { return la_h[c] > Reach::never || depth + la_h[c] >= best_total; }),
+                  order.end());
+      if (order.empty()) return give_up("no new set can lead to a plan shorter than the best (look-ahead bound)");
+    }
+    if (order.size() > width) {
       std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(width), order.end(), better);
       order.resize(width);
     }
@@ -642,42 +888,57 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
       cur_span[i] = now;
     }
     cur_count = order.size();
+    if (m > 0) {  // the kept sets' sample distances, for their children's searches
+      cur_sd.resize(cur_count * m);
+      cur_sd_ok.assign(cur_count, 0);
+      for (std::size_t i = 0; i < cur_count; ++i) {
+        if (!child_sd_ok[order[i]]) continue;
+        cur_sd_ok[i] = 1;
+        std::copy_n(child_sd.begin() + static_cast<std::ptrdiff_t>(order[i] * m), m,
+                    cur_sd.begin() + static_cast<std::ptrdiff_t>(i * m));
+      }
+    }
     for (std::size_t i = 0; i < order.size(); ++i)
       if (covered[order[i]] > best_cover) {
         best_cover = covered[order[i]];
         best_level = levels.size();
         best_index = i;
       }
-    if (const double top = static_cast<double>(sizes[order[0]]) + wgt * static_cast<double>(covered[order[0]]);
-        top > best_score) {
+    double top = 0;
+    for (auto i : order) top = std::max(top, score(i));
+    if (top > best_score) {
       best_score = top;
       improved_at = depth;
     }
     levels.push_back(std::move(kept));
     if (!targets.empty()) {
-      // A kept set at this depth holding C_k with k + depth below the best length gives a
-      // shorter plan: the smallest such k per set (sizes bound k from below).
+      // A kept set at this depth holding C_k of a plan met, with k + depth below the best
+      // length, gives a shorter plan: per set and plan the smallest such k (sizes bound k
+      // from below).
       for (std::size_t i = 0; i < cur_count && best_total > depth + 1; ++i) {
         const std::size_t size = sizes[order[i]];
-        const auto first = static_cast<std::size_t>(
-            std::partition_point(targets.begin(), targets.end(), [&](const Target& t) { return t.count > size; }) -
-            targets.begin());
         const std::uint64_t* set = cur.data() + i * W;
-        for (std::size_t k = std::max<std::size_t>(1, first); k + depth < best_total; ++k) {
-          if (!holds(set, cur_span[i], targets[k])) continue;
-          Plan plan(options.incumbent->begin(), options.incumbent->begin() + static_cast<std::ptrdiff_t>(k));
-          std::size_t idx = i;
-          for (std::size_t l = levels.size(); l-- > 0;) {
-            plan.push_back(static_cast<Direction>(levels[l][idx].letter));
-            idx = levels[l][idx].parent;
+        for (std::size_t pi = 0; pi < targets.size(); ++pi) {
+          auto& configs = targets[pi];
+          const auto first = static_cast<std::size_t>(
+              std::partition_point(configs.begin(), configs.end(), [&](const Target& t) { return t.count > size; }) -
+              configs.begin());
+          for (std::size_t k = std::max<std::size_t>(1, first); k < configs.size() && k + depth < best_total; ++k) {
+            if (!holds(set, cur_span[i], configs[k])) continue;
+            Plan plan(target_plans[pi]->begin(), target_plans[pi]->begin() + static_cast<std::ptrdiff_t>(k));
+            std::size_t idx = i;
+            for (std::size_t l = levels.size(); l-- > 0;) {
+              plan.push_back(static_cast<Direction>(levels[l][idx].letter));
+              idx = levels[l][idx].parent;
+            }
+            Bitset check = start;
+            engine.apply(check, plan);
+            if (check.count() != 1) throw std::logic_error("beam_collect: plan through the incumbent does not collect");
+            best_total = plan.size();
+            if (!options.own_plan) max_depth = std::min(max_depth, best_total - 1);
+            via_incumbent = std::move(plan);
+            break;
           }
-          Bitset check = start;
-          engine.apply(check, plan);
-          if (check.count() != 1) throw std::logic_error("beam_collect: plan through the incumbent does not collect");
-          best_total = plan.size();
-          if (!options.own_plan) max_depth = std::min(max_depth, best_total - 1);
-          via_incumbent = std::move(plan);
-          break;
         }
       }
     }
@@ -686,7 +947,7 @@ PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits&
                      " depths (the best covers " + std::to_string(best_cover) + " of the " + std::to_string(need) +
                      " start cells)");
     result.peak_memory_mb = std::max<std::uint64_t>(
-        result.peak_memory_mb, ((next.capacity() + cur.capacity()) * 8 + levels.size() * width * sizeof(Link)) >> 20);
+        result.peak_memory_mb, (((next.capacity() + cur.capacity()) * 8 + extra_bytes) + levels.size() * width * sizeof(Link)) >> 20);
   }
   return give_up(targets.empty() ? "depth limit reached" : "no plan shorter than the incumbent");
 }
@@ -765,6 +1026,18 @@ PlanResult restarting_beam(const Engine& engine, const Bitset& start, const Limi
 }
 
 }  // namespace
+
+LookaheadEstimate lookahead_estimate(const Engine& engine, const Bitset& start, const Bitset& set, std::size_t cap) {
+  const Preimage pre(engine);
+  Reach reach(pre, start.words(), start.count());
+  const Span span = trimmed(set.words(), 0, pre.words());
+  if (span.lo >= span.hi) return {start.any() ? lookahead_never : 0, 0};
+  Bitset inside = set;
+  inside &= start;
+  const auto covered = inside.count();
+  const auto e = reach(set.words(), span, covered, cap);
+  return {e.h, e.sum};
+}
 
 std::size_t greedy_width(const World& world) {
   const auto words = std::max<std::size_t>(1, (static_cast<std::size_t>(world.grid_size()) + 63) / 64);

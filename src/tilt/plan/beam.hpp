@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "tilt/core/bitset.hpp"
 #include "tilt/core/engine.hpp"
@@ -76,6 +77,41 @@ struct BeamOptions {
   /// longer plan may still post-optimise below the incumbent. Returned is the shorter of
   /// it and the best crossing.
   Plan* own_plan = nullptr;
+  /// With an incumbent: more plans that collect the start, met like it (a kept set at depth t
+  /// holding the configuration after k letters of one, with k + t below the best length,
+  /// gives that plan's first k letters + the set's word). The incumbent's length stays the
+  /// one to beat; all configurations together within max_incumbent_mb (those beyond are
+  /// left out); plans that do not collect are skipped.
+  const std::vector<Plan>* more_incumbents = nullptr;
+  /// Look-ahead (issue 23; 0: off): at a depth, the `lookahead_pool` best sets by the score
+  /// above also get an admissible estimate of the letters still needed in front of their
+  /// word. A kept set P needs a word u with s·u in P for every start cell s, and motion is
+  /// pointwise, so |u| >= dist(s, P), a lone particle's distance from s into P. With the
+  /// reach levels R_0 = P, R_{k+1} = R_k | pre(R_k, d) over every command d,
+  /// h(P) = min{k : start within R_k} and sum(P) = sum_k |start \ R_k| = sum_s dist(s, P).
+  /// Those sets rank first, by (h, sum, score) — or by score - lookahead_lambda * sum when
+  /// lookahead_lambda >= 0 — the others after them by the score.
+  std::size_t lookahead_pool = 0;
+  /// Reach levels computed per set at most (0: until the start is covered); a capped set
+  /// counts h = the cap and sum over the levels computed.
+  std::size_t lookahead_levels = 0;
+  /// Only at depths where some new set leaves at most this many start cells outside (0: at
+  /// every depth): the look-ahead for the last depths.
+  std::size_t lookahead_missing = 0;
+  /// < 0: rank by (h, sum, score); >= 0: by score - lookahead_lambda * sum.
+  double lookahead_lambda = -1;
+  /// > 0: the estimate from this many start cells only, chosen by farthest-point sampling
+  /// (the leaf's tips): h and sum over the samples' distances into P, each found from the
+  /// parent's (a child's is at least its parent's minus one) by testing the sample's rings
+  /// of lone-particle distance (sparse words) against P — on the leaf a fifth of the reach
+  /// levels' work. The sum is scaled by |start| / samples so that lookahead_lambda means
+  /// the same.
+  std::size_t lookahead_samples = 0;
+  /// With an incumbent: drop the pool's sets whose depth + h reaches the best length so far
+  /// (no plan through them can be shorter; with samples h is over the samples, still a lower
+  /// bound), and the sets outside the pool (not bounded) at those depths. A beam left with
+  /// no set ends (LimitReached, DiedOut) — before its own plan.
+  bool lookahead_prune = false;
 };
 
 /// Memory cap of the incumbent's configurations in beam_collect (MiB).
@@ -91,6 +127,16 @@ inline constexpr std::size_t max_incumbent_mb = 256;
 /// (docs/benchmarks.md, "Time limits").
 PlanResult beam_collect(const Engine& engine, const Bitset& start, const Limits& limits,
                         const BeamOptions& options = {});
+
+/// The look-ahead's estimate of a set (BeamOptions::lookahead_pool; exposed for tests): h =
+/// the largest and sum = the sum of the lone-particle distances from the start cells into
+/// `set` (h = lookahead_never when some start cell never reaches it, sum then over the
+/// levels computed), over at most `cap` reach levels (0: no cap; capped: h = cap).
+struct LookaheadEstimate {
+  std::size_t h = 0, sum = 0;
+};
+inline constexpr std::size_t lookahead_never = std::size_t{1} << 40;
+LookaheadEstimate lookahead_estimate(const Engine& engine, const Bitset& start, const Bitset& set, std::size_t cap = 0);
 
 /// Width of the fast heuristic on large grids, and of the narrow run the thorough one makes first.
 inline constexpr std::size_t greedy_beam_width = 12;
