@@ -68,13 +68,18 @@ double env_or(const char* name, double fallback) {
 
 // Search options from the environment, for side-by-side runs: TILT_EXACT_QUADS_AFTER=N,
 // TILT_EXACT_AXES=0 (no axis bound), TILT_EXACT_BEAM=W and TILT_EXACT_FORWARD_BEAM=W
-// (widths of the backward and forward beams of the upper bound; 0 = none).
+// (widths of the backward and forward beams of the upper bound; 0 = none),
+// TILT_EXACT_NODE_SUB=K, TILT_EXACT_NODE_SUB_NODES=N, TILT_EXACT_NODE_SUB_DEPTH=D (the
+// sub-swarm bound of expanded nodes: ExactOptions::node_sub_swarm*).
 plan::ExactOptions options_from_env() {
   plan::ExactOptions opt;
   if (const char* q = std::getenv("TILT_EXACT_QUADS_AFTER")) opt.quadruples_after = std::strtoull(q, nullptr, 10);
   if (const char* a = std::getenv("TILT_EXACT_AXES")) opt.axis_bounds = std::atoi(a) != 0;
   if (const char* b = std::getenv("TILT_EXACT_BEAM")) opt.beam_width = std::strtoull(b, nullptr, 10);
   if (const char* b = std::getenv("TILT_EXACT_FORWARD_BEAM")) opt.forward_beam_width = std::strtoull(b, nullptr, 10);
+  if (const char* k = std::getenv("TILT_EXACT_NODE_SUB")) opt.node_sub_swarm = std::strtoull(k, nullptr, 10);
+  if (const char* k = std::getenv("TILT_EXACT_NODE_SUB_NODES")) opt.node_sub_swarm_nodes = std::strtoull(k, nullptr, 10);
+  if (const char* k = std::getenv("TILT_EXACT_NODE_SUB_DEPTH")) opt.node_sub_swarm_depth = std::strtoull(k, nullptr, 10);
   return opt;
 }
 

@@ -107,7 +107,8 @@ using Search = plan::PlanResult (*)(const Engine&, const Bitset&, const Limits&,
 void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, const plan::ExactOptions& eo = {},
                       const std::string& strategy_word = "", int* with_word_out = nullptr,
                       const std::function<void(const Engine&, plan::ExactOptions&)>& adjust = {},
-                      Search search = plan::exact_search) {
+                      Search search = plan::exact_search,
+                      const std::function<void(const plan::PlanResult&)>& inspect = {}) {
   std::mt19937_64 rng(seed0);
   int found = 0, infeasible = 0, with_word = 0;
   for (int k = 0; k < cs.count; ++k) {
@@ -124,6 +125,7 @@ void run_differential(const Case& cs, std::uint64_t seed0, bool use_bfs_too, con
     auto r = search(e, e.start(), lim, options);
     if (!strategy_word.empty() && r.strategy.find(strategy_word) != std::string::npos) ++with_word;
     if (with_word_out) *with_word_out = with_word;
+    if (inspect) inspect(r);
     if (want) {
       ++found;
       ASSERT_EQ(r.status, plan::Status::Found) << ctx << r.note;
@@ -227,6 +229,42 @@ TEST(ExactSearch, MatchesBruteForceWithTheSubSwarmBound) {
                    plan::detail::exact_search_sub_swarm_anywhere);
   ::testing::Test::RecordProperty("raised", raised);
   EXPECT_GT(raised, 0);  // the sub-swarm bound was above the triple and axis bounds
+}
+
+// How many nodes the sub-swarm bound of expanded nodes raised, from the result's note (-1:
+// the answer came before the search).
+long node_sub_swarm_raises(const plan::PlanResult& r) {
+  const auto end = r.note.find(" nodes raised");
+  if (end == std::string::npos) return -1;
+  const auto begin = r.note.rfind(' ', end - 1);
+  return std::atol(r.note.c_str() + begin + 1);
+}
+
+TEST(ExactSearch, MatchesBruteForceWithNodeSubSwarms) {
+  // The bound of every expanded node raised to what a small A* proves about a sub-swarm
+  // of its particles: with the quadruple table and without it (triples), with sub-searches
+  // that run out of nodes at once and with ones that finish, and with the padded optimum
+  // as the only upper bound, so a bound above the true distance makes the search miss the
+  // optimum.
+  struct Variant {
+    bool quadruples;
+    std::size_t size;
+    std::uint64_t nodes;
+    int width;  // the quadruple table's bound is exact on most configurations of smaller worlds
+  };
+  for (const Variant v : {Variant{true, 5, 2, 8}, Variant{true, 6, 5000, 8}, Variant{false, 5, 5000, 6}}) {
+    const Case cs = discrete_full(40, v.width);
+    plan::ExactOptions eo;
+    eo.quadruples = v.quadruples;
+    eo.quadruples_after = 0;
+    eo.greedy_incumbent = false;
+    eo.node_sub_swarm = v.size;
+    eo.node_sub_swarm_nodes = v.nodes;
+    long raised = 0;
+    run_differential(cs, 47, false, eo, "", nullptr, use_padded_optimum, plan::exact_search,
+                     [&](const plan::PlanResult& r) { raised += std::max(0L, node_sub_swarm_raises(r)); });
+    EXPECT_GT(raised, 0) << "quadruples " << v.quadruples << ", size " << v.size << ", nodes " << v.nodes;
+  }
 }
 
 TEST(ExactSearch, MatchesBruteForceWithShortOrNoFourthLists) {

@@ -51,6 +51,16 @@ struct ExactOptions {
   /// by a nested exact search within an eighth of the time left, while they are proven.
   /// Every node's bound then starts from its parent's minus one. 0 = none.
   std::size_t sub_swarm = 6;
+  /// Small particles: the bound of each node about to be expanded is also raised to what
+  /// a small A* proves about a sub-swarm of `node_sub_swarm` of its particles (4..12; 0 =
+  /// none): its two witness quadruples, then the particles farthest from those by pair
+  /// distance. Each sub-search expands at most `node_sub_swarm_nodes` configurations and
+  /// stops once the node would be cut; what it proves is cached by sub-swarm. Only nodes
+  /// at depth <= `node_sub_swarm_depth` (0 = any), and not while the quadruple table is
+  /// still to come.
+  std::size_t node_sub_swarm = 0;
+  std::uint64_t node_sub_swarm_nodes = 2000;
+  std::size_t node_sub_swarm_depth = 0;
   /// Small particles: after `parallel_after` nodes expanded one at a time, the search
   /// takes `batch` nodes off the top of the open list at a time and computes their
   /// bounds and children on `threads` threads (0 = one per core, at most 8). Results and

@@ -1,5 +1,6 @@
 // Lower bounds of the exact solver (see bounds.hpp).
 #include "tilt/plan/exact/bounds.hpp"
+#include "tilt/plan/exact/sub_swarms.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -393,6 +394,215 @@ Scan full_scan(const Automaton& A, const Tables& T, const std::vector<std::int32
   std::copy(b.witness, b.witness + 4, sc.worst);
   second_witness(T.quad, win, sc.worst, sc.kept);
   return sc;
+}
+
+}  // namespace tilt::plan::exact
+
+// ---- sub-swarms (sub_swarms.hpp) ----
+
+namespace tilt::plan::exact {
+
+std::size_t SubSwarms::KeyHash::operator()(const Key& k) const {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (int x = 0; x < max_size; x += 4) {
+    std::uint64_t w = 0;
+    for (int y = 0; y < 4; ++y) w |= static_cast<std::uint64_t>(k[static_cast<std::size_t>(x + y)]) << (16 * y);
+    h = (h ^ w) * 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 31;
+  }
+  return static_cast<std::size_t>(h);
+}
+
+SubSwarms::SubSwarms(const Automaton& A, const Tables& T, std::uint64_t node_budget, std::size_t max_entries)
+    : A_(A), T_(T), budget_(std::max<std::uint64_t>(1, node_budget)), max_entries_(max_entries) {}
+
+std::uint32_t SubSwarms::table_bound(const Key& s, int k) const {
+  if (k <= 1) return 0;
+  const MergeTables& P = T_.all;
+  std::uint32_t h = 0;
+  if (k >= 4 && T_.quad.built) {
+    const std::uint32_t dead = T_.quad.dead();
+    for (int a = 0; a + 3 < k; ++a)
+      for (int b = a + 1; b + 2 < k; ++b)
+        for (int c = b + 1; c + 1 < k; ++c)
+          for (int d = c + 1; d < k; ++d) {
+            const std::uint32_t v = T_.quad.q4(s[a], s[b], s[c], s[d]);
+            if (v >= dead) return inf16;
+            h = std::max(h, v);
+          }
+  } else if (k >= 3 && P.has_triples) {
+    const std::uint32_t dead = P.saturated ? 256 : 255;
+    for (int a = 0; a + 2 < k; ++a)
+      for (int b = a + 1; b + 1 < k; ++b)
+        for (int c = b + 1; c < k; ++c) {
+          const std::uint32_t v = P.t3(s[a], s[b], s[c]);
+          if (v >= dead) return inf16;
+          h = std::max(h, v);
+        }
+  } else if (P.has_pairs) {
+    for (int a = 0; a + 1 < k; ++a)
+      for (int b = a + 1; b < k; ++b) {
+        const std::uint32_t v = P.d(s[a], s[b]);
+        if (v == inf16) return inf16;
+        h = std::max(h, v);
+      }
+  }
+  std::uint32_t sum = 0;  // the axis bound over the sub-swarm's pairs (see axis_bound)
+  for (const MergeTables& X : T_.axes) {
+    std::uint32_t most = 0;
+    for (int a = 0; a + 1 < k; ++a)
+      for (int b = a + 1; b < k; ++b)
+        if (const std::uint32_t v = X.d(s[a], s[b]); v != inf16) most = std::max(most, v);
+    sum += most;
+  }
+  return std::max(h, sum);
+}
+
+SubSwarms::Key SubSwarms::image(const Key& s, int k, int a, int& kout) const {
+  Key out;
+  out.fill(0xFFFF);
+  int m = 0;
+  for (int x = 0; x < k; ++x) {
+    const auto c = static_cast<std::uint16_t>(A_.step(a, s[x]));
+    int y = m;  // insertion into the ascending prefix, dropping merged particles
+    while (y > 0 && out[y - 1] > c) --y;
+    if (y > 0 && out[y - 1] == c) continue;
+    for (int z = m; z > y; --z) out[z] = out[z - 1];
+    out[y] = c;
+    ++m;
+  }
+  kout = m;
+  return out;
+}
+
+std::uint32_t SubSwarms::bound(const std::int32_t* cells, int k, std::uint32_t target) {
+  ++stats_.queries;
+  if (k <= 1) return 0;
+  Key s;
+  s.fill(0xFFFF);
+  for (int x = 0; x < k; ++x) s[x] = static_cast<std::uint16_t>(cells[x]);
+  std::uint32_t known = 0;
+  if (const auto it = cache_.find(s); it != cache_.end()) {
+    const Entry& e = it->second;
+    if (e.exact || e.lb >= target || e.spent) {
+      ++stats_.cached;
+      return e.lb;
+    }
+    known = e.lb;
+  }
+  Entry e;
+  e.lb = static_cast<std::uint16_t>(known);
+  const std::uint32_t lb = search(s, k, target, e);
+  remember(s, e);
+  return lb;
+}
+
+void SubSwarms::remember(const Key& s, const Entry& e) {
+  if (cache_.size() >= max_entries_) cache_.clear();
+  Entry& cur = cache_[s];
+  if (cur.exact) return;
+  if (e.exact) {
+    cur = e;
+    return;
+  }
+  if (e.lb > cur.lb) cur.lb = e.lb;
+  cur.spent = cur.spent || e.spent;
+}
+
+// A* over the sub-swarm's configurations (ascending cell arrays), LIFO inside a bucket of
+// f = g + h, with h = the table bound, the cache's bound and the parent's h minus one (all
+// admissible, so the smallest open f is a lower bound whenever the search stops). `out`
+// comes in with the cache's bound of the root.
+std::uint32_t SubSwarms::search(const Key& root, int k, std::uint32_t target, Entry& out) {
+  ++stats_.searches;
+  node_.clear();
+  size_.clear();
+  g_.clear();
+  h_.clear();
+  parent_.clear();
+  index_.clear();
+  for (auto& b : open_) b.clear();
+  constexpr std::uint32_t none = ~std::uint32_t{0};
+  const std::uint32_t h0 = std::max<std::uint32_t>(table_bound(root, k), out.lb);
+  if (h0 >= inf16) {
+    out = {inf16, true, false};
+    return inf16;
+  }
+  auto add = [&](const Key& c, int kc, std::uint32_t g, std::uint32_t h, std::uint32_t parent) {
+    const auto id = static_cast<std::uint32_t>(node_.size());
+    node_.push_back(c);
+    size_.push_back(static_cast<std::uint8_t>(kc));
+    g_.push_back(static_cast<std::uint16_t>(g));
+    h_.push_back(static_cast<std::uint16_t>(h));
+    parent_.push_back(parent);
+    return id;
+  };
+  auto push = [&](std::uint32_t id, std::uint32_t f) {
+    if (open_.size() <= f) open_.resize(f + 1);
+    open_[f].push_back(id);
+  };
+  index_.emplace(root, 0);
+  push(add(root, k, 0, h0, none), h0);
+  std::uint32_t ub = inf16, goal_parent = none, f = h0;
+  std::uint64_t expanded = 0;
+  while (true) {
+    while (f < open_.size() && open_[f].empty()) ++f;
+    if (f >= ub || f >= open_.size()) {  // solved (or never collected: nothing left to try)
+      out = {static_cast<std::uint16_t>(ub), true, false};
+      break;
+    }
+    if (f >= target || expanded >= budget_) {
+      out.lb = static_cast<std::uint16_t>(std::max<std::uint32_t>(out.lb, f));
+      out.spent = f < target;
+      break;
+    }
+    const std::uint32_t id = open_[f].back();
+    open_[f].pop_back();
+    if (std::uint32_t{g_[id]} + h_[id] != f) continue;  // stale: reached by a shorter path since
+    ++expanded;
+    const Key cur = node_[id];
+    const int kc = size_[id];
+    const std::uint32_t gc = std::uint32_t{g_[id]} + 1, hp = h_[id] > 0 ? h_[id] - 1u : 0u;
+    for (int a = 0; a < A_.letters; ++a) {
+      int kn = 0;
+      const Key c = image(cur, kc, a, kn);
+      if (kn <= 1) {
+        if (gc < ub) {
+          ub = gc;
+          goal_parent = id;
+        }
+        continue;
+      }
+      if (gc + 1 >= ub) continue;  // not collected yet: no shorter plan through it
+      const auto [it, fresh] = index_.try_emplace(c, static_cast<std::uint32_t>(node_.size()));
+      if (fresh) {
+        std::uint32_t h = std::max(table_bound(c, kn), hp);
+        if (const auto e = cache_.find(c); e != cache_.end()) h = std::max<std::uint32_t>(h, e->second.lb);
+        add(c, kn, gc, h, id);
+        if (h < inf16 && gc + h < ub) push(it->second, gc + h);
+        continue;
+      }
+      const std::uint32_t cid = it->second;
+      if (gc >= g_[cid] || h_[cid] >= inf16) continue;
+      g_[cid] = static_cast<std::uint16_t>(gc);
+      h_[cid] = static_cast<std::uint16_t>(std::max<std::uint32_t>(h_[cid], hp));
+      parent_[cid] = id;
+      if (gc + h_[cid] < ub) push(cid, gc + h_[cid]);
+    }
+  }
+  stats_.nodes += expanded;
+  // Every configuration on the plan found is at its exact distance: ub - its depth (no
+  // shorter plan exists from the root, and its rest of the plan is that long).
+  if (out.exact && ub < inf16)
+    for (std::uint32_t x = goal_parent; x != none && x != 0; x = parent_[x])
+      remember(node_[x], {static_cast<std::uint16_t>(ub - g_[x]), true, false});
+  return out.lb;
+}
+
+std::uint64_t SubSwarms::memory_bytes() const {
+  constexpr std::uint64_t per_entry = sizeof(Key) + sizeof(Entry) + 2 * sizeof(void*) + 8;
+  return (cache_.size() + index_.size()) * per_entry + (cache_.bucket_count() + index_.bucket_count()) * sizeof(void*) +
+         node_.capacity() * sizeof(Key) + g_.capacity() * 4 + parent_.capacity() * 4 + size_.capacity();
 }
 
 }  // namespace tilt::plan::exact

@@ -140,6 +140,8 @@ bool SmallSearch::prepare() {
   }
   init_search(h0_, w0_);
   fmin_ = h0_;
+  if (options_.node_sub_swarm >= 4 && A_.cell < 0 && T_.all.has_pairs)
+    subs_ = std::make_unique<SubSwarms>(A_, T_, options_.node_sub_swarm_nodes);
   if (T_.quad.built) forward_beams();
   // Small searches (most of them) go one node at a time on this thread: batches change
   // the order inside a bucket, and a thread costs more than such a search.
@@ -297,6 +299,7 @@ PlanResult SmallSearch::solve_sub_swarm(const std::vector<std::int32_t>& chosen,
   ExactOptions o = options_;
   o.incumbent.reset();
   o.sub_swarm = 0;
+  o.node_sub_swarm = 0;
   o.quadruples = false;
   o.progress = nullptr;
   Bitset part(start_.size());
@@ -443,6 +446,7 @@ SmallSearch::Step SmallSearch::settle_batch() {
     const std::uint32_t id = popped_[k];
     const std::uint32_t g = nodes_.g[id];
     if (bound_of_[k].done && !settle_scan(id, g, bound_of_[k])) continue;
+    if (subs_ && !settle_sub_swarm(id, g)) continue;
     if (phase_budget_ && ++phase_nodes_ > phase_budget_) {
       phase_budget_ = 0;
       if (restart_with_quadruples()) return Step::restart;
@@ -475,6 +479,73 @@ bool SmallSearch::settle_scan(std::uint32_t id, std::uint32_t g, const Scan& b) 
     return false;
   }
   return true;
+}
+
+// The sub-swarm bound of a node about to be expanded (see ExactOptions::node_sub_swarm):
+// whether it is still to be expanded now (false: raised to a later bucket, cut or dead).
+bool SmallSearch::settle_sub_swarm(std::uint32_t id, std::uint32_t g) {
+  if ((phase_budget_ && !T_.quad.built) || (options_.node_sub_swarm_depth && g > options_.node_sub_swarm_depth))
+    return true;
+  cells_of(store_.config(id), words_, sub_all_);
+  if (sub_all_.size() < 3) return true;  // the tables' bound is exact there
+  const std::size_t k = std::min({options_.node_sub_swarm, sub_all_.size(), std::size_t{SubSwarms::max_size}});
+  pick_sub_swarm(id, k);
+  const std::uint32_t hf = nodes_.h[id];
+  const auto target = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_ - g));
+  const std::uint32_t lb = subs_->bound(sub_.data(), static_cast<int>(sub_.size()), target);
+  if (lb == inf16) return false;  // a part that never collects: a dead end
+  if (lb <= hf) return true;
+  ++sub_raised_;
+  nodes_.h[id] = static_cast<std::uint16_t>(lb);
+  if (g + lb >= ub_) {
+    ++sub_cut_;
+    if (inc_.length == no_bound) cut_by_cap_ = true;
+    return false;
+  }
+  open_.push(id, g + lb);
+  return false;
+}
+
+// The node's sub-swarm of k particles, ascending, into sub_: the cells of its two witness
+// quadruples (else its worst pair), then each time the particle with the largest sum of
+// pair distances to those chosen.
+void SmallSearch::pick_sub_swarm(std::uint32_t id, std::size_t k) {
+  sub_.clear();
+  if (k == sub_all_.size()) {
+    sub_ = sub_all_;
+    return;
+  }
+  for (int x = 0; x < 2; ++x) {
+    std::int32_t w[4];
+    unpack_witness(nodes_.witness(id, x), w);
+    for (const std::int32_t c : w)
+      if (c >= 0 && sub_.size() < k && std::find(sub_.begin(), sub_.end(), c) == sub_.end()) sub_.push_back(c);
+  }
+  if (sub_.size() < 2) {
+    sub_.clear();
+    std::uint32_t worst = 0;
+    for (std::size_t x = 0; x < sub_all_.size(); ++x)
+      for (std::size_t y = x + 1; y < sub_all_.size(); ++y)
+        if (const std::uint32_t v = T_.all.d(sub_all_[x], sub_all_[y]); sub_.empty() || v > worst) {
+          worst = v;
+          sub_ = {sub_all_[x], sub_all_[y]};
+        }
+  }
+  while (sub_.size() < k) {
+    std::int32_t far = -1;
+    std::uint64_t far_sum = 0;
+    for (const std::int32_t c : sub_all_) {
+      if (std::find(sub_.begin(), sub_.end(), c) != sub_.end()) continue;
+      std::uint64_t sum = 0;
+      for (const std::int32_t x : sub_) sum += T_.all.d(c, x);
+      if (far < 0 || sum > far_sum) {
+        far = c;
+        far_sum = sum;
+      }
+    }
+    sub_.push_back(far);
+  }
+  std::sort(sub_.begin(), sub_.end());
 }
 
 // The end of the first phase: the quadruple table (and its lists) within half the memory
@@ -679,7 +750,8 @@ bool SmallSearch::store_child(std::size_t x, std::size_t a) {
 // ---- results ----
 
 std::uint64_t SmallSearch::memory_now() const {
-  return held_bytes(A_, T_) + store_.memory_bytes() + nodes_.memory_bytes() + open_.memory_bytes();
+  return held_bytes(A_, T_) + store_.memory_bytes() + nodes_.memory_bytes() + open_.memory_bytes() +
+         (subs_ ? subs_->memory_bytes() : 0);
 }
 
 // The plan the search found (kept as its last node and letter) becomes the incumbent's.
@@ -698,6 +770,12 @@ bool SmallSearch::stop(Status st, const std::string& remark) {
     r_.has_plan = true;
   }
   r_.note = (inc_.tried.empty() ? "" : "upper bounds: " + inc_.tried) + sub_note_;
+  if (subs_) {
+    const auto& st = subs_->stats();
+    r_.note += "; node sub-swarms: " + std::to_string(st.queries) + " queries (" + std::to_string(st.cached) +
+               " cached), " + std::to_string(st.searches) + " searches of " + std::to_string(st.nodes) + " nodes, " +
+               std::to_string(sub_raised_) + " nodes raised, " + std::to_string(sub_cut_) + " cut";
+  }
   r_.peak_memory_mb = mib(peak_);
   done_ = finished(r_, st, remark, clock_.elapsed());
   return false;

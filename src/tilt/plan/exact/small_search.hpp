@@ -10,6 +10,7 @@
 
 #include "tilt/plan/exact/bounds.hpp"
 #include "tilt/plan/exact/lanes.hpp"
+#include "tilt/plan/exact/sub_swarms.hpp"
 #include "tilt/plan/exact/upper_bounds.hpp"
 #include "tilt/plan/exact_search.hpp"
 #include "tilt/core/config_store.hpp"
@@ -122,6 +123,8 @@ class SmallSearch {
   void bound_batch();
   Step settle_batch();
   bool settle_scan(std::uint32_t id, std::uint32_t g, const Scan& b);
+  bool settle_sub_swarm(std::uint32_t id, std::uint32_t g);
+  void pick_sub_swarm(std::uint32_t id, std::size_t k);
   bool restart_with_quadruples();
   bool count_expansion(std::uint32_t g);
   void expand_batch();
@@ -178,6 +181,10 @@ class SmallSearch {
   ChildBatch kids_;
   std::vector<std::uint32_t> to_store_;  // the children to insert, in insertion order
   std::size_t fetched_ = 0;              // how many of them have been prefetched
+  // The sub-swarm bound of expanded nodes (ExactOptions::node_sub_swarm), on this thread.
+  std::unique_ptr<SubSwarms> subs_;
+  std::vector<std::int32_t> sub_all_, sub_;
+  std::uint64_t sub_raised_ = 0, sub_cut_ = 0;
 };
 
 }  // namespace tilt::plan::exact
