@@ -418,7 +418,9 @@ TEST(ExactSearch, MatchesBruteForceOnTwoThreadsInSmallBatches) {
 
 TEST(ExactSearch, ThreadCountChangesNothing) {
   // Random polyominoes of 60-80 cells (thousands of nodes): one thread and two give the
-  // same plan, bound and node count, whatever the batch size.
+  // same plan, bound and node count, whatever the batch size, with the sub-swarm bound of
+  // expanded nodes too (its queries run on both threads).
+  long raised = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const World w = generate::random_polyomino(60 + 5 * static_cast<int>(seed), seed);
     Engine e(w, Model{MoveKind::Discrete, ParticleSize::Small, false});
@@ -428,6 +430,10 @@ TEST(ExactSearch, ThreadCountChangesNothing) {
       two.threads = 2;
       one.batch = two.batch = batch;
       one.parallel_after = two.parallel_after = 0;
+      if (batch == 7) {  // with the quadruple table from the start, the sub-swarms' heuristic
+        one.node_sub_swarm = two.node_sub_swarm = 8;
+        one.quadruples_after = two.quadruples_after = 0;
+      }
       const auto a = plan::exact_search(e, e.start(), Limits{}, one);
       const auto b = plan::exact_search(e, e.start(), Limits{}, two);
       const std::string ctx = "seed " + std::to_string(seed) + " batch " + std::to_string(batch);
@@ -438,8 +444,10 @@ TEST(ExactSearch, ThreadCountChangesNothing) {
       EXPECT_EQ(b.lower_bound, a.lower_bound) << ctx;
       EXPECT_EQ(b.nodes_expanded, a.nodes_expanded) << ctx;
       expect_valid(w, e.model(), b, std::nullopt, ctx);
+      if (batch == 7) raised += std::max(0L, node_sub_swarm_raises(b));
     }
   }
+  EXPECT_GT(raised, 0);  // the sub-swarm bound was in force
 }
 
 TEST(ExactSearch, MatchesBruteForceSmallMaximal) {

@@ -413,8 +413,10 @@ std::size_t SubSwarms::KeyHash::operator()(const Key& k) const {
   return static_cast<std::size_t>(h);
 }
 
-SubSwarms::SubSwarms(const Automaton& A, const Tables& T, std::uint64_t node_budget, std::size_t max_entries)
-    : A_(A), T_(T), budget_(std::max<std::uint64_t>(1, node_budget)), max_entries_(max_entries) {}
+SubSwarms::SubSwarms(const Automaton& A, const Tables& T, std::uint64_t node_budget, unsigned lanes,
+                     std::size_t max_entries)
+    : A_(A), T_(T), budget_(std::max<std::uint64_t>(1, node_budget)), max_entries_(max_entries),
+      lanes_(std::max(1u, lanes)) {}
 
 std::uint32_t SubSwarms::table_bound(const Key& s, int k) const {
   if (k <= 1) return 0;
@@ -475,53 +477,58 @@ SubSwarms::Key SubSwarms::image(const Key& s, int k, int a, int& kout) const {
   return out;
 }
 
-std::uint32_t SubSwarms::bound(const std::int32_t* cells, int k, std::uint32_t target) {
-  ++stats_.queries;
+const SubSwarms::Entry* SubSwarms::cached(const Key& s) const {
+  const auto it = cache_.find(s);
+  return it == cache_.end() ? nullptr : &it->second;
+}
+
+std::uint32_t SubSwarms::bound(unsigned lane, const std::int32_t* cells, int k, std::uint32_t target, Log& log) {
+  Lane& L = lanes_[lane];
+  ++L.stats.queries;
   if (k <= 1) return 0;
   Key s;
   s.fill(0xFFFF);
   for (int x = 0; x < k; ++x) s[x] = static_cast<std::uint16_t>(cells[x]);
-  std::uint32_t known = 0;
-  if (const auto it = cache_.find(s); it != cache_.end()) {
-    const Entry& e = it->second;
-    if (e.exact || e.lb >= target || e.spent) {
-      ++stats_.cached;
-      return e.lb;
-    }
-    known = e.lb;
-  }
   Entry e;
-  e.lb = static_cast<std::uint16_t>(known);
-  const std::uint32_t lb = search(s, k, target, e);
-  remember(s, e);
+  if (const Entry* c = cached(s)) {
+    if (c->exact || c->lb >= target || c->spent) {
+      ++L.stats.cached;
+      return c->lb;
+    }
+    e.lb = c->lb;
+  }
+  const std::uint32_t lb = search(L, s, k, target, e, log);
+  log.emplace_back(s, e);
   return lb;
 }
 
-void SubSwarms::remember(const Key& s, const Entry& e) {
-  if (cache_.size() >= max_entries_) cache_.clear();
-  Entry& cur = cache_[s];
-  if (cur.exact) return;
-  if (e.exact) {
-    cur = e;
-    return;
+void SubSwarms::commit(const Log& log) {
+  for (const auto& [s, e] : log) {
+    if (cache_.size() >= max_entries_) cache_.clear();
+    Entry& cur = cache_[s];
+    if (cur.exact) continue;
+    if (e.exact) {
+      cur = e;
+      continue;
+    }
+    if (e.lb > cur.lb) cur.lb = e.lb;
+    cur.spent = cur.spent || e.spent;
   }
-  if (e.lb > cur.lb) cur.lb = e.lb;
-  cur.spent = cur.spent || e.spent;
 }
 
 // A* over the sub-swarm's configurations (ascending cell arrays), LIFO inside a bucket of
 // f = g + h, with h = the table bound, the cache's bound and the parent's h minus one (all
 // admissible, so the smallest open f is a lower bound whenever the search stops). `out`
 // comes in with the cache's bound of the root.
-std::uint32_t SubSwarms::search(const Key& root, int k, std::uint32_t target, Entry& out) {
-  ++stats_.searches;
-  node_.clear();
-  size_.clear();
-  g_.clear();
-  h_.clear();
-  parent_.clear();
-  index_.clear();
-  for (auto& b : open_) b.clear();
+std::uint32_t SubSwarms::search(Lane& L, const Key& root, int k, std::uint32_t target, Entry& out, Log& log) const {
+  ++L.stats.searches;
+  L.node.clear();
+  L.size.clear();
+  L.g.clear();
+  L.h.clear();
+  L.parent.clear();
+  L.index.clear();
+  for (auto& b : L.open) b.clear();
   constexpr std::uint32_t none = ~std::uint32_t{0};
   const std::uint32_t h0 = std::max<std::uint32_t>(table_bound(root, k), out.lb);
   if (h0 >= inf16) {
@@ -529,40 +536,41 @@ std::uint32_t SubSwarms::search(const Key& root, int k, std::uint32_t target, En
     return inf16;
   }
   auto add = [&](const Key& c, int kc, std::uint32_t g, std::uint32_t h, std::uint32_t parent) {
-    const auto id = static_cast<std::uint32_t>(node_.size());
-    node_.push_back(c);
-    size_.push_back(static_cast<std::uint8_t>(kc));
-    g_.push_back(static_cast<std::uint16_t>(g));
-    h_.push_back(static_cast<std::uint16_t>(h));
-    parent_.push_back(parent);
+    const auto id = static_cast<std::uint32_t>(L.node.size());
+    L.node.push_back(c);
+    L.size.push_back(static_cast<std::uint8_t>(kc));
+    L.g.push_back(static_cast<std::uint16_t>(g));
+    L.h.push_back(static_cast<std::uint16_t>(h));
+    L.parent.push_back(parent);
     return id;
   };
   auto push = [&](std::uint32_t id, std::uint32_t f) {
-    if (open_.size() <= f) open_.resize(f + 1);
-    open_[f].push_back(id);
+    if (L.open.size() <= f) L.open.resize(f + 1);
+    L.open[f].push_back(id);
   };
-  index_.emplace(root, 0);
+  L.index.emplace(root, 0);
   push(add(root, k, 0, h0, none), h0);
   std::uint32_t ub = inf16, goal_parent = none, f = h0;
   std::uint64_t expanded = 0;
   while (true) {
-    while (f < open_.size() && open_[f].empty()) ++f;
-    if (f >= ub || f >= open_.size()) {  // solved (or never collected: nothing left to try)
+    while (f < L.open.size() && L.open[f].empty()) ++f;
+    if (f >= ub || f >= L.open.size()) {  // solved (or never collected: nothing left to try)
       out = {static_cast<std::uint16_t>(ub), true, false};
       break;
     }
     if (f >= target || expanded >= budget_) {
       out.lb = static_cast<std::uint16_t>(std::max<std::uint32_t>(out.lb, f));
       out.spent = f < target;
+      L.stats.spent += out.spent ? 1 : 0;
       break;
     }
-    const std::uint32_t id = open_[f].back();
-    open_[f].pop_back();
-    if (std::uint32_t{g_[id]} + h_[id] != f) continue;  // stale: reached by a shorter path since
+    const std::uint32_t id = L.open[f].back();
+    L.open[f].pop_back();
+    if (std::uint32_t{L.g[id]} + L.h[id] != f) continue;  // stale: reached by a shorter path since
     ++expanded;
-    const Key cur = node_[id];
-    const int kc = size_[id];
-    const std::uint32_t gc = std::uint32_t{g_[id]} + 1, hp = h_[id] > 0 ? h_[id] - 1u : 0u;
+    const Key cur = L.node[id];
+    const int kc = L.size[id];
+    const std::uint32_t gc = std::uint32_t{L.g[id]} + 1, hp = L.h[id] > 0 ? L.h[id] - 1u : 0u;
     for (int a = 0; a < A_.letters; ++a) {
       int kn = 0;
       const Key c = image(cur, kc, a, kn);
@@ -574,35 +582,94 @@ std::uint32_t SubSwarms::search(const Key& root, int k, std::uint32_t target, En
         continue;
       }
       if (gc + 1 >= ub) continue;  // not collected yet: no shorter plan through it
-      const auto [it, fresh] = index_.try_emplace(c, static_cast<std::uint32_t>(node_.size()));
+      const auto [it, fresh] = L.index.try_emplace(c, static_cast<std::uint32_t>(L.node.size()));
       if (fresh) {
         std::uint32_t h = std::max(table_bound(c, kn), hp);
-        if (const auto e = cache_.find(c); e != cache_.end()) h = std::max<std::uint32_t>(h, e->second.lb);
+        if (const Entry* e = cached(c)) h = std::max<std::uint32_t>(h, e->lb);
         add(c, kn, gc, h, id);
         if (h < inf16 && gc + h < ub) push(it->second, gc + h);
         continue;
       }
       const std::uint32_t cid = it->second;
-      if (gc >= g_[cid] || h_[cid] >= inf16) continue;
-      g_[cid] = static_cast<std::uint16_t>(gc);
-      h_[cid] = static_cast<std::uint16_t>(std::max<std::uint32_t>(h_[cid], hp));
-      parent_[cid] = id;
-      if (gc + h_[cid] < ub) push(cid, gc + h_[cid]);
+      if (gc >= L.g[cid] || L.h[cid] >= inf16) continue;
+      L.g[cid] = static_cast<std::uint16_t>(gc);
+      L.h[cid] = static_cast<std::uint16_t>(std::max<std::uint32_t>(L.h[cid], hp));
+      L.parent[cid] = id;
+      if (gc + L.h[cid] < ub) push(cid, gc + L.h[cid]);
     }
   }
-  stats_.nodes += expanded;
+  L.stats.nodes += expanded;
   // Every configuration on the plan found is at its exact distance: ub - its depth (no
   // shorter plan exists from the root, and its rest of the plan is that long).
   if (out.exact && ub < inf16)
-    for (std::uint32_t x = goal_parent; x != none && x != 0; x = parent_[x])
-      remember(node_[x], {static_cast<std::uint16_t>(ub - g_[x]), true, false});
+    for (std::uint32_t x = goal_parent; x != none && x != 0; x = L.parent[x])
+      log.emplace_back(L.node[x], Entry{static_cast<std::uint16_t>(ub - L.g[x]), true, false});
   return out.lb;
+}
+
+SubSwarms::Stats SubSwarms::stats() const {
+  Stats sum;
+  for (const Lane& L : lanes_) {
+    sum.queries += L.stats.queries;
+    sum.cached += L.stats.cached;
+    sum.searches += L.stats.searches;
+    sum.spent += L.stats.spent;
+    sum.nodes += L.stats.nodes;
+  }
+  return sum;
+}
+
+std::uint64_t SubSwarms::Lane::memory_bytes() const {
+  constexpr std::uint64_t per_entry = sizeof(Key) + 4 + 2 * sizeof(void*) + 8;
+  std::uint64_t b = index.size() * per_entry + index.bucket_count() * sizeof(void*) + node.capacity() * sizeof(Key) +
+                    g.capacity() * 4 + parent.capacity() * 4 + size.capacity();
+  for (const auto& o : open) b += o.capacity() * 4;
+  return b;
 }
 
 std::uint64_t SubSwarms::memory_bytes() const {
   constexpr std::uint64_t per_entry = sizeof(Key) + sizeof(Entry) + 2 * sizeof(void*) + 8;
-  return (cache_.size() + index_.size()) * per_entry + (cache_.bucket_count() + index_.bucket_count()) * sizeof(void*) +
-         node_.capacity() * sizeof(Key) + g_.capacity() * 4 + parent_.capacity() * 4 + size_.capacity();
+  std::uint64_t b = cache_.size() * per_entry + cache_.bucket_count() * sizeof(void*);
+  for (const Lane& L : lanes_) b += L.memory_bytes();
+  return b;
+}
+
+void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* witnesses,
+                    std::size_t k, std::vector<std::int32_t>& out) {
+  out.clear();
+  if (k >= cells.size()) {
+    out = cells;
+    return;
+  }
+  for (int x = 0; x < 8; ++x) {
+    const std::int32_t c = witnesses[x];
+    if (c >= 0 && out.size() < k && std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  if (out.size() < 2) {
+    out.clear();
+    std::uint32_t worst = 0;
+    for (std::size_t x = 0; x < cells.size(); ++x)
+      for (std::size_t y = x + 1; y < cells.size(); ++y)
+        if (const std::uint32_t v = P.d(cells[x], cells[y]); out.empty() || v > worst) {
+          worst = v;
+          out = {cells[x], cells[y]};
+        }
+  }
+  while (out.size() < k) {
+    std::int32_t far = -1;
+    std::uint64_t far_sum = 0;
+    for (const std::int32_t c : cells) {
+      if (std::find(out.begin(), out.end(), c) != out.end()) continue;
+      std::uint64_t sum = 0;
+      for (const std::int32_t x : out) sum += P.d(c, x);
+      if (far < 0 || sum > far_sum) {
+        far = c;
+        far_sum = sum;
+      }
+    }
+    out.push_back(far);
+  }
+  std::sort(out.begin(), out.end());
 }
 
 }  // namespace tilt::plan::exact

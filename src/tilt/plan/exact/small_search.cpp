@@ -140,14 +140,16 @@ bool SmallSearch::prepare() {
   }
   init_search(h0_, w0_);
   fmin_ = h0_;
-  if (options_.node_sub_swarm >= 4 && A_.cell < 0 && T_.all.has_pairs)
-    subs_ = std::make_unique<SubSwarms>(A_, T_, options_.node_sub_swarm_nodes);
   if (T_.quad.built) forward_beams();
   // Small searches (most of them) go one node at a time on this thread: batches change
   // the order inside a bucket, and a thread costs more than such a search.
   lanes_wanted_ = std::min(options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency()), 8u);
   lanes_ = std::make_unique<Lanes>(1u);
   lane_cells_.resize(lanes_wanted_);
+  if (options_.node_sub_swarm >= 4 && A_.cell < 0 && T_.all.has_pairs) {
+    subs_ = std::make_unique<SubSwarms>(A_, T_, options_.node_sub_swarm_nodes, lanes_wanted_);
+    lane_sub_.resize(lanes_wanted_);
+  }
   return true;
 }
 
@@ -415,28 +417,72 @@ void SmallSearch::pop_batch() {
 }
 
 // Full bounds of the popped nodes that still have only their cheap bound (a node popped
-// twice in one batch is scanned once), on all lanes.
+// twice in one batch is scanned once), and the sub-swarm bounds of those to be expanded,
+// on all lanes. The sub-swarm queries read the cache as it was before the batch: what
+// they prove is added in batch order (settle_batch), so the results do not depend on
+// the lanes.
 void SmallSearch::bound_batch() {
-  work_.clear();
-  for (std::size_t k = 0; k < popped_.size(); ++k)
+  const std::size_t p = popped_.size();
+  scan_.assign(p, 0);
+  ask_.assign(p, 0);
+  bool any = false;
+  for (std::size_t k = 0; k < p; ++k)
     if (nodes_.pending[popped_[k]]) {
       nodes_.pending[popped_[k]] = 0;
-      work_.push_back(static_cast<std::uint32_t>(k));
+      scan_[k] = 1;
+      any = true;
     }
-  bound_of_.assign(popped_.size(), Scan{});
+  if (subs_ && !(phase_budget_ && !T_.quad.built)) {
+    for (std::size_t k = 0; k < p; ++k)
+      ask_[k] = std::find(popped_.begin(), popped_.begin() + static_cast<std::ptrdiff_t>(k), popped_[k]) ==
+                popped_.begin() + static_cast<std::ptrdiff_t>(k);
+    any = true;
+    sub_log_.resize(p);
+    for (auto& log : sub_log_) log.clear();
+  }
+  bound_of_.assign(p, Scan{});
+  sub_lb_.assign(p, no_sub_bound);
+  if (!any) return;
   const std::uint64_t ub_batch = ub_;
-  lanes_->run(work_.size(), [&](std::size_t w, unsigned lane) {
-    const std::uint32_t id = popped_[work_[w]];
+  lanes_->run(p, [&](std::size_t k, unsigned lane) {
+    if (!scan_[k] && !ask_[k]) return;
+    const std::uint32_t id = popped_[k];
     auto& cs = lane_cells_[lane];
     cells_of(store_.config(id), words_, cs);
-    std::int32_t win[8];  // the two inherited witnesses
-    for (int x = 0; x < 2; ++x) unpack_witness(nodes_.witness(id, x), win + 4 * x);
-    // A node whose bound reaches ub - g is cut: the scans stop there.
-    const std::uint64_t g = nodes_.g[id];
-    const auto enough = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_batch > g ? ub_batch - g : 0));
-    bound_of_[work_[w]] =
-        full_scan(A_, T_, cs, store_.config(id), nodes_.triple[id], nodes_.known[id], win, enough);
+    if (scan_[k]) {
+      std::int32_t win[8];  // the two inherited witnesses
+      for (int x = 0; x < 2; ++x) unpack_witness(nodes_.witness(id, x), win + 4 * x);
+      // A node whose bound reaches ub - g is cut: the scans stop there.
+      const std::uint64_t g = nodes_.g[id];
+      const auto enough = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_batch > g ? ub_batch - g : 0));
+      bound_of_[k] = full_scan(A_, T_, cs, store_.config(id), nodes_.triple[id], nodes_.known[id], win, enough);
+    }
+    if (ask_[k]) ask_sub_swarm(k, lane, cs, ub_batch);
   });
+}
+
+// The sub-swarm query of popped item k (see ExactOptions::node_sub_swarm), when the node
+// is to be expanded now: its bound into sub_lb_[k].
+void SmallSearch::ask_sub_swarm(std::size_t k, unsigned lane, const std::vector<std::int32_t>& cells,
+                                std::uint64_t ub_batch) {
+  const std::uint32_t id = popped_[k];
+  const Scan& b = bound_of_[k];
+  if (b.done && b.h == inf16) return;
+  const std::uint64_t g = nodes_.g[id], hf = std::max<std::uint32_t>(nodes_.h[id], b.done ? b.h : 0);
+  if (g + hf > fmin_ || g + hf >= ub_batch || cells.size() < 3) return;
+  if (options_.node_sub_swarm_depth && g > options_.node_sub_swarm_depth) return;
+  std::int32_t win[8];
+  if (b.done) {
+    std::copy(b.worst, b.worst + 4, win);
+    std::copy(b.kept, b.kept + 4, win + 4);
+  } else {
+    for (int x = 0; x < 2; ++x) unpack_witness(nodes_.witness(id, x), win + 4 * x);
+  }
+  const std::size_t size = std::min<std::size_t>(options_.node_sub_swarm, SubSwarms::max_size);
+  auto& sub = lane_sub_[lane];
+  pick_sub_swarm(T_.all, cells, win, size, sub);
+  const auto target = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_batch - g));
+  sub_lb_[k] = subs_->bound(lane, sub.data(), static_cast<int>(sub.size()), target, sub_log_[k]);
 }
 
 // In batch order: raised bounds go back to the open list, the rest is to be expanded.
@@ -445,8 +491,9 @@ SmallSearch::Step SmallSearch::settle_batch() {
   for (std::size_t k = 0; k < popped_.size(); ++k) {
     const std::uint32_t id = popped_[k];
     const std::uint32_t g = nodes_.g[id];
+    if (subs_ && ask_[k]) subs_->commit(sub_log_[k]);
     if (bound_of_[k].done && !settle_scan(id, g, bound_of_[k])) continue;
-    if (subs_ && !settle_sub_swarm(id, g)) continue;
+    if (sub_lb_[k] != no_sub_bound && !settle_sub_swarm(id, g, sub_lb_[k])) continue;
     if (phase_budget_ && ++phase_nodes_ > phase_budget_) {
       phase_budget_ = 0;
       if (restart_with_quadruples()) return Step::restart;
@@ -481,20 +528,11 @@ bool SmallSearch::settle_scan(std::uint32_t id, std::uint32_t g, const Scan& b) 
   return true;
 }
 
-// The sub-swarm bound of a node about to be expanded (see ExactOptions::node_sub_swarm):
-// whether it is still to be expanded now (false: raised to a later bucket, cut or dead).
-bool SmallSearch::settle_sub_swarm(std::uint32_t id, std::uint32_t g) {
-  if ((phase_budget_ && !T_.quad.built) || (options_.node_sub_swarm_depth && g > options_.node_sub_swarm_depth))
-    return true;
-  cells_of(store_.config(id), words_, sub_all_);
-  if (sub_all_.size() < 3) return true;  // the tables' bound is exact there
-  const std::size_t k = std::min({options_.node_sub_swarm, sub_all_.size(), std::size_t{SubSwarms::max_size}});
-  pick_sub_swarm(id, k);
-  const std::uint32_t hf = nodes_.h[id];
-  const auto target = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_ - g));
-  const std::uint32_t lb = subs_->bound(sub_.data(), static_cast<int>(sub_.size()), target);
-  if (lb == inf16) return false;  // a part that never collects: a dead end
-  if (lb <= hf) return true;
+// A node's sub-swarm bound `lb` (ask_sub_swarm): whether it is still to be expanded now
+// (false: raised to a later bucket, cut or a dead end).
+bool SmallSearch::settle_sub_swarm(std::uint32_t id, std::uint32_t g, std::uint32_t lb) {
+  if (lb == inf16) return false;  // a part that never collects
+  if (lb <= nodes_.h[id]) return true;
   ++sub_raised_;
   nodes_.h[id] = static_cast<std::uint16_t>(lb);
   if (g + lb >= ub_) {
@@ -502,50 +540,11 @@ bool SmallSearch::settle_sub_swarm(std::uint32_t id, std::uint32_t g) {
     if (inc_.length == no_bound) cut_by_cap_ = true;
     return false;
   }
-  open_.push(id, g + lb);
-  return false;
-}
-
-// The node's sub-swarm of k particles, ascending, into sub_: the cells of its two witness
-// quadruples (else its worst pair), then each time the particle with the largest sum of
-// pair distances to those chosen.
-void SmallSearch::pick_sub_swarm(std::uint32_t id, std::size_t k) {
-  sub_.clear();
-  if (k == sub_all_.size()) {
-    sub_ = sub_all_;
-    return;
+  if (g + lb > fmin_) {
+    open_.push(id, g + lb);
+    return false;
   }
-  for (int x = 0; x < 2; ++x) {
-    std::int32_t w[4];
-    unpack_witness(nodes_.witness(id, x), w);
-    for (const std::int32_t c : w)
-      if (c >= 0 && sub_.size() < k && std::find(sub_.begin(), sub_.end(), c) == sub_.end()) sub_.push_back(c);
-  }
-  if (sub_.size() < 2) {
-    sub_.clear();
-    std::uint32_t worst = 0;
-    for (std::size_t x = 0; x < sub_all_.size(); ++x)
-      for (std::size_t y = x + 1; y < sub_all_.size(); ++y)
-        if (const std::uint32_t v = T_.all.d(sub_all_[x], sub_all_[y]); sub_.empty() || v > worst) {
-          worst = v;
-          sub_ = {sub_all_[x], sub_all_[y]};
-        }
-  }
-  while (sub_.size() < k) {
-    std::int32_t far = -1;
-    std::uint64_t far_sum = 0;
-    for (const std::int32_t c : sub_all_) {
-      if (std::find(sub_.begin(), sub_.end(), c) != sub_.end()) continue;
-      std::uint64_t sum = 0;
-      for (const std::int32_t x : sub_) sum += T_.all.d(c, x);
-      if (far < 0 || sum > far_sum) {
-        far = c;
-        far_sum = sum;
-      }
-    }
-    sub_.push_back(far);
-  }
-  std::sort(sub_.begin(), sub_.end());
+  return true;
 }
 
 // The end of the first phase: the quadruple table (and its lists) within half the memory
@@ -771,9 +770,10 @@ bool SmallSearch::stop(Status st, const std::string& remark) {
   }
   r_.note = (inc_.tried.empty() ? "" : "upper bounds: " + inc_.tried) + sub_note_;
   if (subs_) {
-    const auto& st = subs_->stats();
-    r_.note += "; node sub-swarms: " + std::to_string(st.queries) + " queries (" + std::to_string(st.cached) +
-               " cached), " + std::to_string(st.searches) + " searches of " + std::to_string(st.nodes) + " nodes, " +
+    const SubSwarms::Stats ss = subs_->stats();
+    r_.note += "; node sub-swarms: " + std::to_string(ss.queries) + " queries (" + std::to_string(ss.cached) +
+               " cached), " + std::to_string(ss.searches) + " searches (" + std::to_string(ss.spent) +
+               " out of nodes) of " + std::to_string(ss.nodes) + " nodes, " +
                std::to_string(sub_raised_) + " nodes raised, " + std::to_string(sub_cut_) + " cut";
   }
   r_.peak_memory_mb = mib(peak_);

@@ -123,8 +123,8 @@ class SmallSearch {
   void bound_batch();
   Step settle_batch();
   bool settle_scan(std::uint32_t id, std::uint32_t g, const Scan& b);
-  bool settle_sub_swarm(std::uint32_t id, std::uint32_t g);
-  void pick_sub_swarm(std::uint32_t id, std::size_t k);
+  void ask_sub_swarm(std::size_t k, unsigned lane, const std::vector<std::int32_t>& cells, std::uint64_t ub_batch);
+  bool settle_sub_swarm(std::uint32_t id, std::uint32_t g, std::uint32_t lb);
   bool restart_with_quadruples();
   bool count_expansion(std::uint32_t g);
   void expand_batch();
@@ -175,7 +175,7 @@ class SmallSearch {
   std::unique_ptr<Lanes> lanes_;
   std::size_t batch_ = 1;
   std::vector<std::vector<std::int32_t>> lane_cells_;
-  std::vector<std::uint32_t> popped_, work_;
+  std::vector<std::uint32_t> popped_;
   std::vector<Scan> bound_of_;
   std::vector<Expand> expand_;
   ChildBatch kids_;
@@ -183,7 +183,11 @@ class SmallSearch {
   std::size_t fetched_ = 0;              // how many of them have been prefetched
   // The sub-swarm bound of expanded nodes (ExactOptions::node_sub_swarm), on this thread.
   std::unique_ptr<SubSwarms> subs_;
-  std::vector<std::int32_t> sub_all_, sub_;
+  static constexpr std::uint32_t no_sub_bound = ~std::uint32_t{0};
+  std::vector<std::uint8_t> scan_, ask_;           // per popped item: to scan, to query
+  std::vector<std::uint32_t> sub_lb_;              // per popped item: its sub-swarm bound
+  std::vector<SubSwarms::Log> sub_log_;            // per popped item: what its query proved
+  std::vector<std::vector<std::int32_t>> lane_sub_;
   std::uint64_t sub_raised_ = 0, sub_cut_ = 0;
 };
 

@@ -20,15 +20,27 @@ class SubSwarms {
  public:
   static constexpr int max_size = 12;
   using Key = std::array<std::uint16_t, max_size>;  // ascending cells, then 0xFFFF
+  struct Entry {
+    std::uint16_t lb = 0;
+    bool exact = false;
+    bool spent = false;  // a search of it ran out of nodes: searching again would prove no more
+  };
+  /// What one query proved, to be added to the cache by commit().
+  using Log = std::vector<std::pair<Key, Entry>>;
 
-  /// `node_budget`: the most configurations one sub-search expands; `max_entries`: the
-  /// cache is emptied when it passes this size.
-  SubSwarms(const Automaton& A, const Tables& T, std::uint64_t node_budget, std::size_t max_entries = 2'000'000);
+  /// `node_budget`: the most configurations one sub-search expands; `lanes`: how many
+  /// threads may query at once (each with its own lane); `max_entries`: the cache is
+  /// emptied when it passes this size.
+  SubSwarms(const Automaton& A, const Tables& T, std::uint64_t node_budget, unsigned lanes,
+            std::size_t max_entries = 2'000'000);
 
   /// A lower bound on the commands that collect the `k` cells (ascending, distinct, k <=
   /// max_size); the search may stop once the bound reaches `target`. inf16 when they can
-  /// never be collected.
-  std::uint32_t bound(const std::int32_t* cells, int k, std::uint32_t target);
+  /// never be collected. Reads the cache only: what it proves goes to `log`. Queries on
+  /// distinct lanes may run at once (no commit() meanwhile).
+  std::uint32_t bound(unsigned lane, const std::int32_t* cells, int k, std::uint32_t target, Log& log);
+  /// Adds a query's log to the cache (one thread, between queries).
+  void commit(const Log& log);
 
   /// The merge-table bound of a sub-swarm (the sub-searches' heuristic): the worst
   /// quadruple (else triple, else pair) and the axis sum over its pairs; inf16 when some
@@ -37,21 +49,27 @@ class SubSwarms {
 
   std::uint64_t memory_bytes() const;
   struct Stats {
-    std::uint64_t queries = 0, cached = 0, searches = 0, nodes = 0;
+    std::uint64_t queries = 0, cached = 0, searches = 0, spent = 0, nodes = 0;
   };
-  const Stats& stats() const { return stats_; }
+  Stats stats() const;
 
  private:
-  struct Entry {
-    std::uint16_t lb = 0;
-    bool exact = false;
-    bool spent = false;  // its search ran out of nodes: searching again would prove no more
-  };
   struct KeyHash {
     std::size_t operator()(const Key& k) const;
   };
-  std::uint32_t search(const Key& root, int k, std::uint32_t target, Entry& out);
-  void remember(const Key& s, const Entry& e);
+  // One lane's sub-search (its nodes are reused from one search to the next).
+  struct Lane {
+    std::vector<Key> node;
+    std::vector<std::uint8_t> size;
+    std::vector<std::uint16_t> g, h;
+    std::vector<std::uint32_t> parent;
+    std::unordered_map<Key, std::uint32_t, KeyHash> index;
+    std::vector<std::vector<std::uint32_t>> open;
+    Stats stats;
+    std::uint64_t memory_bytes() const;
+  };
+  std::uint32_t search(Lane& L, const Key& root, int k, std::uint32_t target, Entry& out, Log& log) const;
+  const Entry* cached(const Key& s) const;
   Key image(const Key& s, int k, int a, int& kout) const;
 
   const Automaton& A_;
@@ -59,14 +77,13 @@ class SubSwarms {
   const std::uint64_t budget_;
   const std::size_t max_entries_;
   std::unordered_map<Key, Entry, KeyHash> cache_;
-  Stats stats_;
-  // One sub-search's nodes (reused).
-  std::vector<Key> node_;
-  std::vector<std::uint8_t> size_;
-  std::vector<std::uint16_t> g_, h_;
-  std::vector<std::uint32_t> parent_;
-  std::unordered_map<Key, std::uint32_t, KeyHash> index_;
-  std::vector<std::vector<std::uint32_t>> open_;
+  std::vector<Lane> lanes_;
 };
+
+/// A node's sub-swarm of k of its `cells` (ascending), into `out`, ascending: the cells of
+/// its witness quadruples `witnesses` (8 cells, -1 = none), else its worst pair, then each
+/// time the particle with the largest sum of pair distances to those chosen.
+void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* witnesses,
+                    std::size_t k, std::vector<std::int32_t>& out);
 
 }  // namespace tilt::plan::exact
