@@ -477,10 +477,7 @@ SubSwarms::Key SubSwarms::image(const Key& s, int k, int a, int& kout) const {
   return out;
 }
 
-const SubSwarms::Entry* SubSwarms::cached(const Key& s) const {
-  const auto it = cache_.find(s);
-  return it == cache_.end() ? nullptr : &it->second;
-}
+const SubSwarms::Entry* SubSwarms::cached(const Key& s) const { return cache_.find(s); }
 
 std::uint32_t SubSwarms::bound(unsigned lane, const std::int32_t* cells, int k, std::uint32_t target, Log& log) {
   Lane& L = lanes_[lane];
@@ -505,7 +502,7 @@ std::uint32_t SubSwarms::bound(unsigned lane, const std::int32_t* cells, int k, 
 void SubSwarms::commit(const Log& log) {
   for (const auto& [s, e] : log) {
     if (cache_.size() >= max_entries_) cache_.clear();
-    Entry& cur = cache_[s];
+    Entry& cur = *cache_.try_emplace(s, Entry{}).first;
     if (cur.exact) continue;
     if (e.exact) {
       cur = e;
@@ -548,7 +545,7 @@ std::uint32_t SubSwarms::search(Lane& L, const Key& root, int k, std::uint32_t t
     if (L.open.size() <= f) L.open.resize(f + 1);
     L.open[f].push_back(id);
   };
-  L.index.emplace(root, 0);
+  L.index.try_emplace(root, 0);
   push(add(root, k, 0, h0, none), h0);
   std::uint32_t ub = inf16, goal_parent = none, f = h0;
   std::uint64_t expanded = 0;
@@ -582,15 +579,15 @@ std::uint32_t SubSwarms::search(Lane& L, const Key& root, int k, std::uint32_t t
         continue;
       }
       if (gc + 1 >= ub) continue;  // not collected yet: no shorter plan through it
-      const auto [it, fresh] = L.index.try_emplace(c, static_cast<std::uint32_t>(L.node.size()));
+      const auto [slot, fresh] = L.index.try_emplace(c, static_cast<std::uint32_t>(L.node.size()));
       if (fresh) {
         std::uint32_t h = std::max(table_bound(c, kn), hp);
         if (const Entry* e = cached(c)) h = std::max<std::uint32_t>(h, e->lb);
-        add(c, kn, gc, h, id);
-        if (h < inf16 && gc + h < ub) push(it->second, gc + h);
+        const std::uint32_t cid = add(c, kn, gc, h, id);
+        if (h < inf16 && gc + h < ub) push(cid, gc + h);
         continue;
       }
-      const std::uint32_t cid = it->second;
+      const std::uint32_t cid = *slot;
       if (gc >= L.g[cid] || L.h[cid] >= inf16) continue;
       L.g[cid] = static_cast<std::uint16_t>(gc);
       L.h[cid] = static_cast<std::uint16_t>(std::max<std::uint32_t>(L.h[cid], hp));
@@ -620,29 +617,45 @@ SubSwarms::Stats SubSwarms::stats() const {
 }
 
 std::uint64_t SubSwarms::Lane::memory_bytes() const {
-  constexpr std::uint64_t per_entry = sizeof(Key) + 4 + 2 * sizeof(void*) + 8;
-  std::uint64_t b = index.size() * per_entry + index.bucket_count() * sizeof(void*) + node.capacity() * sizeof(Key) +
-                    g.capacity() * 4 + parent.capacity() * 4 + size.capacity();
+  std::uint64_t b = index.memory_bytes() + node.capacity() * sizeof(Key) + g.capacity() * 4 + parent.capacity() * 4 +
+                    size.capacity();
   for (const auto& o : open) b += o.capacity() * 4;
   return b;
 }
 
 std::uint64_t SubSwarms::memory_bytes() const {
-  constexpr std::uint64_t per_entry = sizeof(Key) + sizeof(Entry) + 2 * sizeof(void*) + 8;
-  std::uint64_t b = cache_.size() * per_entry + cache_.bucket_count() * sizeof(void*);
+  std::uint64_t b = cache_.memory_bytes();
   for (const Lane& L : lanes_) b += L.memory_bytes();
   return b;
 }
 
-void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* witnesses,
-                    std::size_t k, std::vector<std::int32_t>& out) {
+void axis_pair(const MergeTables& X, const std::uint64_t* bits, std::uint32_t v, std::int32_t* out) {
+  out[0] = out[1] = -1;
+  if (v == 0 || v > static_cast<std::uint32_t>(X.pair_levels)) return;
+  const std::size_t t = v - 1, n = X.n, W = X.words;
+  const std::uint64_t* hot = X.pair_hot.data() + t * W;
+  for (std::size_t w = 0; w < W; ++w)
+    for (std::uint64_t cand = hot[w] & bits[w]; cand; cand &= cand - 1) {
+      const std::size_t i = (w << 6) + static_cast<std::size_t>(std::countr_zero(cand));
+      const std::uint64_t* row = X.pair_far.data() + (t * n + i) * W;
+      for (std::size_t x = 0; x < W; ++x)
+        if (const std::uint64_t hit = row[x] & bits[x]) {
+          out[0] = static_cast<std::int32_t>(i);
+          out[1] = static_cast<std::int32_t>((x << 6) + static_cast<std::size_t>(std::countr_zero(hit)));
+          return;
+        }
+    }
+}
+
+void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* preferred,
+                    int preferred_count, std::size_t k, std::vector<std::int32_t>& out) {
   out.clear();
   if (k >= cells.size()) {
     out = cells;
     return;
   }
-  for (int x = 0; x < 8; ++x) {
-    const std::int32_t c = witnesses[x];
+  for (int x = 0; x < preferred_count; ++x) {
+    const std::int32_t c = preferred[x];
     if (c >= 0 && out.size() < k && std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
   }
   if (out.size() < 2) {

@@ -7,14 +7,71 @@
 // heuristic), sees their interplay. Each sub-search is limited in nodes and stops once
 // its bound reaches the level asked for; what it proves is cached by sub-swarm, with the
 // exact distance of every configuration on an optimal path it found.
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "tilt/plan/exact/merge_tables.hpp"
 
 namespace tilt::plan::exact {
+
+/// Sub-swarm -> V, open addressing with linear probing; a slot is in use when its stamp is
+/// the table's, so clear() costs nothing (one sub-search's index is cleared per search).
+template <class K, class V, class Hash>
+class StampedMap {
+ public:
+  explicit StampedMap(std::size_t capacity = 1024) { slots_.resize(std::bit_ceil(std::max<std::size_t>(capacity, 16))); }
+  void clear() {
+    size_ = 0;
+    if (++stamp_ == 0) {  // wrapped: every slot's stamp is stale except possibly 0
+      for (auto& s : slots_) s.stamp = 0;
+      stamp_ = 1;
+    }
+  }
+  std::size_t size() const { return size_; }
+  const V* find(const K& key) const {
+    for (std::size_t i = Hash{}(key) & (slots_.size() - 1);; i = (i + 1) & (slots_.size() - 1)) {
+      const Slot& s = slots_[i];
+      if (s.stamp != stamp_) return nullptr;
+      if (s.key == key) return &s.value;
+    }
+  }
+  /// The value of `key`, inserted as `fresh` when absent; whether it was inserted.
+  std::pair<V*, bool> try_emplace(const K& key, const V& fresh) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    for (std::size_t i = Hash{}(key) & (slots_.size() - 1);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (s.stamp != stamp_) {
+        s = {key, fresh, stamp_};
+        ++size_;
+        return {&s.value, true};
+      }
+      if (s.key == key) return {&s.value, false};
+    }
+  }
+  std::uint64_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+
+ private:
+  struct Slot {
+    K key;
+    V value;
+    std::uint32_t stamp = 0;
+  };
+  void grow() {
+    std::vector<Slot> old(slots_.size() * 2);
+    old.swap(slots_);
+    size_ = 0;
+    const std::uint32_t was = stamp_;
+    for (const Slot& s : old)
+      if (s.stamp == was) try_emplace(s.key, s.value);
+  }
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+  std::uint32_t stamp_ = 1;
+};
 
 class SubSwarms {
  public:
@@ -63,7 +120,7 @@ class SubSwarms {
     std::vector<std::uint8_t> size;
     std::vector<std::uint16_t> g, h;
     std::vector<std::uint32_t> parent;
-    std::unordered_map<Key, std::uint32_t, KeyHash> index;
+    StampedMap<Key, std::uint32_t, KeyHash> index;
     std::vector<std::vector<std::uint32_t>> open;
     Stats stats;
     std::uint64_t memory_bytes() const;
@@ -76,14 +133,20 @@ class SubSwarms {
   const Tables& T_;
   const std::uint64_t budget_;
   const std::size_t max_entries_;
-  std::unordered_map<Key, Entry, KeyHash> cache_;
+  StampedMap<Key, Entry, KeyHash> cache_{1 << 16};
   std::vector<Lane> lanes_;
 };
 
-/// A node's sub-swarm of k of its `cells` (ascending), into `out`, ascending: the cells of
-/// its witness quadruples `witnesses` (8 cells, -1 = none), else its worst pair, then each
-/// time the particle with the largest sum of pair distances to those chosen.
-void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* witnesses,
-                    std::size_t k, std::vector<std::int32_t>& out);
+/// A node's sub-swarm of k of its `cells` (ascending), into `out`, ascending: the
+/// `preferred` cells first (in their order; -1 = none: its witness quadruples and the
+/// pairs that give its axis maxima), else its worst pair, then each time the particle with
+/// the largest sum of pair distances to those chosen.
+void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* preferred,
+                    int preferred_count, std::size_t k, std::vector<std::int32_t>& out);
+
+/// A pair of cells of the configuration `bits` whose distance under the axis table X is
+/// at least v (v >= 1: the configuration's maximum over its pairs), into out[0], out[1];
+/// -1 when none is found.
+void axis_pair(const MergeTables& X, const std::uint64_t* bits, std::uint32_t v, std::int32_t* out);
 
 }  // namespace tilt::plan::exact
