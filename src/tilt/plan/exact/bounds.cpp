@@ -629,24 +629,6 @@ std::uint64_t SubSwarms::memory_bytes() const {
   return b;
 }
 
-void axis_pair(const MergeTables& X, const std::uint64_t* bits, std::uint32_t v, std::int32_t* out) {
-  out[0] = out[1] = -1;
-  if (v == 0 || v > static_cast<std::uint32_t>(X.pair_levels)) return;
-  const std::size_t t = v - 1, n = X.n, W = X.words;
-  const std::uint64_t* hot = X.pair_hot.data() + t * W;
-  for (std::size_t w = 0; w < W; ++w)
-    for (std::uint64_t cand = hot[w] & bits[w]; cand; cand &= cand - 1) {
-      const std::size_t i = (w << 6) + static_cast<std::size_t>(std::countr_zero(cand));
-      const std::uint64_t* row = X.pair_far.data() + (t * n + i) * W;
-      for (std::size_t x = 0; x < W; ++x)
-        if (const std::uint64_t hit = row[x] & bits[x]) {
-          out[0] = static_cast<std::int32_t>(i);
-          out[1] = static_cast<std::int32_t>((x << 6) + static_cast<std::size_t>(std::countr_zero(hit)));
-          return;
-        }
-    }
-}
-
 void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* preferred,
                     int preferred_count, std::size_t k, std::vector<std::int32_t>& out) {
   out.clear();

@@ -471,24 +471,17 @@ void SmallSearch::ask_sub_swarm(std::size_t k, unsigned lane, const std::vector<
   const std::uint64_t g = nodes_.g[id], hf = std::max<std::uint32_t>(nodes_.h[id], b.done ? b.h : 0);
   if (g + hf > fmin_ || g + hf >= ub_batch || cells.size() < 3) return;
   if (options_.node_sub_swarm_depth && g > options_.node_sub_swarm_depth) return;
-  // Its worst quadruple, the pairs that give its axis maxima, its other witness.
-  std::int32_t pref[8 + 2 * max_axes];
-  int np = 0;
+  // Its two witness quadruples (then pick_sub_swarm adds the farthest particles).
+  std::int32_t win[8];
   if (b.done) {
-    std::copy(b.worst, b.worst + 4, pref);
-    np = 4;
+    std::copy(b.worst, b.worst + 4, win);
+    std::copy(b.kept, b.kept + 4, win + 4);
   } else {
-    unpack_witness(nodes_.witness(id, 0), pref);
-    np = 4;
+    for (int x = 0; x < 2; ++x) unpack_witness(nodes_.witness(id, x), win + 4 * x);
   }
-  const std::uint8_t* axis = nodes_.axis.data() + std::size_t{id} * nb_;
-  for (std::size_t x = 0; x < nb_; ++x, np += 2) axis_pair(T_.axes[x], store_.config(id), axis[x], pref + np);
-  if (b.done) std::copy(b.kept, b.kept + 4, pref + np);
-  else unpack_witness(nodes_.witness(id, 1), pref + np);
-  np += 4;
   const std::size_t size = std::min<std::size_t>(options_.node_sub_swarm, SubSwarms::max_size);
   auto& sub = lane_sub_[lane];
-  pick_sub_swarm(T_.all, cells, pref, np, size, sub);
+  pick_sub_swarm(T_.all, cells, win, 8, size, sub);
   const auto target = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_batch - g));
   sub_lb_[k] = subs_->bound(lane, sub.data(), static_cast<int>(sub.size()), target, sub_log_[k]);
 }

@@ -138,15 +138,11 @@ class SubSwarms {
 };
 
 /// A node's sub-swarm of k of its `cells` (ascending), into `out`, ascending: the
-/// `preferred` cells first (in their order; -1 = none: its witness quadruples and the
-/// pairs that give its axis maxima), else its worst pair, then each time the particle with
-/// the largest sum of pair distances to those chosen.
+/// `preferred` cells first (in their order; -1 = none: its witness quadruples), else its
+/// worst pair, then each time the particle with the largest sum of pair distances to those
+/// chosen. (The pairs that give the node's axis maxima in place of the farthest particles:
+/// more nodes, see docs/algorithms.md.)
 void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* preferred,
                     int preferred_count, std::size_t k, std::vector<std::int32_t>& out);
-
-/// A pair of cells of the configuration `bits` whose distance under the axis table X is
-/// at least v (v >= 1: the configuration's maximum over its pairs), into out[0], out[1];
-/// -1 when none is found.
-void axis_pair(const MergeTables& X, const std::uint64_t* bits, std::uint32_t v, std::int32_t* out);
 
 }  // namespace tilt::plan::exact
