@@ -55,7 +55,7 @@ struct ExactOptions {
   /// a small A* proves about a sub-swarm of `node_sub_swarm` of its particles (4..12; 0 =
   /// none): its two witness quadruples, then the particles farthest from those by pair
   /// distance. Each sub-search expands at most `node_sub_swarm_nodes` configurations and
-  /// stops once the node would be cut; what it proves is cached by sub-swarm. Only nodes
+  /// stops once the node would leave the current bucket; what it proves is cached by sub-swarm. Only nodes
   /// at depth <= `node_sub_swarm_depth` (0 = any), and not while the quadruple table is
   /// still to come.
   std::size_t node_sub_swarm = 0;

@@ -482,7 +482,9 @@ void SmallSearch::ask_sub_swarm(std::size_t k, unsigned lane, const std::vector<
   const std::size_t size = std::min<std::size_t>(options_.node_sub_swarm, SubSwarms::max_size);
   auto& sub = lane_sub_[lane];
   pick_sub_swarm(T_.all, cells, win, 8, size, sub);
-  const auto target = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_batch - g));
+  // Enough to leave the current bucket (not to cut the node: where the upper bound is
+  // further away, proving more costs more and a node raised again is queried again).
+  const auto target = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, std::min(ub_batch, fmin_ + 1) - g));
   sub_lb_[k] = subs_->bound(lane, sub.data(), static_cast<int>(sub.size()), target, sub_log_[k]);
 }
 
