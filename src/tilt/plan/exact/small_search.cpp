@@ -229,7 +229,7 @@ bool SmallSearch::root_bound() {
 // is the worst pair or triple (and the axis sum), far below the distance of a few
 // particles far apart: on a 666-cell maze the worst pair needs 107 commands, four chosen
 // particles 122. So the start's bound is raised to the exact distance of sub-swarms of 4,
-// 5, ... particles (see add_far_particle), each solved by a nested search (without this
+// 5, ... particles (see pick_sub_swarm), each solved by a nested search (without this
 // step, on this search's tables) within an eighth of the time left; the next size is
 // tried only when one was proven. A nested lower bound holds whether or not it was
 // proven. False when that answers the question.
@@ -239,11 +239,10 @@ bool SmallSearch::sub_swarm_bound() {
   const std::size_t most = std::min(options_.sub_swarm, cells0_.size() - 1);
   if ((table_fits && !sub_swarm_anywhere_) || most < 4 || limits_.max_seconds <= 0 || !T_.all.has_pairs) return true;
   std::vector<std::int32_t> chosen;
-  while (chosen.size() < 3) add_far_particle(chosen);
   std::uint64_t best = 0;
   std::string found;
-  while (chosen.size() < most && !clock_.expired()) {
-    add_far_particle(chosen);
+  for (std::size_t size = 4; size <= most && !clock_.expired(); ++size) {
+    pick_sub_swarm(T_.all, cells0_, nullptr, 0, size, chosen);
     const double seconds = (limits_.max_seconds - clock_.elapsed()) / 8;
     if (seconds < 0.01) break;
     const PlanResult pr = solve_sub_swarm(chosen, seconds);
@@ -263,33 +262,6 @@ bool SmallSearch::sub_swarm_bound() {
     sub_note_ = "; start bound raised by a " + found;
   }
   return true;
-}
-
-// The sub-swarm grows greedily: first the worst pair of the start, then each time the
-// particle with the largest sum of pair distances to those chosen.
-void SmallSearch::add_far_particle(std::vector<std::int32_t>& chosen) const {
-  if (chosen.empty()) {
-    std::uint32_t worst = 0;
-    for (std::size_t x = 0; x < cells0_.size(); ++x)
-      for (std::size_t y = x + 1; y < cells0_.size(); ++y)
-        if (const std::uint32_t v = T_.all.d(cells0_[x], cells0_[y]); chosen.empty() || v > worst) {
-          worst = v;
-          chosen = {cells0_[x], cells0_[y]};
-        }
-    return;
-  }
-  std::int32_t far = -1;
-  std::uint64_t far_sum = 0;
-  for (const std::int32_t c : cells0_) {
-    if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
-    std::uint64_t sum = 0;
-    for (const std::int32_t x : chosen) sum += T_.all.d(c, x);
-    if (far < 0 || sum > far_sum) {
-      far = c;
-      far_sum = sum;
-    }
-  }
-  chosen.push_back(far);
 }
 
 // The nested search of one sub-swarm: this search's limits but `seconds`, its tables (it

@@ -110,7 +110,6 @@ class SmallSearch {
   void name_strategy();
   bool root_bound();
   bool sub_swarm_bound();
-  void add_far_particle(std::vector<std::int32_t>& chosen) const;
   PlanResult solve_sub_swarm(const std::vector<std::int32_t>& chosen, double seconds);
   void upper_bounds();
   void backward_beam();
