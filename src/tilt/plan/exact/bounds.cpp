@@ -1,5 +1,6 @@
 // Lower bounds of the exact solver (see bounds.hpp).
 #include "tilt/plan/exact/bounds.hpp"
+#include "tilt/plan/exact/sub_swarms.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -393,6 +394,277 @@ Scan full_scan(const Automaton& A, const Tables& T, const std::vector<std::int32
   std::copy(b.witness, b.witness + 4, sc.worst);
   second_witness(T.quad, win, sc.worst, sc.kept);
   return sc;
+}
+
+}  // namespace tilt::plan::exact
+
+// ---- sub-swarms (sub_swarms.hpp) ----
+
+namespace tilt::plan::exact {
+
+std::size_t SubSwarms::KeyHash::operator()(const Key& k) const {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (int x = 0; x < max_size; x += 4) {
+    std::uint64_t w = 0;
+    for (int y = 0; y < 4; ++y) w |= static_cast<std::uint64_t>(k[static_cast<std::size_t>(x + y)]) << (16 * y);
+    h = (h ^ w) * 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 31;
+  }
+  return static_cast<std::size_t>(h);
+}
+
+SubSwarms::SubSwarms(const Automaton& A, const Tables& T, std::uint64_t node_budget, unsigned lanes,
+                     std::size_t max_entries)
+    : A_(A), T_(T), budget_(std::max<std::uint64_t>(1, node_budget)), max_entries_(max_entries),
+      lanes_(std::max(1u, lanes)) {}
+
+std::uint32_t SubSwarms::table_bound(const Key& s, int k) const {
+  if (k <= 1) return 0;
+  const MergeTables& P = T_.all;
+  std::uint32_t h = 0;
+  if (k >= 4 && T_.quad.built) {
+    const std::uint32_t dead = T_.quad.dead();
+    for (int a = 0; a + 3 < k; ++a)
+      for (int b = a + 1; b + 2 < k; ++b)
+        for (int c = b + 1; c + 1 < k; ++c)
+          for (int d = c + 1; d < k; ++d) {
+            const std::uint32_t v = T_.quad.q4(s[a], s[b], s[c], s[d]);
+            if (v >= dead) return inf16;
+            h = std::max(h, v);
+          }
+  } else if (k >= 3 && P.has_triples) {
+    const std::uint32_t dead = P.saturated ? 256 : 255;
+    for (int a = 0; a + 2 < k; ++a)
+      for (int b = a + 1; b + 1 < k; ++b)
+        for (int c = b + 1; c < k; ++c) {
+          const std::uint32_t v = P.t3(s[a], s[b], s[c]);
+          if (v >= dead) return inf16;
+          h = std::max(h, v);
+        }
+  } else if (P.has_pairs) {
+    for (int a = 0; a + 1 < k; ++a)
+      for (int b = a + 1; b < k; ++b) {
+        const std::uint32_t v = P.d(s[a], s[b]);
+        if (v == inf16) return inf16;
+        h = std::max(h, v);
+      }
+  }
+  std::uint32_t sum = 0;  // the axis bound over the sub-swarm's pairs (see axis_bound)
+  for (const MergeTables& X : T_.axes) {
+    std::uint32_t most = 0;
+    for (int a = 0; a + 1 < k; ++a)
+      for (int b = a + 1; b < k; ++b)
+        if (const std::uint32_t v = X.d(s[a], s[b]); v != inf16) most = std::max(most, v);
+    sum += most;
+  }
+  return std::max(h, sum);
+}
+
+SubSwarms::Key SubSwarms::image(const Key& s, int k, int a, int& kout) const {
+  Key out;
+  out.fill(0xFFFF);
+  int m = 0;
+  for (int x = 0; x < k; ++x) {
+    const auto c = static_cast<std::uint16_t>(A_.step(a, s[x]));
+    int y = m;  // insertion into the ascending prefix, dropping merged particles
+    while (y > 0 && out[y - 1] > c) --y;
+    if (y > 0 && out[y - 1] == c) continue;
+    for (int z = m; z > y; --z) out[z] = out[z - 1];
+    out[y] = c;
+    ++m;
+  }
+  kout = m;
+  return out;
+}
+
+const SubSwarms::Entry* SubSwarms::cached(const Key& s) const { return cache_.find(s); }
+
+std::uint32_t SubSwarms::bound(unsigned lane, const std::int32_t* cells, int k, std::uint32_t target, Log& log) {
+  Lane& L = lanes_[lane];
+  ++L.stats.queries;
+  if (k <= 1) return 0;
+  Key s;
+  s.fill(0xFFFF);
+  for (int x = 0; x < k; ++x) s[x] = static_cast<std::uint16_t>(cells[x]);
+  Entry e;
+  if (const Entry* c = cached(s)) {
+    if (c->exact || c->lb >= target || c->spent) {
+      ++L.stats.cached;
+      return c->lb;
+    }
+    e.lb = c->lb;
+  }
+  const std::uint32_t lb = search(L, s, k, target, e, log);
+  log.emplace_back(s, e);
+  return lb;
+}
+
+void SubSwarms::commit(const Log& log) {
+  for (const auto& [s, e] : log) {
+    if (cache_.size() >= max_entries_) cache_.clear();
+    Entry& cur = *cache_.try_emplace(s, Entry{}).first;
+    if (cur.exact) continue;
+    if (e.exact) {
+      cur = e;
+      continue;
+    }
+    if (e.lb > cur.lb) cur.lb = e.lb;
+    cur.spent = cur.spent || e.spent;
+  }
+}
+
+// A* over the sub-swarm's configurations (ascending cell arrays), LIFO inside a bucket of
+// f = g + h, with h = the table bound, the cache's bound and the parent's h minus one (all
+// admissible, so the smallest open f is a lower bound whenever the search stops). `out`
+// comes in with the cache's bound of the root.
+std::uint32_t SubSwarms::search(Lane& L, const Key& root, int k, std::uint32_t target, Entry& out, Log& log) const {
+  ++L.stats.searches;
+  L.node.clear();
+  L.size.clear();
+  L.g.clear();
+  L.h.clear();
+  L.parent.clear();
+  L.index.clear();
+  for (auto& b : L.open) b.clear();
+  constexpr std::uint32_t none = ~std::uint32_t{0};
+  const std::uint32_t h0 = std::max<std::uint32_t>(table_bound(root, k), out.lb);
+  if (h0 >= inf16) {
+    out = {inf16, true, false};
+    return inf16;
+  }
+  auto add = [&](const Key& c, int kc, std::uint32_t g, std::uint32_t h, std::uint32_t parent) {
+    const auto id = static_cast<std::uint32_t>(L.node.size());
+    L.node.push_back(c);
+    L.size.push_back(static_cast<std::uint8_t>(kc));
+    L.g.push_back(static_cast<std::uint16_t>(g));
+    L.h.push_back(static_cast<std::uint16_t>(h));
+    L.parent.push_back(parent);
+    return id;
+  };
+  auto push = [&](std::uint32_t id, std::uint32_t f) {
+    if (L.open.size() <= f) L.open.resize(f + 1);
+    L.open[f].push_back(id);
+  };
+  L.index.try_emplace(root, 0);
+  push(add(root, k, 0, h0, none), h0);
+  std::uint32_t ub = inf16, goal_parent = none, f = h0;
+  std::uint64_t expanded = 0;
+  while (true) {
+    while (f < L.open.size() && L.open[f].empty()) ++f;
+    if (f >= ub || f >= L.open.size()) {  // solved (or never collected: nothing left to try)
+      out = {static_cast<std::uint16_t>(ub), true, false};
+      break;
+    }
+    if (f >= target || expanded >= budget_) {
+      out.lb = static_cast<std::uint16_t>(std::max<std::uint32_t>(out.lb, f));
+      out.spent = f < target;
+      L.stats.spent += out.spent ? 1 : 0;
+      break;
+    }
+    const std::uint32_t id = L.open[f].back();
+    L.open[f].pop_back();
+    if (std::uint32_t{L.g[id]} + L.h[id] != f) continue;  // stale: reached by a shorter path since
+    ++expanded;
+    const Key cur = L.node[id];
+    const int kc = L.size[id];
+    const std::uint32_t gc = std::uint32_t{L.g[id]} + 1, hp = L.h[id] > 0 ? L.h[id] - 1u : 0u;
+    for (int a = 0; a < A_.letters; ++a) {
+      int kn = 0;
+      const Key c = image(cur, kc, a, kn);
+      if (kn <= 1) {
+        if (gc < ub) {
+          ub = gc;
+          goal_parent = id;
+        }
+        continue;
+      }
+      if (gc + 1 >= ub) continue;  // not collected yet: no shorter plan through it
+      const auto [slot, fresh] = L.index.try_emplace(c, static_cast<std::uint32_t>(L.node.size()));
+      if (fresh) {
+        std::uint32_t h = std::max(table_bound(c, kn), hp);
+        if (const Entry* e = cached(c)) h = std::max<std::uint32_t>(h, e->lb);
+        const std::uint32_t cid = add(c, kn, gc, h, id);
+        if (h < inf16 && gc + h < ub) push(cid, gc + h);
+        continue;
+      }
+      const std::uint32_t cid = *slot;
+      if (gc >= L.g[cid] || L.h[cid] >= inf16) continue;
+      L.g[cid] = static_cast<std::uint16_t>(gc);
+      L.h[cid] = static_cast<std::uint16_t>(std::max<std::uint32_t>(L.h[cid], hp));
+      L.parent[cid] = id;
+      if (gc + L.h[cid] < ub) push(cid, gc + L.h[cid]);
+    }
+  }
+  L.stats.nodes += expanded;
+  // Every configuration on the plan found is at its exact distance: ub - its depth (no
+  // shorter plan exists from the root, and its rest of the plan is that long).
+  if (out.exact && ub < inf16)
+    for (std::uint32_t x = goal_parent; x != none && x != 0; x = L.parent[x])
+      log.emplace_back(L.node[x], Entry{static_cast<std::uint16_t>(ub - L.g[x]), true, false});
+  return out.lb;
+}
+
+SubSwarms::Stats SubSwarms::stats() const {
+  Stats sum;
+  for (const Lane& L : lanes_) {
+    sum.queries += L.stats.queries;
+    sum.cached += L.stats.cached;
+    sum.searches += L.stats.searches;
+    sum.spent += L.stats.spent;
+    sum.nodes += L.stats.nodes;
+  }
+  return sum;
+}
+
+std::uint64_t SubSwarms::Lane::memory_bytes() const {
+  std::uint64_t b = index.memory_bytes() + node.capacity() * sizeof(Key) + g.capacity() * 4 + parent.capacity() * 4 +
+                    size.capacity();
+  for (const auto& o : open) b += o.capacity() * 4;
+  return b;
+}
+
+std::uint64_t SubSwarms::memory_bytes() const {
+  std::uint64_t b = cache_.memory_bytes();
+  for (const Lane& L : lanes_) b += L.memory_bytes();
+  return b;
+}
+
+void pick_sub_swarm(const MergeTables& P, const std::vector<std::int32_t>& cells, const std::int32_t* preferred,
+                    int preferred_count, std::size_t k, std::vector<std::int32_t>& out) {
+  out.clear();
+  if (k >= cells.size()) {
+    out = cells;
+    return;
+  }
+  for (int x = 0; x < preferred_count; ++x) {
+    const std::int32_t c = preferred[x];
+    if (c >= 0 && out.size() < k && std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  if (out.size() < 2) {
+    out.clear();
+    std::uint32_t worst = 0;
+    for (std::size_t x = 0; x < cells.size(); ++x)
+      for (std::size_t y = x + 1; y < cells.size(); ++y)
+        if (const std::uint32_t v = P.d(cells[x], cells[y]); out.empty() || v > worst) {
+          worst = v;
+          out = {cells[x], cells[y]};
+        }
+  }
+  while (out.size() < k) {
+    std::int32_t far = -1;
+    std::uint64_t far_sum = 0;
+    for (const std::int32_t c : cells) {
+      if (std::find(out.begin(), out.end(), c) != out.end()) continue;
+      std::uint64_t sum = 0;
+      for (const std::int32_t x : out) sum += P.d(c, x);
+      if (far < 0 || sum > far_sum) {
+        far = c;
+        far_sum = sum;
+      }
+    }
+    out.push_back(far);
+  }
+  std::sort(out.begin(), out.end());
 }
 
 }  // namespace tilt::plan::exact

@@ -146,6 +146,10 @@ bool SmallSearch::prepare() {
   lanes_wanted_ = std::min(options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency()), 8u);
   lanes_ = std::make_unique<Lanes>(1u);
   lane_cells_.resize(lanes_wanted_);
+  if (options_.node_sub_swarm >= 4 && A_.cell < 0 && T_.all.has_pairs) {
+    subs_ = std::make_unique<SubSwarms>(A_, T_, options_.node_sub_swarm_nodes, lanes_wanted_);
+    lane_sub_.resize(lanes_wanted_);
+  }
   return true;
 }
 
@@ -225,7 +229,7 @@ bool SmallSearch::root_bound() {
 // is the worst pair or triple (and the axis sum), far below the distance of a few
 // particles far apart: on a 666-cell maze the worst pair needs 107 commands, four chosen
 // particles 122. So the start's bound is raised to the exact distance of sub-swarms of 4,
-// 5, ... particles (see add_far_particle), each solved by a nested search (without this
+// 5, ... particles (see pick_sub_swarm), each solved by a nested search (without this
 // step, on this search's tables) within an eighth of the time left; the next size is
 // tried only when one was proven. A nested lower bound holds whether or not it was
 // proven. False when that answers the question.
@@ -235,11 +239,10 @@ bool SmallSearch::sub_swarm_bound() {
   const std::size_t most = std::min(options_.sub_swarm, cells0_.size() - 1);
   if ((table_fits && !sub_swarm_anywhere_) || most < 4 || limits_.max_seconds <= 0 || !T_.all.has_pairs) return true;
   std::vector<std::int32_t> chosen;
-  while (chosen.size() < 3) add_far_particle(chosen);
   std::uint64_t best = 0;
   std::string found;
-  while (chosen.size() < most && !clock_.expired()) {
-    add_far_particle(chosen);
+  for (std::size_t size = 4; size <= most && !clock_.expired(); ++size) {
+    pick_sub_swarm(T_.all, cells0_, nullptr, 0, size, chosen);
     const double seconds = (limits_.max_seconds - clock_.elapsed()) / 8;
     if (seconds < 0.01) break;
     const PlanResult pr = solve_sub_swarm(chosen, seconds);
@@ -261,33 +264,6 @@ bool SmallSearch::sub_swarm_bound() {
   return true;
 }
 
-// The sub-swarm grows greedily: first the worst pair of the start, then each time the
-// particle with the largest sum of pair distances to those chosen.
-void SmallSearch::add_far_particle(std::vector<std::int32_t>& chosen) const {
-  if (chosen.empty()) {
-    std::uint32_t worst = 0;
-    for (std::size_t x = 0; x < cells0_.size(); ++x)
-      for (std::size_t y = x + 1; y < cells0_.size(); ++y)
-        if (const std::uint32_t v = T_.all.d(cells0_[x], cells0_[y]); chosen.empty() || v > worst) {
-          worst = v;
-          chosen = {cells0_[x], cells0_[y]};
-        }
-    return;
-  }
-  std::int32_t far = -1;
-  std::uint64_t far_sum = 0;
-  for (const std::int32_t c : cells0_) {
-    if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) continue;
-    std::uint64_t sum = 0;
-    for (const std::int32_t x : chosen) sum += T_.all.d(c, x);
-    if (far < 0 || sum > far_sum) {
-      far = c;
-      far_sum = sum;
-    }
-  }
-  chosen.push_back(far);
-}
-
 // The nested search of one sub-swarm: this search's limits but `seconds`, its tables (it
 // counts them in its own memory), neither incumbent nor sub-swarms of its own.
 PlanResult SmallSearch::solve_sub_swarm(const std::vector<std::int32_t>& chosen, double seconds) {
@@ -297,6 +273,7 @@ PlanResult SmallSearch::solve_sub_swarm(const std::vector<std::int32_t>& chosen,
   ExactOptions o = options_;
   o.incumbent.reset();
   o.sub_swarm = 0;
+  o.node_sub_swarm = 0;
   o.quadruples = false;
   o.progress = nullptr;
   Bitset part(start_.size());
@@ -412,28 +389,75 @@ void SmallSearch::pop_batch() {
 }
 
 // Full bounds of the popped nodes that still have only their cheap bound (a node popped
-// twice in one batch is scanned once), on all lanes.
+// twice in one batch is scanned once), and the sub-swarm bounds of those to be expanded,
+// on all lanes. The sub-swarm queries read the cache as it was before the batch: what
+// they prove is added in batch order (settle_batch), so the results do not depend on
+// the lanes.
 void SmallSearch::bound_batch() {
-  work_.clear();
-  for (std::size_t k = 0; k < popped_.size(); ++k)
+  const std::size_t p = popped_.size();
+  scan_.assign(p, 0);
+  ask_.assign(p, 0);
+  bool any = false;
+  for (std::size_t k = 0; k < p; ++k)
     if (nodes_.pending[popped_[k]]) {
       nodes_.pending[popped_[k]] = 0;
-      work_.push_back(static_cast<std::uint32_t>(k));
+      scan_[k] = 1;
+      any = true;
     }
-  bound_of_.assign(popped_.size(), Scan{});
+  if (subs_ && !(phase_budget_ && !T_.quad.built)) {
+    for (std::size_t k = 0; k < p; ++k)
+      ask_[k] = std::find(popped_.begin(), popped_.begin() + static_cast<std::ptrdiff_t>(k), popped_[k]) ==
+                popped_.begin() + static_cast<std::ptrdiff_t>(k);
+    any = true;
+    sub_log_.resize(p);
+    for (auto& log : sub_log_) log.clear();
+  }
+  bound_of_.assign(p, Scan{});
+  sub_lb_.assign(p, no_sub_bound);
+  if (!any) return;
   const std::uint64_t ub_batch = ub_;
-  lanes_->run(work_.size(), [&](std::size_t w, unsigned lane) {
-    const std::uint32_t id = popped_[work_[w]];
+  lanes_->run(p, [&](std::size_t k, unsigned lane) {
+    if (!scan_[k] && !ask_[k]) return;
+    const std::uint32_t id = popped_[k];
     auto& cs = lane_cells_[lane];
     cells_of(store_.config(id), words_, cs);
-    std::int32_t win[8];  // the two inherited witnesses
-    for (int x = 0; x < 2; ++x) unpack_witness(nodes_.witness(id, x), win + 4 * x);
-    // A node whose bound reaches ub - g is cut: the scans stop there.
-    const std::uint64_t g = nodes_.g[id];
-    const auto enough = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_batch > g ? ub_batch - g : 0));
-    bound_of_[work_[w]] =
-        full_scan(A_, T_, cs, store_.config(id), nodes_.triple[id], nodes_.known[id], win, enough);
+    if (scan_[k]) {
+      std::int32_t win[8];  // the two inherited witnesses
+      for (int x = 0; x < 2; ++x) unpack_witness(nodes_.witness(id, x), win + 4 * x);
+      // A node whose bound reaches ub - g is cut: the scans stop there.
+      const std::uint64_t g = nodes_.g[id];
+      const auto enough = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, ub_batch > g ? ub_batch - g : 0));
+      bound_of_[k] = full_scan(A_, T_, cs, store_.config(id), nodes_.triple[id], nodes_.known[id], win, enough);
+    }
+    if (ask_[k]) ask_sub_swarm(k, lane, cs, ub_batch);
   });
+}
+
+// The sub-swarm query of popped item k (see ExactOptions::node_sub_swarm), when the node
+// is to be expanded now: its bound into sub_lb_[k].
+void SmallSearch::ask_sub_swarm(std::size_t k, unsigned lane, const std::vector<std::int32_t>& cells,
+                                std::uint64_t ub_batch) {
+  const std::uint32_t id = popped_[k];
+  const Scan& b = bound_of_[k];
+  if (b.done && b.h == inf16) return;
+  const std::uint64_t g = nodes_.g[id], hf = std::max<std::uint32_t>(nodes_.h[id], b.done ? b.h : 0);
+  if (g + hf > fmin_ || g + hf >= ub_batch || cells.size() < 3) return;
+  if (options_.node_sub_swarm_depth && g > options_.node_sub_swarm_depth) return;
+  // Its two witness quadruples (then pick_sub_swarm adds the farthest particles).
+  std::int32_t win[8];
+  if (b.done) {
+    std::copy(b.worst, b.worst + 4, win);
+    std::copy(b.kept, b.kept + 4, win + 4);
+  } else {
+    for (int x = 0; x < 2; ++x) unpack_witness(nodes_.witness(id, x), win + 4 * x);
+  }
+  const std::size_t size = std::min<std::size_t>(options_.node_sub_swarm, SubSwarms::max_size);
+  auto& sub = lane_sub_[lane];
+  pick_sub_swarm(T_.all, cells, win, 8, size, sub);
+  // Enough to leave the current bucket (not to cut the node: where the upper bound is
+  // further away, proving more costs more and a node raised again is queried again).
+  const auto target = static_cast<std::uint32_t>(std::min<std::uint64_t>(inf16, std::min(ub_batch, fmin_ + 1) - g));
+  sub_lb_[k] = subs_->bound(lane, sub.data(), static_cast<int>(sub.size()), target, sub_log_[k]);
 }
 
 // In batch order: raised bounds go back to the open list, the rest is to be expanded.
@@ -442,7 +466,9 @@ SmallSearch::Step SmallSearch::settle_batch() {
   for (std::size_t k = 0; k < popped_.size(); ++k) {
     const std::uint32_t id = popped_[k];
     const std::uint32_t g = nodes_.g[id];
+    if (subs_ && ask_[k]) subs_->commit(sub_log_[k]);
     if (bound_of_[k].done && !settle_scan(id, g, bound_of_[k])) continue;
+    if (sub_lb_[k] != no_sub_bound && !settle_sub_swarm(id, g, sub_lb_[k])) continue;
     if (phase_budget_ && ++phase_nodes_ > phase_budget_) {
       phase_budget_ = 0;
       if (restart_with_quadruples()) return Step::restart;
@@ -472,6 +498,25 @@ bool SmallSearch::settle_scan(std::uint32_t id, std::uint32_t g, const Scan& b) 
   }
   if (g + hf > fmin_) {
     open_.push(id, g + hf);
+    return false;
+  }
+  return true;
+}
+
+// A node's sub-swarm bound `lb` (ask_sub_swarm): whether it is still to be expanded now
+// (false: raised to a later bucket, cut or a dead end).
+bool SmallSearch::settle_sub_swarm(std::uint32_t id, std::uint32_t g, std::uint32_t lb) {
+  if (lb == inf16) return false;  // a part that never collects
+  if (lb <= nodes_.h[id]) return true;
+  ++sub_raised_;
+  nodes_.h[id] = static_cast<std::uint16_t>(lb);
+  if (g + lb >= ub_) {
+    ++sub_cut_;
+    if (inc_.length == no_bound) cut_by_cap_ = true;
+    return false;
+  }
+  if (g + lb > fmin_) {
+    open_.push(id, g + lb);
     return false;
   }
   return true;
@@ -679,7 +724,8 @@ bool SmallSearch::store_child(std::size_t x, std::size_t a) {
 // ---- results ----
 
 std::uint64_t SmallSearch::memory_now() const {
-  return held_bytes(A_, T_) + store_.memory_bytes() + nodes_.memory_bytes() + open_.memory_bytes();
+  return held_bytes(A_, T_) + store_.memory_bytes() + nodes_.memory_bytes() + open_.memory_bytes() +
+         (subs_ ? subs_->memory_bytes() : 0);
 }
 
 // The plan the search found (kept as its last node and letter) becomes the incumbent's.
@@ -698,6 +744,13 @@ bool SmallSearch::stop(Status st, const std::string& remark) {
     r_.has_plan = true;
   }
   r_.note = (inc_.tried.empty() ? "" : "upper bounds: " + inc_.tried) + sub_note_;
+  if (subs_) {
+    const SubSwarms::Stats ss = subs_->stats();
+    r_.note += "; node sub-swarms: " + std::to_string(ss.queries) + " queries (" + std::to_string(ss.cached) +
+               " cached), " + std::to_string(ss.searches) + " searches (" + std::to_string(ss.spent) +
+               " out of nodes) of " + std::to_string(ss.nodes) + " nodes, " +
+               std::to_string(sub_raised_) + " nodes raised, " + std::to_string(sub_cut_) + " cut";
+  }
   r_.peak_memory_mb = mib(peak_);
   done_ = finished(r_, st, remark, clock_.elapsed());
   return false;

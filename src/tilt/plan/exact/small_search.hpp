@@ -10,6 +10,7 @@
 
 #include "tilt/plan/exact/bounds.hpp"
 #include "tilt/plan/exact/lanes.hpp"
+#include "tilt/plan/exact/sub_swarms.hpp"
 #include "tilt/plan/exact/upper_bounds.hpp"
 #include "tilt/plan/exact_search.hpp"
 #include "tilt/core/config_store.hpp"
@@ -109,7 +110,6 @@ class SmallSearch {
   void name_strategy();
   bool root_bound();
   bool sub_swarm_bound();
-  void add_far_particle(std::vector<std::int32_t>& chosen) const;
   PlanResult solve_sub_swarm(const std::vector<std::int32_t>& chosen, double seconds);
   void upper_bounds();
   void backward_beam();
@@ -122,6 +122,8 @@ class SmallSearch {
   void bound_batch();
   Step settle_batch();
   bool settle_scan(std::uint32_t id, std::uint32_t g, const Scan& b);
+  void ask_sub_swarm(std::size_t k, unsigned lane, const std::vector<std::int32_t>& cells, std::uint64_t ub_batch);
+  bool settle_sub_swarm(std::uint32_t id, std::uint32_t g, std::uint32_t lb);
   bool restart_with_quadruples();
   bool count_expansion(std::uint32_t g);
   void expand_batch();
@@ -172,12 +174,20 @@ class SmallSearch {
   std::unique_ptr<Lanes> lanes_;
   std::size_t batch_ = 1;
   std::vector<std::vector<std::int32_t>> lane_cells_;
-  std::vector<std::uint32_t> popped_, work_;
+  std::vector<std::uint32_t> popped_;
   std::vector<Scan> bound_of_;
   std::vector<Expand> expand_;
   ChildBatch kids_;
   std::vector<std::uint32_t> to_store_;  // the children to insert, in insertion order
   std::size_t fetched_ = 0;              // how many of them have been prefetched
+  // The sub-swarm bound of expanded nodes (ExactOptions::node_sub_swarm), on this thread.
+  std::unique_ptr<SubSwarms> subs_;
+  static constexpr std::uint32_t no_sub_bound = ~std::uint32_t{0};
+  std::vector<std::uint8_t> scan_, ask_;           // per popped item: to scan, to query
+  std::vector<std::uint32_t> sub_lb_;              // per popped item: its sub-swarm bound
+  std::vector<SubSwarms::Log> sub_log_;            // per popped item: what its query proved
+  std::vector<std::vector<std::int32_t>> lane_sub_;
+  std::uint64_t sub_raised_ = 0, sub_cut_ = 0;
 };
 
 }  // namespace tilt::plan::exact
