@@ -82,11 +82,13 @@ for entry in "${worlds[@]}"; do
   # The solver compiles itself for (states, letters) on first use: do that on a trivial automaton.
   warm="$work/warm.aut"
   { echo "$letters $states"; for ((i = 0; i < states; ++i)); do printf '0%.0s ' $(seq "$letters"); echo; done; } > "$warm"
-  (cd "$SYNCHRO_DIR" && build/main -f "$warm" -c configs/beam.json -q > /dev/null)
+  # Its tables live on the stack (the Beam's transition tables: 70 MB at 2,054 states, 1.2 GB at
+  # 8,493): it needs an unlimited stack, as it does in every run below.
+  (ulimit -s unlimited && cd "$SYNCHRO_DIR" && build/main -f "$warm" -c configs/beam.json -q > /dev/null)
 
   load_published=$(load)
   rc=0
-  (cd "$SYNCHRO_DIR" && /usr/bin/time -f "%e %U %M" -o "$work/pub.time" \
+  (ulimit -s unlimited && cd "$SYNCHRO_DIR" && /usr/bin/time -f "%e %U %M" -o "$work/pub.time" \
      timeout "$CAP" build/main -f "$aut" -c configs/beam.json -o "$work/pub.out" > "$work/pub.log" 2>&1) || rc=$?
   case $rc in
     0) status=found ;;
@@ -100,7 +102,8 @@ for entry in "${worlds[@]}"; do
     pub_len=$(sed -n 's/^[0-9]*: \[[0-9]*, \([0-9]*\)\].*/\1/p' "$work/pub.out")
   fi
 
-  budget=$(python3 -c "import sys; w=float(sys.argv[1]); c=float(sys.argv[2]); print(f'{min(w, c):.1f}')" "$pub_wall" "$OUR_CAP")
+  # (at least 0.1 s: --max-seconds 0 would mean no limit)
+  budget=$(python3 -c "import sys; w=float(sys.argv[1]); c=float(sys.argv[2]); print(f'{max(0.1, min(w, c)):.1f}')" "$pub_wall" "$OUR_CAP")
   capped=$(python3 -c "import sys; print('yes' if float(sys.argv[1]) > float(sys.argv[2]) else 'no')" "$pub_wall" "$OUR_CAP")
   load_ours=$(load)
   /usr/bin/time -f "%e %U %M" -o "$work/ours.time" \

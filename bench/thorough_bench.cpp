@@ -9,13 +9,21 @@
 // checkers::validate; a failure aborts the benchmark with an error.
 // TILT_THOROUGH_PLOT=PREFIX writes PREFIX<map>.svg: length against time of the longest
 // budget run (its improvements), the end points of every budget and the greedy length.
+// TILT_THOROUGH_PUBLISHED=FILE.csv (the rows of bench/published_beam.sh) adds to each map's
+// plot the published Beam search's point (its wall seconds, its length), where FILE has a
+// finished run for that map (column world = the map's name).
 // Results and the exact commands: docs/benchmarks.md "The thorough planner".
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -132,15 +140,55 @@ void BM_Thorough(benchmark::State& state) {
   }
 }
 
-void write_plots(const std::string& prefix) {
+// The published Beam search's (wall seconds, length) per world, from the CSV rows of
+// bench/published_beam.sh; runs stopped at the cap (no length) are left out.
+using Published = std::map<std::string, std::pair<double, double>>;
+
+Published read_published(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  auto fields = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    return f;
+  };
+  std::string line;
+  std::getline(in, line);
+  const auto header = fields(line);
+  auto column = [&](const char* name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    throw std::runtime_error(path + ": no column '" + name + "' (not a file of bench/published_beam.sh?)");
+  };
+  const auto world = column("world"), status = column("published_status"), length = column("published_length"),
+             wall = column("published_wall_s");
+  Published out;
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.empty()) continue;
+    const auto f = fields(line);
+    if (f.size() < header.size())
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected " + std::to_string(header.size()) +
+                               " fields, found " + std::to_string(f.size()));
+    if (f[status] != "found") continue;
+    try {
+      out[f[world]] = {std::stod(f[wall]), std::stod(f[length])};
+    } catch (const std::exception&) {
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": length or seconds is not a number");
+    }
+  }
+  return out;
+}
+
+void write_plots(const std::string& prefix, const Published& published) {
   for (const auto& [k, c] : curves) {
     if (c.longest.empty()) continue;
     render::Plot p;
     p.set_title(std::string(maps[k].name) + ": thorough plan length against time");
-    p.set_x_label("seconds (log)");
+    p.set_x_label("seconds");  // the plot adds "(log)"
     p.set_y_label("moves");
     p.set_log_x(true);
-    p.set_legend(render::LegendPosition::TopRight);
+    p.set_legend(render::LegendPosition::BottomLeft);  // the curves fall from top left to bottom right
     std::vector<double> xs, ys;
     for (std::size_t i = 0; i < c.longest.size(); ++i) {
       const double t = std::max(0.01, c.longest[i].first);
@@ -160,9 +208,20 @@ void write_plots(const std::string& prefix) {
       by.push_back(end.second);
     }
     p.add_series("end of each budget (1, 10, 100 s)", bx, by, render::SeriesStyle::Scatter);
+    double x_end = c.longest_budget;
+    if (const auto it = published.find(maps[k].name); it != published.end()) {
+      const auto [seconds, length] = it->second;
+      auto& s = p.add_series("published Beam (synchrowords, width N log2 N)", {seconds}, {length},
+                             render::SeriesStyle::Scatter);
+      s.marker = render::Marker::Diamond;
+      x_end = std::max(x_end, seconds);
+    }
     if (c.greedy > 0)
-      p.add_series("greedy", {xs.front(), static_cast<double>(c.longest_budget)}, {c.greedy, c.greedy},
-                   render::SeriesStyle::Dashed);
+      p.add_series("greedy", {xs.front(), x_end}, {c.greedy, c.greedy}, render::SeriesStyle::Dashed);
+    double lo = ys.front(), hi = ys.front();
+    for (const auto& series : p.series())
+      for (const double y : series.ys) lo = std::min(lo, y), hi = std::max(hi, y);
+    p.set_y_range(lo - 0.05 * (hi - lo + 1), hi + 0.05 * (hi - lo + 1));  // no point on the frame
     p.save(prefix + maps[k].name + ".svg");
   }
 }
@@ -183,8 +242,17 @@ BENCHMARK(BM_Thorough)->Apply(maps_and_budgets)->Iterations(1)->Unit(benchmark::
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  Published published;
+  if (const char* path = std::getenv("TILT_THOROUGH_PUBLISHED")) {
+    try {
+      published = read_published(path);  // before the runs: a bad file stops at once
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "thorough_bench: TILT_THOROUGH_PUBLISHED: %s\n", e.what());
+      return 1;
+    }
+  }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  if (const char* prefix = std::getenv("TILT_THOROUGH_PLOT")) write_plots(prefix);
+  if (const char* prefix = std::getenv("TILT_THOROUGH_PLOT")) write_plots(prefix, published);
   return 0;
 }
