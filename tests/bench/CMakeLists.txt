@@ -13,3 +13,8 @@ if(TARGET tiltlab)
   tilt_add_cli_test(test_bench_cli SOURCES bench_cli_test.cpp LIBS tilt_experiments)
   target_compile_definitions(test_bench_cli PRIVATE TILT_MPIEXEC="${TILT_MPIEXEC}")
 endif()
+# bench/published_beam.sh (the published Beam search beside ours) against a stub solver.
+if(TARGET tiltlab)
+  add_test(NAME bench_published_beam_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/published_beam_script_test.sh
+           $<TARGET_FILE:tiltlab> ${PROJECT_SOURCE_DIR})
+endif()
