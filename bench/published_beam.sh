@@ -81,7 +81,7 @@ for entry in "${worlds[@]}"; do
 
   # The solver compiles itself for (states, letters) on first use: do that on a trivial automaton.
   warm="$work/warm.aut"
-  { echo "$letters $states"; for ((i = 0; i < states; ++i)); do printf '0%.0s ' $(seq "$letters"); echo; done; } > "$warm"
+  awk -v k="$letters" -v n="$states" 'BEGIN { print k, n; for (i = 0; i < k; ++i) row = row "0 "; for (j = 0; j < n; ++j) print row }' > "$warm"
   # Its tables live on the stack (the Beam's transition tables: 70 MB at 2,054 states, 1.2 GB at
   # 8,493): it needs an unlimited stack, as it does in every run below.
   (ulimit -s unlimited && cd "$SYNCHRO_DIR" && build/main -f "$warm" -c configs/beam.json -q > /dev/null)
@@ -89,13 +89,14 @@ for entry in "${worlds[@]}"; do
   load_published=$(load)
   rc=0
   (ulimit -s unlimited && cd "$SYNCHRO_DIR" && /usr/bin/time -f "%e %U %M" -o "$work/pub.time" \
-     timeout "$CAP" build/main -f "$aut" -c configs/beam.json -o "$work/pub.out" > "$work/pub.log" 2>&1) || rc=$?
+     timeout "$CAP" stdbuf -oL build/main -f "$aut" -c configs/beam.json -o "$work/pub.out" > "$work/pub.log" 2>&1) || rc=$?
   case $rc in
     0) status=found ;;
     124) status=cap ;;
     *) echo "published_beam.sh: $name: the published solver failed (exit $rc):" >&2; tail -5 "$work/pub.log" >&2; exit 1 ;;
   esac
   read -r pub_wall pub_cpu pub_kb < <(tail -1 "$work/pub.time")
+  # (line-buffered above, so that Eppstein's bound is in the log of a run stopped at the cap too)
   eppstein=$(sed -n 's/.*\[INFO@eppstein\] Upper bound: \([0-9]*\).*/\1/p' "$work/pub.log" | tail -1)
   pub_len=""
   if [[ "$status" == found ]]; then
