@@ -188,7 +188,7 @@ void write_plots(const std::string& prefix, const Published& published) {
     p.set_x_label("seconds");  // the plot adds "(log)"
     p.set_y_label("moves");
     p.set_log_x(true);
-    p.set_legend(render::LegendPosition::BottomLeft);  // the curves fall from top left to bottom right
+    p.set_legend(render::LegendPosition::TopRight);  // in the head room above the data (below)
     std::vector<double> xs, ys;
     for (std::size_t i = 0; i < c.longest.size(); ++i) {
       const double t = std::max(0.01, c.longest[i].first);
@@ -221,7 +221,7 @@ void write_plots(const std::string& prefix, const Published& published) {
     double lo = ys.front(), hi = ys.front();
     for (const auto& series : p.series())
       for (const double y : series.ys) lo = std::min(lo, y), hi = std::max(hi, y);
-    p.set_y_range(lo - 0.05 * (hi - lo + 1), hi + 0.05 * (hi - lo + 1));  // no point on the frame
+    p.set_y_range(lo - 0.05 * (hi - lo + 1), hi + 0.45 * (hi - lo + 1));  // room for the legend
     p.save(prefix + maps[k].name + ".svg");
   }
 }
