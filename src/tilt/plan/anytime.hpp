@@ -66,9 +66,9 @@ struct ThoroughOptions {
   bool meet_pool = true;
   /// Every lookahead_every-th restart beam (0: none) ranks its sets with the look-ahead of
   /// lookahead_samples far-point samples (BeamOptions::lookahead_samples; 0: the exact
-  /// reach levels, capped at 32; thorough_lookahead_* below). Off by default: on the leaf
-  /// in 60 s every 2nd with 128 samples gave 696, every one 696, 64 samples 716, the reach
-  /// levels 716, none 687 (docs/algorithms.md, "The thorough planner", fifth session).
+  /// reach levels, capped at 32; thorough_lookahead_* below). Off by default: no variant
+  /// beat the plain restarts on the leaf (docs/algorithms.md, "The thorough planner",
+  /// fifth session).
   std::size_t lookahead_every = 0;
   std::size_t lookahead_samples = 128;
   /// The first beam from the whole start with the look-ahead, at a third of the width.

@@ -57,9 +57,8 @@ struct ExactOptions {
   /// distance. Each sub-search expands at most `node_sub_swarm_nodes` configurations and
   /// stops once the node would leave the current bucket; what it proves is cached by sub-swarm. Only nodes
   /// at depth <= `node_sub_swarm_depth` (0 = any), and not while the quadruple table is
-  /// still to come. On by default: on the idle machine it cut the 150/200-cell seeds'
-  /// nodes 6-25x and memory up to 3x and raised every open 300-cell seed's 60 s bound by
-  /// one (docs/benchmarks.md, ninth session).
+  /// still to come. On by default: it pays on the hard seeds in time and memory, and the
+  /// open ones end with higher bounds (docs/benchmarks.md, ninth session).
   std::size_t node_sub_swarm = 8;
   std::uint64_t node_sub_swarm_nodes = 2000;
   std::size_t node_sub_swarm_depth = 0;
